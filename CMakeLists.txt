@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(rbpf_explore VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+if(NOT DEFINED CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RBPF_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RBPF_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(RBPF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(RBPF_WERROR "Treat warnings as errors" OFF)
+
+if(RBPF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+add_subdirectory(mapper)
+add_subdirectory(apps)
+
+if(RBPF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,153 @@
+// rbpf-slam: runs the RBPF mapper over a CARMEN log and writes map, trajectory and figures.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli.h"
+#include "mapper/carmen_log.h"
+#include "mapper/error.h"
+#include "mapper/map_io.h"
+#include "mapper/options.h"
+#include "mapper/rbpf.h"
+
+namespace {
+
+using namespace rbpf;
+using mapper::Pose2;
+
+constexpr const char* kUsage =
+    "usage: rbpf-slam --log FILE [--config FILE.yaml] [--set KEY=VALUE]... [--particles N]\n"
+    "                 [--seed S] [--threads T] [--strict] --out DIR\n"
+    "Runs the RBPF grid mapper over a CARMEN log (FLASER / ROBOTLASER1 + ODOM). Writes into DIR:\n"
+    "  map.pgm + map.yaml (ROS map_server), map.png (map + trajectory), map.bt (OctoMap),\n"
+    "  trajectory.txt (timestamp x y theta, one line per scan), stats.json.\n"
+    "Parameters: see mapper/config/default.yaml; --set overrides any key (e.g. maxRange=49.9).\n";
+
+struct ScanRecord {
+  std::string timestamp;
+  Pose2 odom;
+  int step;  // filter update that processed it, -1 if not processed
+};
+
+std::string Json(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+int Run(int argc, char** argv) {
+  const apps::Args args(argc, argv,
+                        {"--log", "--config", "--set", "--particles", "--seed", "--threads", "--out"},
+                        {"--strict", "--help", "-h"});
+  if (args.Has("--help") || args.Has("-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!args.Has("--log") || !args.Has("--out"))
+    throw mapper::InputError(std::string("usage: --log and --out are required\n") + kUsage);
+  std::vector<std::string> sets = args.GetAll("--set");
+  if (args.Has("--particles")) sets.push_back("particles=" + args.Get("--particles"));
+  if (args.Has("--seed")) sets.push_back("seed=" + args.Get("--seed"));
+  if (args.Has("--threads")) sets.push_back("threads=" + args.Get("--threads"));
+  const mapper::MapperOptions options = mapper::LoadMapperOptions(args.Get("--config"), sets);
+  const std::string out = args.Get("--out");
+
+  mapper::CarmenReader reader(args.Get("--log"),
+                              {options.beam_angles, options.laser_offset_m, args.Has("--strict")});
+  apps::MakeDirs(out);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  mapper::RbpfSlam slam(options);
+  std::vector<ScanRecord> records;
+  double t_min = 0.0, t_max = 0.0;
+  apps::Progress progress("rbpf-slam");
+  while (auto scan = reader.Next()) {
+    if (records.empty()) t_min = t_max = scan->timestamp_s;
+    t_min = std::min(t_min, scan->timestamp_s);
+    t_max = std::max(t_max, scan->timestamp_s);
+    const int step = static_cast<int>(slam.stats().updates);
+    const bool processed = slam.AddScan(*scan);
+    records.push_back({scan->timestamp_text, scan->odom, processed ? step : -1});
+    if (records.size() % 32 == 0)
+      progress.Update(reader.Fraction(), std::to_string(records.size()) + " scans, " +
+                                             std::to_string(slam.stats().updates) + " updates");
+  }
+  progress.Finish();
+  if (records.empty()) throw mapper::InputError(args.Get("--log") + ": no laser scans in the log");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Trajectory: processed scans take the best particle's pose; the others chain the raw
+  // odometry increment onto the last processed pose (REFERENCE.md scoring protocol).
+  const mapper::Particle& best = slam.best();
+  const auto path = mapper::PathTo(best.node.get());
+  std::vector<Pose2> by_step(path.size());
+  for (const auto* n : path) by_step[static_cast<size_t>(n->step())] = n->pose();
+  std::ostringstream traj;
+  traj << "# timestamp x y theta (best particle; unprocessed scans: last processed pose + odometry)\n";
+  Pose2 anchor_pose, anchor_odom;
+  char line[160];
+  for (const ScanRecord& r : records) {
+    Pose2 p;
+    if (r.step >= 0) {
+      p = by_step[static_cast<size_t>(r.step)];
+      anchor_pose = p;
+      anchor_odom = r.odom;
+    } else {
+      p = anchor_pose * mapper::Between(anchor_odom, r.odom);
+    }
+    std::snprintf(line, sizeof line, " %.6f %.6f %.6f\n", p.x, p.y, p.theta);
+    traj << r.timestamp << line;
+  }
+  mapper::WriteFileAtomic(out + "/trajectory.txt", traj.str());
+
+  const mapper::GridImage image = mapper::RasterizeTrinary(best.map);
+  mapper::WriteMapServer(image, out, "map");
+  mapper::WriteMapPng(image, by_step, out + "/map.png");
+  mapper::WriteOctomap(best.map, options.octomap_height_m, out + "/map.bt");
+
+  const auto& st = slam.stats();
+  const double rss = apps::PeakRssMb();
+  std::ostringstream js;
+  js << "{\n"
+     << "  \"scans_read\": " << reader.scans_read() << ",\n"
+     << "  \"scans_processed\": " << st.updates << ",\n"
+     << "  \"scans_skipped_malformed\": " << reader.malformed() << ",\n"
+     << "  \"first_malformed\": \"" << reader.first_malformed() << "\",\n"
+     << "  \"particles\": " << options.particles << ",\n"
+     << "  \"threads\": " << (options.threads > 0 ? options.threads : 0) << ",\n"
+     << "  \"seed\": " << options.seed << ",\n"
+     << "  \"resamples\": " << st.resamples << ",\n"
+     << "  \"proposals\": " << st.proposals << ",\n"
+     << "  \"proposal_fallbacks\": " << st.fallbacks << ",\n"
+     << "  \"distinct_tiles\": " << slam.DistinctTiles() << ",\n"
+     << "  \"wall_s\": " << Json(wall) << ",\n"
+     << "  \"realtime_factor\": " << Json((t_max - t_min) / std::max(wall, 1e-9)) << ",\n"
+     << "  \"peak_rss_mb\": " << Json(rss) << "\n"
+     << "}\n";
+  mapper::WriteFileAtomic(out + "/stats.json", js.str());
+
+  std::printf("scans read %zu, processed %zu, malformed %zu%s%s\n", reader.scans_read(), st.updates,
+              reader.malformed(), reader.malformed() ? " (first: " : "",
+              reader.malformed() ? (reader.first_malformed() + ")").c_str() : "");
+  std::printf("particles %d, resamples %zu, proposal fallbacks %zu of %zu\n", options.particles,
+              st.resamples, st.fallbacks, st.proposals);
+  std::printf("wall %.2f s, realtime factor %.1f, peak RSS %.1f MB\n", wall,
+              (t_max - t_min) / std::max(wall, 1e-9), rss);
+  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json}\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const rbpf::mapper::InputError& e) {
+    std::fprintf(stderr, "rbpf-slam: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rbpf-slam: internal error: %s\n", e.what());
+    return 1;
+  }
+}

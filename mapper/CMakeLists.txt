@@ -1,0 +1,22 @@
+rbpf_embed_text(default_yaml_cpp config/default.yaml rbpf::mapper kDefaultMapperYaml)
+
+add_library(rbpf_mapper
+  src/carmen_log.cpp
+  src/map_io.cpp
+  src/motion_model.cpp
+  src/occupancy_grid.cpp
+  src/octomap_export.cpp
+  src/options.cpp
+  src/proposal.cpp
+  src/rbpf.cpp
+  src/relations.cpp
+  src/resampling.cpp
+  src/scan_matcher.cpp
+  src/trajectory_tree.cpp
+  src/yaml_config.cpp
+  ${default_yaml_cpp})
+add_library(rbpf::mapper ALIAS rbpf_mapper)
+target_include_directories(rbpf_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rbpf_mapper
+  PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp
+  PRIVATE rbpf_warnings octomap::octomap PNG::PNG OpenMP::OpenMP_CXX)

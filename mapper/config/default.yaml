@@ -1,0 +1,56 @@
+# rbpf-explore mapper: every parameter and its default, written once (this file is compiled
+# into the library). A user config overrides any subset of these keys; an unknown key is an
+# error. Any key can also be set on the command line: --set maxRange=49.9, --set proposal.samples=30.
+# Names follow GMapping (Grisetti et al., T-RO 2007) where GMapping has the parameter.
+
+particles: 30            # number of particles N
+seed: 1                  # master seed; every particle gets its own stream derived from it
+threads: 0               # worker threads over particles (0 = all cores); output never depends on it
+
+# --- Grid ---
+delta: 0.05              # cell size [m]
+occupancy:               # log-odds update of a cell, given as probabilities (OctoMap's defaults)
+  hit: 0.7               # P(occupied | beam ends in the cell)
+  miss: 0.4              # P(occupied | beam passes through the cell)
+  min: 0.12              # clamping bounds of the cell probability
+  max: 0.97
+
+# --- Laser ---
+maxRange: 80.0           # a reading >= maxRange is "no return": never a hit (Intel 81.83, FR079 81.91)
+maxUrange: 30.0          # usable range: free space is cleared up to it; longer beams are not hits
+                         # and are not used for matching
+beamAngles: carmen       # carmen: beam i at -90deg + i*step;  symmetric: GMapping's layout about 0
+laserOffset: auto        # laser x offset in the robot frame [m]; auto = PARAM robot_frontlaser_offset
+
+# --- Scan matcher (likelihood field, see mapper/src/scan_matcher.cpp) ---
+sigma: 0.05              # search score per beam: exp(-d^2 / sigma), d = distance to nearest hit [m]
+kernelSize: 1            # cells searched around an endpoint; the field reaches kernelSize+1 cells
+lstep: 0.05              # initial linear step of the hill climbing [m]
+astep: 0.05              # initial angular step of the hill climbing [rad]
+iterations: 5            # step halvings of the hill climbing
+lsigma: 0.075            # beam log-likelihood: -d^2 / lsigma; -0.5 when no hit within the kernel
+ogain: 3.0               # observation log-likelihood is divided by ogain (smooths the weights)
+lskip: 0                 # use every (lskip+1)-th beam
+minimumScore: 0.0        # a match scoring below this falls back to the motion model
+
+# --- Motion model (odometry; see mapper/src/motion_model.cpp for the exact formulas) ---
+srr: 0.1                 # translation std per metre of translation
+srt: 0.1                 # translation std per radian of rotation
+str: 0.2                 # rotation std [rad] per metre of translation
+stt: 0.2                 # rotation std per radian of rotation
+
+# --- Improved proposal (Grisetti et al. 2007, eq. 16-18) ---
+proposal:
+  samples: 27            # K poses evaluated around the scan-match mode (mode + K-1 Halton points)
+  xyRange: 0.03          # half-width of the sampled box in x and y [m]
+  thetaRange: 0.02       # half-width in theta [rad]
+  minBeams: 20           # fewer valid beams at the mode than this: fall back to the motion model
+
+# --- Filter schedule ---
+linearUpdate: 1.0        # process a scan after this much translation [m]
+angularUpdate: 0.5       # ... or this much rotation [rad]
+temporalUpdate: -1.0     # ... or this much time [s] (negative: off)
+resampleThreshold: 0.5   # resample when Neff < resampleThreshold * particles
+
+# --- Outputs ---
+octomapHeight: 2.0       # occupied cells are extruded to this height in map.bt [m]

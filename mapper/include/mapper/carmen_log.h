@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstddef>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "mapper/laser_scan.h"
+#include "mapper/options.h"
+
+namespace rbpf::mapper {
+
+struct CarmenReaderOptions {
+  BeamAngles beam_angles = BeamAngles::kCarmen;
+  std::optional<double> laser_offset_m;  // overrides PARAM robot_frontlaser_offset for FLASER
+  bool strict = false;                   // the first malformed line is an InputError
+};
+
+// Streaming reader of CARMEN logs (FORMATS.md §1): FLASER and ROBOTLASER1 scans, ODOM lines
+// (validated and counted), PARAM robot_frontlaser_offset; comments, blank lines and other
+// messages are skipped. Lines are delivered in file order (real logs are not in time order).
+// A malformed line (wrong token count, count that disagrees with the tokens, non-numbers,
+// NaN/inf/negative range) is skipped and counted; in strict mode it throws InputError.
+class CarmenReader {
+ public:
+  // Throws InputError when the file cannot be opened.
+  CarmenReader(const std::string& path, const CarmenReaderOptions& options);
+
+  // The next scan in file order; nullopt at end of file.
+  std::optional<LaserScan> Next();
+
+  std::size_t scans_read() const { return scans_read_; }
+  // Fraction of the file consumed so far, for progress display.
+  double Fraction();
+  std::size_t odom_read() const { return odom_read_; }
+  std::size_t malformed() const { return malformed_; }
+  // "file:line: reason" of the first malformed line, empty if none.
+  const std::string& first_malformed() const { return first_malformed_; }
+
+  // Parses one line (no trailing newline). Returns a scan for laser lines; nullopt for other
+  // lines. Throws std::invalid_argument with the reason for a malformed line. Exposed for tests.
+  std::optional<LaserScan> ParseLine(const std::string& line);
+
+ private:
+  std::string path_;
+  CarmenReaderOptions options_;
+  std::ifstream in_;
+  std::size_t line_no_ = 0;
+  double file_size_ = 1.0;
+  double param_laser_offset_m_ = 0.0;
+  std::size_t scans_read_ = 0, odom_read_ = 0, malformed_ = 0;
+  std::string first_malformed_;
+};
+
+// Beam angles for an n-beam scan without geometry (FLASER), per `convention` (FORMATS.md §1).
+std::vector<float> DefaultBeamAngles(std::size_t n, BeamAngles convention);
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mapper/occupancy_grid.h"
+#include "mapper/pose2.h"
+
+namespace rbpf::mapper {
+
+// Writes `content` to `path` through a temporary file and a rename, so a reader never sees a
+// half-written file and an existing file survives a failed write. Throws InputError on failure.
+void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// An 8-bit image of the known part of a grid: row 0 is the top (max y), as map_server wants.
+struct GridImage {
+  int width = 0, height = 0;
+  double origin_x = 0.0, origin_y = 0.0;  // world position of the lower-left corner
+  double resolution = 0.05;
+  std::vector<std::uint8_t> pixels;      // 254 free, 0 occupied, 205 unknown
+  CellBox box;
+};
+
+// Rasterizes the observed part of `grid` plus `margin` cells: occupied (p > 0.5) -> 0,
+// free (observed, p <= 0.5) -> 254, never observed -> 205.
+GridImage RasterizeTrinary(const OccupancyGrid& grid, int margin = 5);
+
+// ROS map_server / nav2 format (FORMATS.md §4): DIR/STEM.pgm (P5) and DIR/STEM.yaml with
+// image, mode trinary, resolution, origin, negate 0, occupied_thresh 0.65, free_thresh 0.196.
+void WriteMapServer(const GridImage& image, const std::string& dir, const std::string& stem);
+
+// The map as an RGB PNG (via libpng) with `path` drawn on it (red), start in green.
+void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const std::string& file);
+
+// The map as an OctoMap octree (.bt, binary): each occupied cell becomes a column of occupied
+// voxels from 0 to `height_m`; each free cell one free voxel at the floor layer.
+void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string& file);
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,126 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mapper/pose2.h"
+
+namespace rbpf::mapper {
+
+// One cell: quantized log-odds, an "observed" flag and the likelihood field (squared distance,
+// in cells², from this cell's centre to the nearest occupied cell within the field radius).
+struct GridCell {
+  static constexpr std::uint8_t kFar = 255;  // no occupied cell within the field radius
+  std::int16_t log_odds = 0;                  // log-odds * kLogOddsScale
+  std::uint8_t dist2 = kFar;
+  std::uint8_t known = 0;
+  bool occupied() const { return log_odds > 0; }
+};
+static_assert(sizeof(GridCell) == 4, "cells are packed");
+
+constexpr double kLogOddsScale = 1000.0;
+constexpr int kTileBits = 5;
+constexpr int kTileSize = 1 << kTileBits;  // 32 x 32 cells per tile
+constexpr int kTileMask = kTileSize - 1;
+
+struct Tile {
+  std::array<GridCell, kTileSize * kTileSize> cells;
+};
+
+// Inclusive box of cell indices.
+struct CellBox {
+  Eigen::Array2i min{0, 0};
+  Eigen::Array2i max{-1, -1};
+  bool empty() const { return (max < min).any(); }
+};
+
+struct GridParams {
+  double resolution_m = 0.05;
+  double p_hit = 0.7, p_miss = 0.4, p_min = 0.12, p_max = 0.97;
+  int field_radius = 2;  // cells; the likelihood field reaches this far (Chebyshev window)
+};
+
+// A log-odds occupancy grid that grows as needed, stored in fixed-size tiles that copies of the
+// grid share copy-on-write (Grisetti et al. 2007, Sec. V; OctoMap's clamped log-odds update).
+// Copying a grid copies tile pointers only; writing a cell clones its tile iff it is shared.
+// Cell (i, j) covers [i, i+1) x [j, j+1) * resolution in the world frame.
+//
+// Thread safety: distinct grids may be written concurrently even when they share tiles.
+class OccupancyGrid {
+ public:
+  explicit OccupancyGrid(const GridParams& params);
+
+  double resolution() const { return resolution_; }
+  const GridParams& params() const { return params_; }
+
+  Eigen::Array2i WorldToCell(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::floor(p.x() * inv_resolution_)),
+            static_cast<int>(std::floor(p.y() * inv_resolution_))};
+  }
+  Eigen::Vector2d CellCenter(const Eigen::Array2i& c) const {
+    return {(c.x() + 0.5) * resolution_, (c.y() + 0.5) * resolution_};
+  }
+
+  // The cell, or an unknown cell if nothing was ever written there. Never allocates.
+  const GridCell& At(int i, int j) const {
+    const int tx = (i >> kTileBits) - tile_x0_;
+    const int ty = (j >> kTileBits) - tile_y0_;
+    if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
+        static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
+      return kUnknown;
+    const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
+    return t ? t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))]
+             : kUnknown;
+  }
+  const GridCell& At(const Eigen::Array2i& c) const { return At(c.x(), c.y()); }
+
+  // Occupancy probability; 0.5 for unknown cells.
+  double Probability(int i, int j) const;
+
+  // Writable cell: grows the grid and clones a shared tile as needed.
+  GridCell& Mutable(int i, int j);
+
+  // Integrates one scan (endpoints in the world frame) from `origin` (laser position):
+  // cells along each beam become freer, the endpoint cell of a `hit` beam more occupied, then
+  // the likelihood field is repaired around every cell whose occupancy flipped.
+  // Beams that are not hits (no return, or clipped at the usable range) only clear free space.
+  void IntegrateScan(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& endpoints,
+                     const std::vector<bool>& hit);
+
+  // Recomputes the likelihood field of every cell within field_radius of `changed` cells.
+  void RepairField(const std::vector<Eigen::Array2i>& changed);
+
+  // Bounding box of the cells that were ever observed (empty box if none).
+  CellBox KnownBounds() const;
+
+  // Tiles allocated in this grid, and a visitor over them (for sharing statistics).
+  size_t TileCount() const;
+  template <class F>
+  void ForEachTile(F&& f) const {
+    for (const auto& t : tiles_)
+      if (t) f(t.get());
+  }
+
+  // The traversal used for beams: all cells of the 8-connected digital line from a to b
+  // (Bresenham), both ends included, in order from a.
+  static void TraceLine(const Eigen::Array2i& a, const Eigen::Array2i& b,
+                        std::vector<Eigen::Array2i>* cells);
+
+ private:
+  friend class TileCursor;
+  void EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Array2i& max_cell);
+  Tile* OwnTile(size_t index);
+
+  static const GridCell kUnknown;
+  GridParams params_;
+  double resolution_;
+  double inv_resolution_;
+  std::int16_t hit_, miss_, min_, max_;
+  int tile_x0_ = 0, tile_y0_ = 0, tiles_w_ = 0, tiles_h_ = 0;
+  std::vector<std::shared_ptr<Tile>> tiles_;
+};
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rbpf::mapper {
+
+// How beam i of an n-beam scan without its own geometry (FLASER) gets its angle.
+enum class BeamAngles {
+  kCarmen,     // -pi/2 + i*step (CARMEN's reader)
+  kSymmetric,  // GMapping's carmenconfiguration.cpp: symmetric about 0, no 0-beam for even n
+};
+
+// Log-odds cell update, as probabilities (converted with logit). Ranges: 0.5 < hit < 1,
+// 0 < miss < 0.5, 0 < min < 0.5 < max < 1.
+struct OccupancyOptions {
+  double hit;
+  double miss;
+  double min;
+  double max;
+};
+
+// The improved proposal of Grisetti et al. 2007 (eq. 16-18).
+struct ProposalOptions {
+  int samples;        // K >= 7 poses evaluated around the scan-match mode
+  double xy_range_m;  // half-width of the sampled box in x and y
+  double theta_range_rad;
+  int min_beams;  // degenerate-match threshold on valid beams at the mode
+};
+
+// Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field
+// is documented there under its YAML name (given after the field).
+struct MapperOptions {
+  int particles;                     // particles
+  std::uint64_t seed;                // seed
+  int threads;                       // threads (0 = all cores)
+  double delta_m;                    // delta
+  OccupancyOptions occupancy;        // occupancy.*
+  double max_range_m;                // maxRange
+  double max_usable_range_m;         // maxUrange
+  BeamAngles beam_angles;            // beamAngles: carmen | symmetric
+  std::optional<double> laser_offset_m;  // laserOffset (nullopt = from the log's PARAM)
+  double sigma;                      // sigma
+  int kernel_size;                   // kernelSize
+  double lstep_m;                    // lstep
+  double astep_rad;                  // astep
+  int iterations;                    // iterations
+  double lsigma;                     // lsigma
+  double ogain;                      // ogain
+  int lskip;                         // lskip
+  double minimum_score;              // minimumScore
+  double srr, srt, str, stt;         // motion model, see motion_model.h
+  ProposalOptions proposal;          // proposal.*
+  double linear_update_m;            // linearUpdate
+  double angular_update_rad;         // angularUpdate
+  double temporal_update_s;          // temporalUpdate (< 0: off)
+  double resample_threshold;         // resampleThreshold, fraction of particles
+  double octomap_height_m;           // octomapHeight
+
+  // Throws InputError naming the key of the first out-of-range value.
+  void Validate() const;
+};
+
+// The built-in defaults (the text of mapper/config/default.yaml).
+const std::string& DefaultMapperConfigYaml();
+
+// Defaults, then `config_path` (if not empty), then each "key=value" of `sets`. Validated.
+// Throws InputError on unknown keys, wrong types and out-of-range values.
+MapperOptions LoadMapperOptions(const std::string& config_path,
+                                const std::vector<std::string>& sets);
+
+}  // namespace rbpf::mapper

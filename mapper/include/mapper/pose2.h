@@ -1,0 +1,42 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace rbpf::mapper {
+
+// Wraps an angle to (-pi, pi].
+inline double NormalizeAngle(double a) {
+  a = std::fmod(a + M_PI, 2.0 * M_PI);
+  if (a <= 0.0) a += 2.0 * M_PI;
+  return a - M_PI;
+}
+
+// A rigid transform in the plane, `parent_T_child`: translation and heading (rad).
+struct Pose2 {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+
+  Eigen::Vector2d translation() const { return {x, y}; }
+
+  // this ⊕ other: `other` expressed in this pose's frame, returned in the parent frame.
+  Pose2 operator*(const Pose2& other) const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {x + c * other.x - s * other.y, y + s * other.x + c * other.y,
+            NormalizeAngle(theta + other.theta)};
+  }
+  Eigen::Vector2d operator*(const Eigen::Vector2d& p) const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
+  }
+  Pose2 inverse() const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {-c * x - s * y, s * x - c * y, NormalizeAngle(-theta)};
+  }
+};
+
+// a⁻¹ ⊕ b: the pose of b expressed in a's frame.
+inline Pose2 Between(const Pose2& a, const Pose2& b) { return a.inverse() * b; }
+
+}  // namespace rbpf::mapper

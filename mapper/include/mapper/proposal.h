@@ -1,0 +1,64 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <random>
+#include <vector>
+
+#include "mapper/motion_model.h"
+#include "mapper/occupancy_grid.h"
+#include "mapper/options.h"
+#include "mapper/scan_matcher.h"
+
+namespace rbpf::mapper {
+
+// A Gaussian fitted to weighted samples (Grisetti et al. 2007, eq. 16-18).
+struct GaussianFit {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // (x, y, θ)
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  double log_eta = 0.0;  // log Σ_j τ_j
+};
+
+// μ = Σ τ_j x_j / η, Σ = Σ τ_j (x_j − μ)(x_j − μ)ᵀ / η, η = Σ τ_j, from log τ_j.
+// `samples` are (x, y, θ) offsets small enough that θ needs no wrapping.
+GaussianFit FitGaussian(const std::vector<Eigen::Vector3d>& samples,
+                        const std::vector<double>& log_tau);
+
+struct ProposalDraw {
+  Pose2 pose;                   // the sampled pose x_t
+  double log_weight_increment;  // log of the importance-weight factor
+  bool fallback = false;        // true: the match was degenerate, the motion model was used
+  GaussianFit fit;              // the fitted Gaussian, offsets relative to `mode` (not fallback)
+  Pose2 mode;                   // scan-match mode
+};
+
+// The improved proposal of Grisetti, Stachniss, Burgard, IEEE T-RO 2007, Sec. IV:
+// find the scan-match mode x̂ from the odometry prediction; evaluate K poses x_j around it
+// (x̂ plus K−1 points of a Halton sequence filling the box ±(xyRange, xyRange, thetaRange));
+// τ_j = p(z | m, x_j) · p(x_j | x_{t−1}, u) with p(z|·) = exp(log-likelihood / ogain);
+// fit the Gaussian of eq. 16-18, draw x_t from it, and multiply the weight by
+// η ≈ ∫ p(z|x) p(x|x_{t−1},u) dx ≈ (V/K) Σ τ_j (eq. 19-20; V the volume of the box).
+// Degenerate matches (fewer than minBeams valid beams at the mode, score ≤ minimumScore, or a
+// likelihood flat over all K samples, or a covariance that is not positive definite) fall back
+// to sampling the motion model and weighting by p(z | m, x_t), an estimate of the same integral.
+class ImprovedProposal {
+ public:
+  ImprovedProposal(const MapperOptions& options, const ScanMatcher& matcher,
+                   const MotionModel& motion);
+
+  ProposalDraw Draw(const OccupancyGrid& map, const Pose2& prev, const Pose2& odom_increment,
+                    const std::vector<Eigen::Vector2f>& points, std::mt19937_64& rng) const;
+
+  const std::vector<Eigen::Vector3d>& offsets() const { return offsets_; }
+
+ private:
+  ProposalDraw Fallback(const OccupancyGrid& map, const Pose2& prev, const Pose2& u,
+                        const std::vector<Eigen::Vector2f>& points, std::mt19937_64& rng) const;
+
+  MapperOptions options_;
+  const ScanMatcher& matcher_;
+  const MotionModel& motion_;
+  std::vector<Eigen::Vector3d> offsets_;  // K offsets, the first is 0
+  double log_volume_per_sample_;
+};
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "mapper/laser_scan.h"
+#include "mapper/motion_model.h"
+#include "mapper/occupancy_grid.h"
+#include "mapper/options.h"
+#include "mapper/proposal.h"
+#include "mapper/scan_matcher.h"
+#include "mapper/trajectory_tree.h"
+
+namespace rbpf::mapper {
+
+// One hypothesis of the filter: a trajectory (through the shared tree) and its map.
+struct Particle {
+  OccupancyGrid map;
+  Pose2 pose;                 // newest pose (== node->pose())
+  double log_weight = 0.0;    // accumulated since the last resampling
+  TrajectoryNodePtr node;     // newest node of this particle's path
+};
+
+struct FilterStats {
+  std::size_t updates = 0;      // processed scans (the first one included)
+  std::size_t proposals = 0;    // particle proposals drawn
+  std::size_t fallbacks = 0;    // of which fell back to the motion model
+  std::size_t resamples = 0;
+  double last_neff = 0.0;
+};
+
+// Rao-Blackwellized particle filter for grid SLAM (Grisetti, Stachniss, Burgard, IEEE T-RO 2007,
+// Table I): per processed scan, each particle draws its pose from the improved proposal, its
+// weight is multiplied by η; when N_eff < resampleThreshold·N the particles are resampled
+// (low variance); then each particle integrates the scan into its own map.
+// Particles are processed in parallel; every particle of every update draws from its own RNG
+// stream derived from (seed, update, particle index), so output is independent of thread count.
+class RbpfSlam {
+ public:
+  explicit RbpfSlam(const MapperOptions& options);
+
+  // Offers a scan. It is processed when it is the first, or when the odometry travelled
+  // linearUpdate / turned angularUpdate (summed over all scans offered) or temporalUpdate
+  // passed since the last processed scan. Returns whether it was processed.
+  bool AddScan(const LaserScan& scan);
+
+  const std::vector<Particle>& particles() const { return particles_; }
+  std::size_t BestParticleIndex() const;
+  const Particle& best() const { return particles_[BestParticleIndex()]; }
+  const FilterStats& stats() const { return stats_; }
+  const MapperOptions& options() const { return options_; }
+  // Distinct tiles over all particles' maps (sharing makes this far less than the sum).
+  std::size_t DistinctTiles() const;
+
+ private:
+  void Integrate(Particle& p, const LaserScan& scan) const;
+
+  MapperOptions options_;
+  int threads_;
+  ScanMatcher matcher_;
+  MotionModel motion_;
+  ImprovedProposal proposal_;
+  std::vector<Particle> particles_;
+  FilterStats stats_;
+  bool started_ = false;
+  Pose2 last_processed_odom_, last_offered_odom_;
+  double last_processed_time_ = 0.0;
+  double linear_since_ = 0.0, angular_since_ = 0.0;
+  // Beam endpoints of the current scan in the laser frame and whether each is a hit.
+  std::vector<Eigen::Vector2d> local_ends_;
+  std::vector<bool> local_hit_;
+};
+
+// The RNG stream of (seed, update, particle): SplitMix64-derived seeds for std::mt19937_64.
+std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t update, std::uint64_t index);
+
+GridParams GridParamsFrom(const MapperOptions& options);
+
+}  // namespace rbpf::mapper

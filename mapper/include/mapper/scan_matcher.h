@@ -1,0 +1,52 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "mapper/laser_scan.h"
+#include "mapper/occupancy_grid.h"
+#include "mapper/options.h"
+#include "mapper/pose2.h"
+
+namespace rbpf::mapper {
+
+// Match quality of a scan at one pose.
+struct MatchScore {
+  double score = 0.0;           // Σ exp(-d²/sigma): what the hill climbing maximizes
+  double log_likelihood = 0.0;  // Σ -d²/lsigma (−0.5 for a beam with no hit in reach)
+  int valid_beams = 0;          // beams whose endpoint has an occupied cell in reach
+};
+
+// Scan-to-map matching on the grid's likelihood field (GMapping scanmatcher.cpp, with its
+// kernel search replaced by the field the grid maintains). d is the distance from the beam
+// endpoint to the nearest occupied cell, bilinearly interpolated between the field values
+// (squared distances) of the four surrounding cell centres. Per beam: no sin/cos (one pair per
+// pose), no exp (lookup tables over the integer squared distances), four cell reads.
+class ScanMatcher {
+ public:
+  explicit ScanMatcher(const MapperOptions& options);
+
+  // Robot-frame endpoints of the beams used for matching: r < maxUrange, every (lskip+1)-th.
+  std::vector<Eigen::Vector2f> MatchPoints(const LaserScan& scan) const;
+
+  MatchScore Evaluate(const OccupancyGrid& grid, const Pose2& pose,
+                      const std::vector<Eigen::Vector2f>& points) const;
+
+  // Hill climbing of the score from `start` (GMapping ScanMatcher::optimize): six moves
+  // (±x, ±y in the world frame, ±θ); steps lstep/astep are halved when no move improves, until
+  // `iterations` halvings. Returns the mode; *at_mode receives its MatchScore.
+  Pose2 Optimize(const OccupancyGrid& grid, const Pose2& start,
+                 const std::vector<Eigen::Vector2f>& points, MatchScore* at_mode) const;
+
+  // Lookup tables indexed by GridCell::dist2 (exposed for tests).
+  float ScoreOf(std::uint8_t dist2) const { return score_lut_[dist2]; }
+  float LogLikelihoodOf(std::uint8_t dist2) const { return ll_lut_[dist2]; }
+
+ private:
+  MapperOptions options_;
+  std::array<float, 256> score_lut_{};
+  std::array<float, 256> ll_lut_{};
+};
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+namespace rbpf::mapper {
+
+// Strict layered configuration: a defaults document (which lists every key there is) overlaid
+// with a user file and with `--set key.path=value` overrides. Unknown keys, type mismatches and
+// malformed YAML are InputErrors naming the file, line and key path. Used by every component
+// whose options come from YAML (the Cartographer pattern: fail on keys nobody reads).
+class StrictConfig {
+ public:
+  // `defaults_yaml` is trusted text; `defaults_name` names it in messages.
+  StrictConfig(const std::string& defaults_yaml, const std::string& defaults_name);
+
+  // Overlays a user YAML file. Throws InputError (missing file, bad YAML, unknown key, bad type).
+  void MergeFile(const std::string& path);
+  // Overlays YAML text, `source` names it in messages.
+  void MergeText(const std::string& yaml, const std::string& source);
+  // Applies one "key.path=value" override (value parsed as a YAML scalar).
+  void Set(const std::string& assignment);
+
+  // Typed access by dotted path into the merged document. The path must exist in the defaults.
+  double GetDouble(const std::string& path) const;
+  int GetInt(const std::string& path) const;
+  bool GetBool(const std::string& path) const;
+  std::string GetString(const std::string& path) const;
+
+  // Names a key in an error about its value: "<source of its last write>: key 'path'".
+  std::string Where(const std::string& path) const;
+
+  const YAML::Node& merged() const { return merged_; }
+
+ private:
+  void MergeNode(const YAML::Node& user, YAML::Node target, const std::string& prefix,
+                 const std::string& source);
+  YAML::Node Lookup(const std::string& path) const;
+
+  YAML::Node defaults_;
+  YAML::Node merged_;
+  std::vector<std::pair<std::string, std::string>> origin_;  // key path -> where it was set
+};
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,244 @@
+// Tiled copy-on-write log-odds occupancy grid.
+// Log-odds update with clamping: Moravec & Elfes 1985; clamping as in Hornung et al., "OctoMap",
+// Autonomous Robots 2013, eq. (2)-(3). Copy-on-write sharing of map patches between particles:
+// Grisetti, Stachniss, Burgard, "Improved Techniques for Grid Mapping with Rao-Blackwellized
+// Particle Filters", IEEE T-RO 23(1), 2007, Sec. V (GMapping shares 32x32 patches but copies every
+// patch it writes; here a tile is cloned only when another grid still holds it).
+// Beam traversal: Bresenham, "Algorithm for computer control of a digital plotter", 1965.
+#include "mapper/occupancy_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace rbpf::mapper {
+
+const GridCell OccupancyGrid::kUnknown{};
+
+namespace {
+
+std::int16_t QuantizedLogit(double p) {
+  return static_cast<std::int16_t>(std::lround(std::log(p / (1.0 - p)) * kLogOddsScale));
+}
+
+// Calls f(i, j) for each cell of the 8-connected digital line from a to b, both included.
+template <class F>
+void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f) {
+  const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
+  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  if (dx >= dy) {
+    int err = 2 * dy - dx;
+    for (int k = 0; k <= dx; ++k) {
+      f(x0, y0);
+      if (err > 0) {
+        y0 += sy;
+        err -= 2 * dx;
+      }
+      err += 2 * dy;
+      x0 += sx;
+    }
+  } else {
+    int err = 2 * dx - dy;
+    for (int k = 0; k <= dy; ++k) {
+      f(x0, y0);
+      if (err > 0) {
+        x0 += sx;
+        err -= 2 * dy;
+      }
+      err += 2 * dx;
+      y0 += sy;
+    }
+  }
+}
+
+std::int64_t PackKey(int i, int j) {
+  return (static_cast<std::int64_t>(i) << 32) | static_cast<std::uint32_t>(j);
+}
+
+}  // namespace
+
+// Writes cells through one cached tile pointer; re-resolves (and clones if shared) only when the
+// traversal enters another tile. The grid must already cover every cell written.
+class TileCursor {
+ public:
+  explicit TileCursor(OccupancyGrid& g) : g_(g) {}
+  GridCell& At(int i, int j) {
+    const int tx = (i >> kTileBits) - g_.tile_x0_;
+    const int ty = (j >> kTileBits) - g_.tile_y0_;
+    const size_t index = static_cast<size_t>(ty * g_.tiles_w_ + tx);
+    if (index != index_) {
+      tile_ = g_.OwnTile(index);
+      index_ = index;
+    }
+    return tile_->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+  }
+
+ private:
+  OccupancyGrid& g_;
+  size_t index_ = static_cast<size_t>(-1);
+  Tile* tile_ = nullptr;
+};
+
+OccupancyGrid::OccupancyGrid(const GridParams& params)
+    : params_(params),
+      resolution_(params.resolution_m),
+      inv_resolution_(1.0 / params.resolution_m),
+      hit_(QuantizedLogit(params.p_hit)),
+      miss_(QuantizedLogit(params.p_miss)),
+      min_(QuantizedLogit(params.p_min)),
+      max_(QuantizedLogit(params.p_max)) {}
+
+double OccupancyGrid::Probability(int i, int j) const {
+  const double l = At(i, j).log_odds / kLogOddsScale;
+  return 1.0 - 1.0 / (1.0 + std::exp(l));
+}
+
+Tile* OccupancyGrid::OwnTile(size_t index) {
+  std::shared_ptr<Tile>& t = tiles_[index];
+  if (!t) {
+    t = std::make_shared<Tile>();
+  } else if (t.use_count() > 1) {
+    t = std::make_shared<Tile>(*t);
+  }
+  return t.get();
+}
+
+void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Array2i& max_cell) {
+  const int tx0 = min_cell.x() >> kTileBits, ty0 = min_cell.y() >> kTileBits;
+  const int tx1 = max_cell.x() >> kTileBits, ty1 = max_cell.y() >> kTileBits;
+  if (tiles_w_ > 0 && tx0 >= tile_x0_ && ty0 >= tile_y0_ && tx1 < tile_x0_ + tiles_w_ &&
+      ty1 < tile_y0_ + tiles_h_)
+    return;
+  int nx0 = tx0, ny0 = ty0, nx1 = tx1, ny1 = ty1;
+  if (tiles_w_ > 0) {
+    // Grow with a margin of half the current extent so repeated growth is amortized.
+    nx0 = std::min(nx0, tile_x0_);
+    ny0 = std::min(ny0, tile_y0_);
+    nx1 = std::max(nx1, tile_x0_ + tiles_w_ - 1);
+    ny1 = std::max(ny1, tile_y0_ + tiles_h_ - 1);
+    const int mx = tiles_w_ / 2 + 1, my = tiles_h_ / 2 + 1;
+    if (tx0 < tile_x0_) nx0 -= mx;
+    if (ty0 < tile_y0_) ny0 -= my;
+    if (tx1 >= tile_x0_ + tiles_w_) nx1 += mx;
+    if (ty1 >= tile_y0_ + tiles_h_) ny1 += my;
+  }
+  const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
+  std::vector<std::shared_ptr<Tile>> grown(static_cast<size_t>(nw) * static_cast<size_t>(nh));
+  for (int y = 0; y < tiles_h_; ++y)
+    for (int x = 0; x < tiles_w_; ++x)
+      grown[static_cast<size_t>((y + tile_y0_ - ny0) * nw + (x + tile_x0_ - nx0))] =
+          std::move(tiles_[static_cast<size_t>(y * tiles_w_ + x)]);
+  tiles_ = std::move(grown);
+  tile_x0_ = nx0;
+  tile_y0_ = ny0;
+  tiles_w_ = nw;
+  tiles_h_ = nh;
+}
+
+GridCell& OccupancyGrid::Mutable(int i, int j) {
+  EnsureCovers({i, j}, {i, j});
+  const int tx = (i >> kTileBits) - tile_x0_, ty = (j >> kTileBits) - tile_y0_;
+  Tile* t = OwnTile(static_cast<size_t>(ty * tiles_w_ + tx));
+  return t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+}
+
+void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
+                                  const std::vector<Eigen::Vector2d>& endpoints,
+                                  const std::vector<bool>& hit) {
+  const Eigen::Array2i o = WorldToCell(origin);
+  Eigen::Array2i lo = o, hi = o;
+  std::vector<Eigen::Array2i> ends(endpoints.size());
+  for (size_t k = 0; k < endpoints.size(); ++k) {
+    ends[k] = WorldToCell(endpoints[k]);
+    lo = lo.min(ends[k]);
+    hi = hi.max(ends[k]);
+  }
+  const int r = params_.field_radius;
+  EnsureCovers(lo - r, hi + r);
+
+  std::vector<Eigen::Array2i> flipped;
+  TileCursor cursor(*this);
+  for (size_t k = 0; k < ends.size(); ++k) {
+    const Eigen::Array2i& e = ends[k];
+    const bool is_hit = hit[k];
+    ForEachLineCell(o.x(), o.y(), e.x(), e.y(), [&](int i, int j) {
+      if (is_hit && i == e.x() && j == e.y()) return;
+      GridCell& c = cursor.At(i, j);
+      const std::int16_t before = c.log_odds;
+      c.log_odds = std::max<std::int16_t>(static_cast<std::int16_t>(before + miss_), min_);
+      c.known = 1;
+      if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
+    });
+    if (is_hit) {
+      GridCell& c = cursor.At(e.x(), e.y());
+      const std::int16_t before = c.log_odds;
+      c.log_odds = std::min<std::int16_t>(static_cast<std::int16_t>(before + hit_), max_);
+      c.known = 1;
+      if (before <= 0 && c.log_odds > 0) flipped.push_back(e);
+    }
+  }
+  RepairField(flipped);
+}
+
+void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
+  if (changed.empty()) return;
+  const int r = params_.field_radius;
+  std::vector<std::int64_t> keys;
+  keys.reserve(changed.size() * static_cast<size_t>((2 * r + 1) * (2 * r + 1)));
+  Eigen::Array2i lo = changed.front(), hi = changed.front();
+  for (const auto& c : changed) {
+    lo = lo.min(c);
+    hi = hi.max(c);
+    for (int dj = -r; dj <= r; ++dj)
+      for (int di = -r; di <= r; ++di) keys.push_back(PackKey(c.x() + di, c.y() + dj));
+  }
+  EnsureCovers(lo - r, hi + r);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  TileCursor cursor(*this);
+  for (const std::int64_t key : keys) {
+    const int i = static_cast<int>(key >> 32);
+    const int j = static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff));
+    int best = GridCell::kFar;
+    for (int dj = -r; dj <= r; ++dj)
+      for (int di = -r; di <= r; ++di)
+        if (At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
+    if (At(i, j).dist2 != best) cursor.At(i, j).dist2 = static_cast<std::uint8_t>(best);
+  }
+}
+
+CellBox OccupancyGrid::KnownBounds() const {
+  CellBox box;
+  bool any = false;
+  for (int ty = 0; ty < tiles_h_; ++ty)
+    for (int tx = 0; tx < tiles_w_; ++tx) {
+      const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
+      if (!t) continue;
+      for (int k = 0; k < kTileSize * kTileSize; ++k) {
+        if (!t->cells[static_cast<size_t>(k)].known) continue;
+        const Eigen::Array2i c((tile_x0_ + tx) * kTileSize + (k & kTileMask),
+                               (tile_y0_ + ty) * kTileSize + (k >> kTileBits));
+        if (!any) {
+          box.min = box.max = c;
+          any = true;
+        } else {
+          box.min = box.min.min(c);
+          box.max = box.max.max(c);
+        }
+      }
+    }
+  return box;
+}
+
+size_t OccupancyGrid::TileCount() const {
+  return static_cast<size_t>(
+      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+}
+
+void OccupancyGrid::TraceLine(const Eigen::Array2i& a, const Eigen::Array2i& b,
+                              std::vector<Eigen::Array2i>* cells) {
+  cells->clear();
+  ForEachLineCell(a.x(), a.y(), b.x(), b.y(), [&](int i, int j) { cells->emplace_back(i, j); });
+}
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,37 @@
+// Adapter to OctoMap (Hornung et al., Autonomous Robots 2013): the only file that includes it.
+#include <octomap/OcTree.h>
+
+#include <cstdio>
+
+#include "mapper/error.h"
+#include "mapper/map_io.h"
+
+namespace rbpf::mapper {
+
+void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string& file) {
+  const double res = grid.resolution();
+  octomap::OcTree tree(res);
+  const CellBox box = grid.KnownBounds();
+  const int layers = std::max(1, static_cast<int>(std::lround(height_m / res)));
+  if (!box.empty()) {
+    for (int j = box.min.y(); j <= box.max.y(); ++j)
+      for (int i = box.min.x(); i <= box.max.x(); ++i) {
+        const GridCell& c = grid.At(i, j);
+        if (!c.known) continue;
+        const float x = static_cast<float>((i + 0.5) * res), y = static_cast<float>((j + 0.5) * res);
+        if (c.occupied()) {
+          for (int k = 0; k < layers; ++k)
+            tree.updateNode(octomap::point3d(x, y, static_cast<float>((k + 0.5) * res)), true, true);
+        } else {
+          tree.updateNode(octomap::point3d(x, y, static_cast<float>(0.5 * res)), false, true);
+        }
+      }
+  }
+  tree.updateInnerOccupancy();
+  tree.prune();
+  const std::string tmp = file + ".tmp";
+  if (!tree.writeBinary(tmp)) throw InputError(file + ": cannot write octree");
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) throw InputError(file + ": cannot rename");
+}
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,112 @@
+#include "mapper/options.h"
+
+#include "mapper/error.h"
+#include "mapper/yaml_config.h"
+
+namespace rbpf::mapper {
+
+extern const char* const kDefaultMapperYaml;  // generated from config/default.yaml
+
+const std::string& DefaultMapperConfigYaml() {
+  static const std::string text(kDefaultMapperYaml);
+  return text;
+}
+
+namespace {
+
+void Require(bool ok, const char* key, const char* what) {
+  if (!ok) throw InputError(std::string("mapper config: key '") + key + "' " + what);
+}
+
+}  // namespace
+
+void MapperOptions::Validate() const {
+  Require(particles >= 1 && particles <= 100000, "particles", "must be in [1, 100000]");
+  Require(threads >= 0 && threads <= 1024, "threads", "must be in [0, 1024]");
+  Require(delta_m >= 0.005 && delta_m <= 1.0, "delta", "must be in [0.005, 1] m");
+  Require(occupancy.hit > 0.5 && occupancy.hit < 1.0, "occupancy.hit", "must be in (0.5, 1)");
+  Require(occupancy.miss > 0.0 && occupancy.miss < 0.5, "occupancy.miss", "must be in (0, 0.5)");
+  Require(occupancy.min > 0.0 && occupancy.min < 0.5, "occupancy.min", "must be in (0, 0.5)");
+  Require(occupancy.max > 0.5 && occupancy.max < 1.0, "occupancy.max", "must be in (0.5, 1)");
+  Require(max_range_m > 0.0, "maxRange", "must be > 0");
+  Require(max_usable_range_m > 0.0 && max_usable_range_m <= max_range_m, "maxUrange",
+          "must be in (0, maxRange]");
+  Require(!laser_offset_m || std::abs(*laser_offset_m) < 10.0, "laserOffset",
+          "must be 'auto' or a number in (-10, 10) m");
+  Require(sigma > 0.0, "sigma", "must be > 0");
+  Require(kernel_size >= 0 && kernel_size <= 6, "kernelSize", "must be in [0, 6]");
+  Require(lstep_m > 0.0, "lstep", "must be > 0");
+  Require(astep_rad > 0.0, "astep", "must be > 0");
+  Require(iterations >= 0 && iterations <= 30, "iterations", "must be in [0, 30]");
+  Require(lsigma > 0.0, "lsigma", "must be > 0");
+  Require(ogain > 0.0, "ogain", "must be > 0");
+  Require(lskip >= 0, "lskip", "must be >= 0");
+  Require(srr >= 0.0, "srr", "must be >= 0");
+  Require(srt >= 0.0, "srt", "must be >= 0");
+  Require(str >= 0.0, "str", "must be >= 0");
+  Require(stt >= 0.0, "stt", "must be >= 0");
+  Require(proposal.samples >= 7 && proposal.samples <= 10000, "proposal.samples",
+          "must be in [7, 10000]");
+  Require(proposal.xy_range_m > 0.0, "proposal.xyRange", "must be > 0");
+  Require(proposal.theta_range_rad > 0.0, "proposal.thetaRange", "must be > 0");
+  Require(proposal.min_beams >= 0, "proposal.minBeams", "must be >= 0");
+  Require(linear_update_m >= 0.0, "linearUpdate", "must be >= 0");
+  Require(angular_update_rad >= 0.0, "angularUpdate", "must be >= 0");
+  Require(resample_threshold >= 0.0 && resample_threshold <= 1.0, "resampleThreshold",
+          "must be in [0, 1]");
+  Require(octomap_height_m > 0.0, "octomapHeight", "must be > 0");
+}
+
+MapperOptions LoadMapperOptions(const std::string& config_path,
+                                const std::vector<std::string>& sets) {
+  StrictConfig cfg(DefaultMapperConfigYaml(), "mapper/config/default.yaml");
+  if (!config_path.empty()) cfg.MergeFile(config_path);
+  for (const auto& s : sets) cfg.Set(s);
+
+  MapperOptions o;
+  o.particles = cfg.GetInt("particles");
+  const int seed = cfg.GetInt("seed");
+  if (seed < 0) throw InputError(cfg.Where("seed") + " must be >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.threads = cfg.GetInt("threads");
+  o.delta_m = cfg.GetDouble("delta");
+  o.occupancy = {cfg.GetDouble("occupancy.hit"), cfg.GetDouble("occupancy.miss"),
+                 cfg.GetDouble("occupancy.min"), cfg.GetDouble("occupancy.max")};
+  o.max_range_m = cfg.GetDouble("maxRange");
+  o.max_usable_range_m = cfg.GetDouble("maxUrange");
+  const std::string beams = cfg.GetString("beamAngles");
+  if (beams == "carmen") {
+    o.beam_angles = BeamAngles::kCarmen;
+  } else if (beams == "symmetric") {
+    o.beam_angles = BeamAngles::kSymmetric;
+  } else {
+    throw InputError(cfg.Where("beamAngles") + " must be 'carmen' or 'symmetric', got '" + beams +
+                     "'");
+  }
+  const std::string offset = cfg.GetString("laserOffset");
+  if (offset != "auto") o.laser_offset_m = cfg.GetDouble("laserOffset");
+  o.sigma = cfg.GetDouble("sigma");
+  o.kernel_size = cfg.GetInt("kernelSize");
+  o.lstep_m = cfg.GetDouble("lstep");
+  o.astep_rad = cfg.GetDouble("astep");
+  o.iterations = cfg.GetInt("iterations");
+  o.lsigma = cfg.GetDouble("lsigma");
+  o.ogain = cfg.GetDouble("ogain");
+  o.lskip = cfg.GetInt("lskip");
+  o.minimum_score = cfg.GetDouble("minimumScore");
+  o.srr = cfg.GetDouble("srr");
+  o.srt = cfg.GetDouble("srt");
+  o.str = cfg.GetDouble("str");
+  o.stt = cfg.GetDouble("stt");
+  o.proposal = {cfg.GetInt("proposal.samples"), cfg.GetDouble("proposal.xyRange"),
+                cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams")};
+  o.linear_update_m = cfg.GetDouble("linearUpdate");
+  o.angular_update_rad = cfg.GetDouble("angularUpdate");
+  o.temporal_update_s = cfg.GetDouble("temporalUpdate");
+  o.resample_threshold = cfg.GetDouble("resampleThreshold");
+  o.octomap_height_m = cfg.GetDouble("octomapHeight");
+  o.Validate();
+  return o;
+}
+
+}  // namespace rbpf::mapper

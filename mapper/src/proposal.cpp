@@ -1,0 +1,107 @@
+// Improved proposal: Grisetti, Stachniss, Burgard, "Improved Techniques for Grid Mapping with
+// Rao-Blackwellized Particle Filters", IEEE T-RO 23(1), 2007, Sec. IV, eq. (9)-(20).
+#include "mapper/proposal.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rbpf::mapper {
+namespace {
+
+double RadicalInverse(int index, int base) {
+  double f = 1.0, r = 0.0;
+  while (index > 0) {
+    f /= base;
+    r += f * (index % base);
+    index /= base;
+  }
+  return r;
+}
+
+}  // namespace
+
+GaussianFit FitGaussian(const std::vector<Eigen::Vector3d>& samples,
+                        const std::vector<double>& log_tau) {
+  GaussianFit fit;
+  const double m = *std::max_element(log_tau.begin(), log_tau.end());
+  double eta = 0.0;
+  for (size_t j = 0; j < samples.size(); ++j) {
+    const double w = std::exp(log_tau[j] - m);
+    eta += w;
+    fit.mean += w * samples[j];
+  }
+  fit.mean /= eta;
+  for (size_t j = 0; j < samples.size(); ++j) {
+    const Eigen::Vector3d d = samples[j] - fit.mean;
+    fit.cov += std::exp(log_tau[j] - m) * d * d.transpose();
+  }
+  fit.cov /= eta;
+  fit.log_eta = m + std::log(eta);
+  return fit;
+}
+
+ImprovedProposal::ImprovedProposal(const MapperOptions& options, const ScanMatcher& matcher,
+                                   const MotionModel& motion)
+    : options_(options), matcher_(matcher), motion_(motion) {
+  const ProposalOptions& p = options.proposal;
+  offsets_.emplace_back(Eigen::Vector3d::Zero());
+  for (int k = 1; k < p.samples; ++k)
+    offsets_.emplace_back((2.0 * RadicalInverse(k, 2) - 1.0) * p.xy_range_m,
+                          (2.0 * RadicalInverse(k, 3) - 1.0) * p.xy_range_m,
+                          (2.0 * RadicalInverse(k, 5) - 1.0) * p.theta_range_rad);
+  const double volume = 4.0 * p.xy_range_m * p.xy_range_m * 2.0 * p.theta_range_rad;
+  log_volume_per_sample_ = std::log(volume / p.samples);
+}
+
+ProposalDraw ImprovedProposal::Fallback(const OccupancyGrid& map, const Pose2& prev,
+                                        const Pose2& u, const std::vector<Eigen::Vector2f>& points,
+                                        std::mt19937_64& rng) const {
+  ProposalDraw d;
+  d.fallback = true;
+  d.pose = motion_.Sample(prev, u, rng);
+  d.mode = d.pose;
+  d.log_weight_increment = matcher_.Evaluate(map, d.pose, points).log_likelihood / options_.ogain;
+  return d;
+}
+
+ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
+                                    const Pose2& odom_increment,
+                                    const std::vector<Eigen::Vector2f>& points,
+                                    std::mt19937_64& rng) const {
+  const Pose2 predicted = prev * odom_increment;
+  MatchScore at_mode;
+  const Pose2 mode = matcher_.Optimize(map, predicted, points, &at_mode);
+  if (at_mode.valid_beams < options_.proposal.min_beams ||
+      at_mode.score <= options_.minimum_score)
+    return Fallback(map, prev, odom_increment, points, rng);
+
+  std::vector<double> log_tau(offsets_.size());
+  double lmin = std::numeric_limits<double>::infinity(), lmax = -lmin;
+  for (size_t j = 0; j < offsets_.size(); ++j) {
+    const Eigen::Vector3d& o = offsets_[j];
+    const Pose2 xj{mode.x + o.x(), mode.y + o.y(), NormalizeAngle(mode.theta + o.z())};
+    const double l = matcher_.Evaluate(map, xj, points).log_likelihood / options_.ogain;
+    lmin = std::min(lmin, l);
+    lmax = std::max(lmax, l);
+    log_tau[j] = l + motion_.LogDensity(prev, odom_increment, xj);
+  }
+  if (lmax - lmin < 1e-9) return Fallback(map, prev, odom_increment, points, rng);
+
+  ProposalDraw d;
+  d.mode = mode;
+  d.fit = FitGaussian(offsets_, log_tau);
+  const Eigen::LLT<Eigen::Matrix3d> llt(d.fit.cov);
+  if (llt.info() != Eigen::Success || !d.fit.cov.allFinite())
+    return Fallback(map, prev, odom_increment, points, rng);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Vector3d z;
+  for (int k = 0; k < 3; ++k) z[k] = n(rng);  // sequenced: argument order is unspecified
+  const Eigen::Vector3d x = d.fit.mean + llt.matrixL() * z;
+  d.pose = {mode.x + x.x(), mode.y + x.y(), NormalizeAngle(mode.theta + x.z())};
+  d.log_weight_increment = d.fit.log_eta + log_volume_per_sample_;
+  return d;
+}
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,157 @@
+// Rao-Blackwellized particle filter for grid SLAM: Grisetti, Stachniss, Burgard, "Improved
+// Techniques for Grid Mapping with Rao-Blackwellized Particle Filters", IEEE T-RO 23(1), 2007,
+// Table I (the algorithm), eq. (19)-(20) (weights), Sec. IV-B (selective resampling).
+#include "mapper/rbpf.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <unordered_set>
+
+#include "mapper/resampling.h"
+
+namespace rbpf::mapper {
+namespace {
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t update, std::uint64_t index) {
+  return SplitMix64(SplitMix64(SplitMix64(seed) ^ update) ^ index);
+}
+
+GridParams GridParamsFrom(const MapperOptions& o) {
+  GridParams g;
+  g.resolution_m = o.delta_m;
+  g.p_hit = o.occupancy.hit;
+  g.p_miss = o.occupancy.miss;
+  g.p_min = o.occupancy.min;
+  g.p_max = o.occupancy.max;
+  g.field_radius = o.kernel_size + 1;
+  return g;
+}
+
+RbpfSlam::RbpfSlam(const MapperOptions& options)
+    : options_(options),
+      threads_(options.threads > 0 ? options.threads : omp_get_num_procs()),
+      matcher_(options),
+      motion_(options.srr, options.srt, options.str, options.stt),
+      proposal_(options, matcher_, motion_) {
+  particles_.assign(static_cast<size_t>(options.particles),
+                    Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, 0.0, nullptr});
+}
+
+void RbpfSlam::Integrate(Particle& p, const LaserScan& scan) const {
+  const Pose2 laser = p.pose * scan.robot_T_laser;
+  std::vector<Eigen::Vector2d> ends(local_ends_.size());
+  for (size_t k = 0; k < ends.size(); ++k) ends[k] = laser * local_ends_[k];
+  p.map.IntegrateScan(laser.translation(), ends, local_hit_);
+}
+
+bool RbpfSlam::AddScan(const LaserScan& scan) {
+  if (started_) {
+    const Pose2 step = Between(last_offered_odom_, scan.odom);
+    linear_since_ += step.translation().norm();
+    angular_since_ += std::abs(step.theta);
+  }
+  last_offered_odom_ = scan.odom;
+  const bool due = !started_ || linear_since_ >= options_.linear_update_m ||
+                   angular_since_ >= options_.angular_update_rad ||
+                   (options_.temporal_update_s >= 0.0 &&
+                    scan.timestamp_s - last_processed_time_ >= options_.temporal_update_s);
+  if (!due) return false;
+
+  // Beam endpoints in the laser frame: hits up to maxUrange; others clear free space only.
+  local_ends_.clear();
+  local_hit_.clear();
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    if (r <= 0.0) continue;
+    const bool hit = r < options_.max_range_m && r <= options_.max_usable_range_m;
+    const double len = hit ? r : options_.max_usable_range_m;
+    const double a = scan.angles_rad[i];
+    local_ends_.emplace_back(len * std::cos(a), len * std::sin(a));
+    local_hit_.push_back(hit);
+  }
+
+  const int n = static_cast<int>(particles_.size());
+  const int step_index = static_cast<int>(stats_.updates);
+  if (!started_) {
+    Particle& first = particles_[0];
+    first.pose = scan.odom;
+    Integrate(first, scan);
+    first.node = std::make_shared<TrajectoryNode>(first.pose, step_index, nullptr);
+    for (int i = 1; i < n; ++i) particles_[static_cast<size_t>(i)] = first;
+    started_ = true;
+  } else {
+    const Pose2 u = Between(last_processed_odom_, scan.odom);
+    const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
+    std::vector<char> fell_back(static_cast<size_t>(n), 0);
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+    for (int i = 0; i < n; ++i) {
+      Particle& p = particles_[static_cast<size_t>(i)];
+      std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(i)));
+      const ProposalDraw d = proposal_.Draw(p.map, p.pose, u, points, rng);
+      p.pose = d.pose;
+      p.log_weight += d.log_weight_increment;
+      fell_back[static_cast<size_t>(i)] = d.fallback;
+    }
+    stats_.proposals += static_cast<size_t>(n);
+    stats_.fallbacks += static_cast<size_t>(std::count(fell_back.begin(), fell_back.end(), 1));
+
+    std::vector<double> lw(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) lw[static_cast<size_t>(i)] = particles_[static_cast<size_t>(i)].log_weight;
+    const std::vector<double> w = NormalizeLogWeights(lw);
+    stats_.last_neff = EffectiveSampleSize(w);
+    if (stats_.last_neff < options_.resample_threshold * n) {
+      std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(n)));
+      const double u0 = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+      const std::vector<int> pick = LowVarianceResample(w, u0);
+      std::vector<Particle> next;
+      next.reserve(static_cast<size_t>(n));
+      for (int k : pick) next.push_back(particles_[static_cast<size_t>(k)]);
+      particles_ = std::move(next);
+      for (Particle& p : particles_) p.log_weight = 0.0;
+      ++stats_.resamples;
+    } else {
+      // Keep weights bounded: subtract the max (weights are relative).
+      const double m = *std::max_element(lw.begin(), lw.end());
+      for (Particle& p : particles_) p.log_weight -= m;
+    }
+
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+    for (int i = 0; i < n; ++i) {
+      Particle& p = particles_[static_cast<size_t>(i)];
+      Integrate(p, scan);
+      p.node = std::make_shared<TrajectoryNode>(p.pose, step_index, p.node);
+    }
+  }
+  last_processed_odom_ = scan.odom;
+  last_processed_time_ = scan.timestamp_s;
+  linear_since_ = angular_since_ = 0.0;
+  ++stats_.updates;
+  return true;
+}
+
+std::size_t RbpfSlam::BestParticleIndex() const {
+  size_t best = 0;
+  for (size_t i = 1; i < particles_.size(); ++i)
+    if (particles_[i].log_weight > particles_[best].log_weight) best = i;
+  return best;
+}
+
+std::size_t RbpfSlam::DistinctTiles() const {
+  std::unordered_set<const Tile*> seen;
+  for (const Particle& p : particles_) p.map.ForEachTile([&](const Tile* t) { seen.insert(t); });
+  return seen.size();
+}
+
+}  // namespace rbpf::mapper

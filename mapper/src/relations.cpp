@@ -1,0 +1,114 @@
+// SLAM accuracy metric on relative poses: Kümmerle, Steder, Dornhege, Ruhnke, Grisetti,
+// Stachniss, Kleiner, "On measuring the accuracy of SLAM algorithms", Autonomous Robots 27(4),
+// 2009, eq. (1)-(2).
+#include "mapper/relations.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "mapper/error.h"
+
+namespace rbpf::mapper {
+namespace {
+
+// Parses the whitespace-separated numbers of a line; false if any token is not a finite number.
+bool Numbers(const std::string& line, std::vector<double>* out) {
+  out->clear();
+  std::istringstream ss(line);
+  std::string tok;
+  while (ss >> tok) {
+    double v = 0.0;
+    const auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+    if (ec != std::errc() || p != tok.data() + tok.size() || !std::isfinite(v)) return false;
+    out->push_back(v);
+  }
+  return true;
+}
+
+template <class F>
+void ForEachDataLine(const std::string& path, F&& f) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::string line;
+  std::size_t no = 0;
+  std::vector<double> v;
+  while (std::getline(in, line)) {
+    ++no;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (!Numbers(line, &v)) throw InputError(path + ":" + std::to_string(no) + ": not a number");
+    f(v, no);
+  }
+}
+
+ErrorStats Stats(const std::vector<double>& e) {
+  ErrorStats s;
+  if (e.empty()) return s;
+  for (double x : e) {
+    s.mean += x;
+    s.max = std::max(s.max, x);
+  }
+  s.mean /= static_cast<double>(e.size());
+  for (double x : e) s.stddev += (x - s.mean) * (x - s.mean);
+  s.stddev = std::sqrt(s.stddev / static_cast<double>(e.size()));
+  return s;
+}
+
+}  // namespace
+
+std::vector<Relation> ReadRelations(const std::string& path) {
+  std::vector<Relation> out;
+  ForEachDataLine(path, [&](const std::vector<double>& v, std::size_t no) {
+    if (v.size() != 8)
+      throw InputError(path + ":" + std::to_string(no) + ": expected 8 numbers (t1 t2 x y z roll " +
+                       "pitch yaw), found " + std::to_string(v.size()));
+    out.push_back({v[0], v[1], {v[2], v[3], NormalizeAngle(v[7])}});
+  });
+  return out;
+}
+
+std::vector<TimedPose> ReadTrajectory(const std::string& path) {
+  std::vector<TimedPose> out;
+  ForEachDataLine(path, [&](const std::vector<double>& v, std::size_t no) {
+    if (v.size() != 4)
+      throw InputError(path + ":" + std::to_string(no) +
+                       ": expected 4 numbers (timestamp x y theta), found " +
+                       std::to_string(v.size()));
+    out.push_back({v[0], {v[1], v[2], NormalizeAngle(v[3])}});
+  });
+  return out;
+}
+
+RelationReport EvaluateRelations(const std::vector<Relation>& relations,
+                                 const std::vector<TimedPose>& trajectory, double tolerance_s) {
+  std::vector<TimedPose> sorted = trajectory;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const TimedPose& a, const TimedPose& b) { return a.t < b.t; });
+  auto find = [&](double t) -> const TimedPose* {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), t - tolerance_s,
+                               [](const TimedPose& a, double x) { return a.t < x; });
+    if (it != sorted.end() && std::abs(it->t - t) <= tolerance_s) return &*it;
+    return nullptr;
+  };
+  RelationReport r;
+  r.relations = relations.size();
+  std::vector<double> et, er;
+  for (const Relation& rel : relations) {
+    const TimedPose* a = find(rel.t1);
+    const TimedPose* b = find(rel.t2);
+    if (!a || !b) continue;
+    const Pose2 e = rel.delta.inverse() * Between(a->pose, b->pose);
+    et.push_back(std::hypot(e.x, e.y));
+    er.push_back(std::abs(e.theta) * 180.0 / M_PI);
+  }
+  r.used = et.size();
+  r.missing = r.relations - r.used;
+  r.translation_m = Stats(et);
+  r.rotation_deg = Stats(er);
+  return r;
+}
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,204 @@
+#include "mapper/yaml_config.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "mapper/error.h"
+
+namespace rbpf::mapper {
+namespace {
+
+enum class Kind { kBool, kInt, kDouble, kString };
+
+bool ParseLong(const std::string& s, long* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0') return false;
+  *out = v;
+  return true;
+}
+
+bool ParseDouble(const std::string& s, double* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (errno != 0 || *end != '\0' || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+bool IsBool(const std::string& s) { return s == "true" || s == "false"; }
+
+Kind KindOf(const std::string& default_scalar) {
+  long l;
+  double d;
+  if (IsBool(default_scalar)) return Kind::kBool;
+  if (ParseLong(default_scalar, &l)) return Kind::kInt;
+  if (ParseDouble(default_scalar, &d)) return Kind::kDouble;
+  return Kind::kString;
+}
+
+const char* KindName(Kind k) {
+  switch (k) {
+    case Kind::kBool: return "true or false";
+    case Kind::kInt: return "an integer";
+    case Kind::kDouble: return "a finite number";
+    case Kind::kString: return "a string";
+  }
+  return "?";
+}
+
+bool Matches(Kind k, const std::string& v) {
+  long l;
+  double d;
+  switch (k) {
+    case Kind::kBool: return IsBool(v);
+    case Kind::kInt: return ParseLong(v, &l);
+    case Kind::kDouble: return ParseDouble(v, &d);
+    case Kind::kString: return true;
+  }
+  return false;
+}
+
+std::string LineOf(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string();
+}
+
+}  // namespace
+
+StrictConfig::StrictConfig(const std::string& defaults_yaml, const std::string& defaults_name) {
+  try {
+    defaults_ = YAML::Load(defaults_yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(defaults_name + ": " + e.what());
+  }
+  merged_ = YAML::Clone(defaults_);
+}
+
+void StrictConfig::MergeFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open config file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  MergeText(ss.str(), path);
+}
+
+void StrictConfig::MergeText(const std::string& yaml, const std::string& source) {
+  YAML::Node user;
+  try {
+    user = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " +
+                     e.msg);
+  }
+  if (!user || user.IsNull()) return;  // an empty file overrides nothing
+  if (!user.IsMap()) throw InputError(source + LineOf(user) + ": top level must be a mapping");
+  MergeNode(user, merged_, "", source);
+}
+
+void StrictConfig::MergeNode(const YAML::Node& user, YAML::Node target, const std::string& prefix,
+                             const std::string& source) {
+  for (const auto& kv : user) {
+    const std::string key = kv.first.Scalar();
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    const YAML::Node def = Lookup(path);
+    if (!def) throw InputError(source + LineOf(kv.first) + ": unknown key '" + path + "'");
+    if (def.IsMap()) {
+      if (!kv.second.IsMap())
+        throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be a mapping");
+      MergeNode(kv.second, target[key], path, source);
+      continue;
+    }
+    if (!kv.second.IsScalar())
+      throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be a scalar");
+    const Kind kind = KindOf(def.Scalar());
+    if (!Matches(kind, kv.second.Scalar()))
+      throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be " +
+                       KindName(kind) + ", got '" + kv.second.Scalar() + "'");
+    target[key] = kv.second.Scalar();
+    origin_.emplace_back(path, source + LineOf(kv.second));
+  }
+}
+
+void StrictConfig::Set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected KEY=VALUE");
+  const std::string path = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const YAML::Node def = Lookup(path);
+  if (!def) throw InputError("--set " + assignment + ": unknown key '" + path + "'");
+  if (!def.IsScalar())
+    throw InputError("--set " + assignment + ": key '" + path + "' is a mapping, not a value");
+  const Kind kind = KindOf(def.Scalar());
+  if (!Matches(kind, value))
+    throw InputError("--set " + assignment + ": key '" + path + "' must be " + KindName(kind) +
+                     ", got '" + value + "'");
+  YAML::Node node = merged_;
+  std::stringstream ss(path);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) node.reset(node[parts[i]]);
+  node[parts.back()] = value;
+  origin_.emplace_back(path, "--set " + assignment);
+}
+
+YAML::Node StrictConfig::Lookup(const std::string& path) const {
+  YAML::Node node = YAML::Clone(defaults_);
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!node.IsMap() || part.empty()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node child = node[part];
+    if (!child.IsDefined() || child.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(child);
+  }
+  return node;
+}
+
+std::string StrictConfig::Where(const std::string& path) const {
+  for (auto it = origin_.rbegin(); it != origin_.rend(); ++it)
+    if (it->first == path) return it->second + ": key '" + path + "'";
+  return "defaults: key '" + path + "'";
+}
+
+namespace {
+YAML::Node Descend(const YAML::Node& root, const std::string& path) {
+  YAML::Node node = YAML::Clone(root);
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    YAML::Node child = node[part];
+    node.reset(child);
+  }
+  return node;
+}
+}  // namespace
+
+double StrictConfig::GetDouble(const std::string& path) const {
+  double v = 0;
+  if (!ParseDouble(Descend(merged_, path).Scalar(), &v))
+    throw InputError(Where(path) + " must be a finite number");
+  return v;
+}
+int StrictConfig::GetInt(const std::string& path) const {
+  long v = 0;
+  if (!ParseLong(Descend(merged_, path).Scalar(), &v))
+    throw InputError(Where(path) + " must be an integer");
+  return static_cast<int>(v);
+}
+bool StrictConfig::GetBool(const std::string& path) const {
+  return Descend(merged_, path).Scalar() == "true";
+}
+std::string StrictConfig::GetString(const std::string& path) const {
+  return Descend(merged_, path).Scalar();
+}
+
+}  // namespace rbpf::mapper
