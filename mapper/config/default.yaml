@@ -46,6 +46,16 @@ proposal:
   thetaRange: 0.02       # half-width in theta [rad]
   minBeams: 20           # fewer valid beams at the mode than this: fall back to the motion model
 
+# --- Laser-corrected odometry (Haehnel, Burgard, Fox, Thrun, IROS 2003) ---
+odometryCorrection:      # every incoming scan is matched once against the best particle's map
+                         # (MAP: observation likelihood x motion prior of that scan's step) and the
+                         # filter is fed the corrected increments, which keeps wheel slip between
+                         # processed scans within the matcher's basin. trajectory.txt still
+                         # chains the raw odometry between processed scans.
+  enabled: true
+  minSigmaXy: 0.05       # floors of the motion prior's std for one scan's step [m] ...
+  minSigmaTheta: 0.05    # ... and [rad]: real odometry slips far beyond the motion model
+
 # --- Filter schedule ---
 linearUpdate: 1.0        # process a scan after this much translation [m]
 angularUpdate: 0.5       # ... or this much rotation [rad]

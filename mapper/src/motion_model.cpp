@@ -10,9 +10,9 @@ namespace rbpf::mapper {
 Eigen::Vector3d MotionModel::Sigmas(const Pose2& u) const {
   const double ax = std::abs(u.x), ay = std::abs(u.y), at = std::abs(u.theta);
   const double sxy = 0.3 * srr_;
-  return {std::max(kMinSigmaXy, srr_ * ax + srt_ * at + sxy * ay),
-          std::max(kMinSigmaXy, srr_ * ay + srt_ * at + sxy * ax),
-          std::max(kMinSigmaTheta, stt_ * at + str_ * std::sqrt(ax * ax + ay * ay))};
+  return {std::max(min_xy_, srr_ * ax + srt_ * at + sxy * ay),
+          std::max(min_xy_, srr_ * ay + srt_ * at + sxy * ax),
+          std::max(min_theta_, stt_ * at + str_ * std::sqrt(ax * ax + ay * ay))};
 }
 
 Pose2 MotionModel::Sample(const Pose2& prev, const Pose2& u, std::mt19937_64& rng) const {

@@ -50,6 +50,9 @@ void MapperOptions::Validate() const {
   Require(proposal.xy_range_m > 0.0, "proposal.xyRange", "must be > 0");
   Require(proposal.theta_range_rad > 0.0, "proposal.thetaRange", "must be > 0");
   Require(proposal.min_beams >= 0, "proposal.minBeams", "must be >= 0");
+  Require(odometry_correction.min_sigma_xy_m > 0.0, "odometryCorrection.minSigmaXy", "must be > 0");
+  Require(odometry_correction.min_sigma_theta_rad > 0.0, "odometryCorrection.minSigmaTheta",
+          "must be > 0");
   Require(linear_update_m >= 0.0, "linearUpdate", "must be >= 0");
   Require(angular_update_rad >= 0.0, "angularUpdate", "must be >= 0");
   Require(resample_threshold >= 0.0 && resample_threshold <= 1.0, "resampleThreshold",
@@ -100,6 +103,9 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
   o.stt = cfg.GetDouble("stt");
   o.proposal = {cfg.GetInt("proposal.samples"), cfg.GetDouble("proposal.xyRange"),
                 cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams")};
+  o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
+                           cfg.GetDouble("odometryCorrection.minSigmaXy"),
+                           cfg.GetDouble("odometryCorrection.minSigmaTheta")};
   o.linear_update_m = cfg.GetDouble("linearUpdate");
   o.angular_update_rad = cfg.GetDouble("angularUpdate");
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");

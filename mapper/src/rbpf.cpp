@@ -44,6 +44,9 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
       threads_(options.threads > 0 ? options.threads : omp_get_num_procs()),
       matcher_(options),
       motion_(options.srr, options.srt, options.str, options.stt),
+      correction_prior_(options.srr, options.srt, options.str, options.stt,
+                        options.odometry_correction.min_sigma_xy_m,
+                        options.odometry_correction.min_sigma_theta_rad),
       proposal_(options, matcher_, motion_) {
   particles_.assign(static_cast<size_t>(options.particles),
                     Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, 0.0, nullptr});
@@ -61,6 +64,22 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     const Pose2 step = Between(last_offered_odom_, scan.odom);
     linear_since_ += step.translation().norm();
     angular_since_ += std::abs(step.theta);
+    corrected_ = corrected_ * step;
+    if (options_.odometry_correction.enabled && (step.translation().norm() > 1e-6 || std::abs(step.theta) > 1e-6)) {
+      // MAP pose of this scan: observation log-likelihood plus the motion prior of this step,
+      // so that directions the scan does not constrain (a corridor) stay with the odometry.
+      const Pose2 before = corrected_ * step.inverse();
+      const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
+      const OccupancyGrid& map = best().map;
+      const MatchScore at_start = matcher_.Evaluate(map, corrected_, points);
+      if (at_start.valid_beams >= options_.proposal.min_beams) {
+        corrected_ = matcher_.Climb(corrected_, [&](const Pose2& x) {
+          return matcher_.Evaluate(map, x, points).log_likelihood +
+                 correction_prior_.LogDensity(before, step, x);
+        });
+      }
+      ++stats_.corrections;
+    }
   }
   last_offered_odom_ = scan.odom;
   const bool due = !started_ || linear_since_ >= options_.linear_update_m ||
@@ -92,7 +111,8 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     for (int i = 1; i < n; ++i) particles_[static_cast<size_t>(i)] = first;
     started_ = true;
   } else {
-    const Pose2 u = Between(last_processed_odom_, scan.odom);
+    const Pose2 u = options_.odometry_correction.enabled ? Between(corrected_at_update_, corrected_)
+                                                 : Between(last_processed_odom_, scan.odom);
     const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
     std::vector<char> fell_back(static_cast<size_t>(n), 0);
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
@@ -135,6 +155,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     }
   }
   last_processed_odom_ = scan.odom;
+  corrected_ = corrected_at_update_ = best().pose;
   last_processed_time_ = scan.timestamp_s;
   linear_since_ = angular_since_ = 0.0;
   ++stats_.updates;

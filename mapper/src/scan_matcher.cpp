@@ -4,6 +4,7 @@
 // field (Thrun, Burgard, Fox, Probabilistic Robotics 2005, Sec. 6.4) that the grid maintains.
 #include "mapper/scan_matcher.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rbpf::mapper {
@@ -21,7 +22,9 @@ ScanMatcher::ScanMatcher(const MapperOptions& options) : options_(options) {
     } else {
       const double d2 = code * r2;
       score_lut_[static_cast<size_t>(code)] = static_cast<float>(std::exp(-d2 / options.sigma));
-      ll_lut_[static_cast<size_t>(code)] = static_cast<float>(-d2 / options.lsigma);
+      // Never below the no-hit value: a far hit must not score worse than no hit.
+      ll_lut_[static_cast<size_t>(code)] =
+          std::max(kNullLikelihood, static_cast<float>(-d2 / options.lsigma));
     }
   }
 }
@@ -70,38 +73,10 @@ MatchScore ScanMatcher::Evaluate(const OccupancyGrid& grid, const Pose2& pose,
 
 Pose2 ScanMatcher::Optimize(const OccupancyGrid& grid, const Pose2& start,
                             const std::vector<Eigen::Vector2f>& points, MatchScore* at_mode) const {
-  Pose2 current = start;
-  MatchScore current_score = Evaluate(grid, current, points);
-  double ldelta = options_.lstep_m, adelta = options_.astep_rad;
-  double best_score = -1.0;
-  int refinement = 0;
-  do {
-    if (best_score >= current_score.score) {
-      ++refinement;
-      ldelta *= 0.5;
-      adelta *= 0.5;
-    }
-    best_score = current_score.score;
-    Pose2 best_local = current;
-    const Pose2 moves[6] = {
-        {current.x + ldelta, current.y, current.theta},
-        {current.x - ldelta, current.y, current.theta},
-        {current.x, current.y + ldelta, current.theta},
-        {current.x, current.y - ldelta, current.theta},
-        {current.x, current.y, NormalizeAngle(current.theta + adelta)},
-        {current.x, current.y, NormalizeAngle(current.theta - adelta)},
-    };
-    for (const Pose2& m : moves) {
-      const MatchScore s = Evaluate(grid, m, points);
-      if (s.score > current_score.score) {
-        current_score = s;
-        best_local = m;
-      }
-    }
-    current = best_local;
-  } while (current_score.score > best_score || refinement < options_.iterations);
-  if (at_mode) *at_mode = current_score;
-  return current;
+  const Pose2 mode =
+      Climb(start, [&](const Pose2& x) { return Evaluate(grid, x, points).score; });
+  if (at_mode) *at_mode = Evaluate(grid, mode, points);
+  return mode;
 }
 
 }  // namespace rbpf::mapper

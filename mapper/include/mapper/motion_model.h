@@ -13,7 +13,8 @@ namespace rbpf::mapper {
 //   σx = srr·|dx| + srt·|dθ| + 0.3·srr·|dy|
 //   σy = srr·|dy| + srt·|dθ| + 0.3·srr·|dx|
 //   σθ = stt·|dθ| + str·√(dx² + dy²)
-// (each σ floored at kMinSigmaXy / kMinSigmaTheta so the density stays proper when standing still).
+// (each σ floored, by default at kMinSigmaXy / kMinSigmaTheta, so the density stays proper when
+// standing still).
 // Naming: we follow GMapping's header comments and ROS wiki — srr: translation from translation,
 // srt: translation from rotation, str: rotation from translation, stt: rotation from rotation.
 // GMapping's *code* uses str where this says srt and vice versa; so GMapping's srt=0.2, str=0.1
@@ -23,8 +24,9 @@ class MotionModel {
   static constexpr double kMinSigmaXy = 1e-3;
   static constexpr double kMinSigmaTheta = 5e-4;
 
-  MotionModel(double srr, double srt, double str, double stt)
-      : srr_(srr), srt_(srt), str_(str), stt_(stt) {}
+  MotionModel(double srr, double srt, double str, double stt, double min_sigma_xy = kMinSigmaXy,
+              double min_sigma_theta = kMinSigmaTheta)
+      : srr_(srr), srt_(srt), str_(str), stt_(stt), min_xy_(min_sigma_xy), min_theta_(min_sigma_theta) {}
 
   // Standard deviations (x, y, θ) of the noise on increment `u`.
   Eigen::Vector3d Sigmas(const Pose2& u) const;
@@ -37,6 +39,7 @@ class MotionModel {
 
  private:
   double srr_, srt_, str_, stt_;
+  double min_xy_, min_theta_;
 };
 
 }  // namespace rbpf::mapper

@@ -53,6 +53,11 @@ struct MapperOptions {
   double minimum_score;              // minimumScore
   double srr, srt, str, stt;         // motion model, see motion_model.h
   ProposalOptions proposal;          // proposal.*
+  struct OdometryCorrection {
+    bool enabled;               // odometryCorrection.enabled
+    double min_sigma_xy_m;      // odometryCorrection.minSigmaXy
+    double min_sigma_theta_rad; // odometryCorrection.minSigmaTheta
+  } odometry_correction;
   double linear_update_m;            // linearUpdate
   double angular_update_rad;         // angularUpdate
   double temporal_update_s;          // temporalUpdate (< 0: off)

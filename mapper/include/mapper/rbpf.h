@@ -27,6 +27,7 @@ struct FilterStats {
   std::size_t proposals = 0;    // particle proposals drawn
   std::size_t fallbacks = 0;    // of which fell back to the motion model
   std::size_t resamples = 0;
+  std::size_t corrections = 0;  // scans matched for laser-corrected odometry
   double last_neff = 0.0;
 };
 
@@ -34,7 +35,10 @@ struct FilterStats {
 // Table I): per processed scan, each particle draws its pose from the improved proposal, its
 // weight is multiplied by η; when N_eff < resampleThreshold·N the particles are resampled
 // (low variance); then each particle integrates the scan into its own map.
-// Particles are processed in parallel; every particle of every update draws from its own RNG
+// With odometryCorrection, every offered scan is first matched once against the best particle's
+// map (laser-corrected odometry, Hähnel et al., IROS 2003) and the filter's motion increments
+// are those corrected poses' increments, so wheel slip between processed scans stays within
+// the matcher's basin. Particles are processed in parallel; every particle of every update draws from its own RNG
 // stream derived from (seed, update, particle index), so output is independent of thread count.
 class RbpfSlam {
  public:
@@ -60,11 +64,14 @@ class RbpfSlam {
   int threads_;
   ScanMatcher matcher_;
   MotionModel motion_;
+  MotionModel correction_prior_;  // the motion model with the odometryCorrection floors
   ImprovedProposal proposal_;
   std::vector<Particle> particles_;
   FilterStats stats_;
   bool started_ = false;
   Pose2 last_processed_odom_, last_offered_odom_;
+  // Laser-corrected odometry in the best particle's frame: now, and at the last processed scan.
+  Pose2 corrected_, corrected_at_update_;
   double last_processed_time_ = 0.0;
   double linear_since_ = 0.0, angular_since_ = 0.0;
   // Beam endpoints of the current scan in the laser frame and whether each is a hit.

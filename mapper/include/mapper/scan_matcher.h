@@ -39,6 +39,11 @@ class ScanMatcher {
   Pose2 Optimize(const OccupancyGrid& grid, const Pose2& start,
                  const std::vector<Eigen::Vector2f>& points, MatchScore* at_mode) const;
 
+  // The same hill climbing on any objective f(pose) (larger is better), e.g. a MAP objective of
+  // log-likelihood plus a motion prior. Returns the local maximum found.
+  template <class Objective>
+  Pose2 Climb(const Pose2& start, Objective&& f) const;
+
   // Lookup tables indexed by GridCell::dist2 (exposed for tests).
   float ScoreOf(std::uint8_t dist2) const { return score_lut_[dist2]; }
   float LogLikelihoodOf(std::uint8_t dist2) const { return ll_lut_[dist2]; }
@@ -48,5 +53,42 @@ class ScanMatcher {
   std::array<float, 256> score_lut_{};
   std::array<float, 256> ll_lut_{};
 };
+
+template <class Objective>
+Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f) const {
+  Pose2 current = start;
+  double current_value = f(current);
+  double ldelta = options_.lstep_m, adelta = options_.astep_rad;
+  double best_value = current_value;
+  int refinement = 0;
+  bool first = true;
+  do {
+    if (!first && best_value >= current_value) {
+      ++refinement;
+      ldelta *= 0.5;
+      adelta *= 0.5;
+    }
+    first = false;
+    best_value = current_value;
+    Pose2 best_local = current;
+    const Pose2 moves[6] = {
+        {current.x + ldelta, current.y, current.theta},
+        {current.x - ldelta, current.y, current.theta},
+        {current.x, current.y + ldelta, current.theta},
+        {current.x, current.y - ldelta, current.theta},
+        {current.x, current.y, NormalizeAngle(current.theta + adelta)},
+        {current.x, current.y, NormalizeAngle(current.theta - adelta)},
+    };
+    for (const Pose2& m : moves) {
+      const double v = f(m);
+      if (v > current_value) {
+        current_value = v;
+        best_local = m;
+      }
+    }
+    current = best_local;
+  } while (current_value > best_value || refinement < options_.iterations);
+  return current;
+}
 
 }  // namespace rbpf::mapper

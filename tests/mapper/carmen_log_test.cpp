@@ -1,0 +1,122 @@
+#include "mapper/carmen_log.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mapper/error.h"
+
+namespace rbpf::mapper {
+namespace {
+
+std::string Flaser(int n, const std::string& range, const std::string& ts = "976052857.337530") {
+  std::ostringstream s;
+  s << "FLASER " << n;
+  for (int i = 0; i < n; ++i) s << " " << range;
+  s << " 1.0 2.0 0.5 1.1 2.1 0.6 " << ts << " nohost 0.000246";
+  return s.str();
+}
+
+std::string Reason(const std::string& line) {
+  CarmenReader r("/dev/null", {});
+  try {
+    r.ParseLine(line);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CarmenLog, ParsesFlaser) {
+  CarmenReader r("/dev/null", {});
+  const auto s = r.ParseLine(Flaser(180, "1.07"));
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ranges_m.size(), 180u);
+  EXPECT_FLOAT_EQ(s->ranges_m[0], 1.07f);
+  EXPECT_DOUBLE_EQ(s->odom.x, 1.1);  // the robot (odometry) pose, not the laser pose
+  EXPECT_DOUBLE_EQ(s->odom.theta, 0.6);
+  EXPECT_EQ(s->timestamp_text, "976052857.337530");
+  EXPECT_NEAR(s->angles_rad[0], -M_PI / 2, 1e-6);
+  EXPECT_NEAR(s->angles_rad[179], 89.0 * M_PI / 180, 1e-6);
+}
+
+TEST(CarmenLog, BeamConventions) {
+  const auto c = DefaultBeamAngles(360, BeamAngles::kCarmen);
+  EXPECT_NEAR(c.back(), 89.5 * M_PI / 180, 1e-6);
+  const auto g = DefaultBeamAngles(180, BeamAngles::kSymmetric);
+  EXPECT_NEAR(g.front(), -M_PI / 2, 1e-6);
+  EXPECT_NEAR(g[89], -M_PI / 180, 1e-6);
+  EXPECT_NEAR(g[90], M_PI / 180, 1e-6);
+  EXPECT_NEAR(g.back(), M_PI / 2, 1e-6);
+  const auto odd = DefaultBeamAngles(181, BeamAngles::kSymmetric);
+  EXPECT_NEAR(odd[90], 0.0, 1e-7);
+}
+
+TEST(CarmenLog, LaserOffsetFromParam) {
+  CarmenReader r("/dev/null", {});
+  r.ParseLine("PARAM robot_frontlaser_offset -0.04 1071078718.462495 merci 1071078718.462494");
+  const auto s = r.ParseLine(Flaser(4, "1.0"));
+  EXPECT_DOUBLE_EQ(s->robot_T_laser.x, -0.04);
+  CarmenReader o("/dev/null", {BeamAngles::kCarmen, 0.1, false});
+  o.ParseLine("PARAM robot_frontlaser_offset -0.04 0 h 0");
+  EXPECT_DOUBLE_EQ(o.ParseLine(Flaser(4, "1.0"))->robot_T_laser.x, 0.1);
+}
+
+TEST(CarmenLog, ParsesRobotLaser1) {
+  std::ostringstream l;
+  l << "ROBOTLASER1 0 -1.570796 3.141593 0.017453 81.900000 0.010000 0 181";
+  for (int i = 0; i < 181; ++i) l << " 2.5";
+  l << " 0 1.0 0.0 0.0 0.9 0.0 0.0 0 0 0 0 0 1232658478.161285 zoidberg2 -0.055208";
+  CarmenReader r("/dev/null", {});
+  const auto s = r.ParseLine(l.str());
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ranges_m.size(), 181u);
+  EXPECT_NEAR(s->robot_T_laser.x, 0.1, 1e-12);
+  EXPECT_NEAR(s->angles_rad[180], -1.570796 + 180 * 0.017453, 1e-5);
+  EXPECT_EQ(s->timestamp_text, "1232658478.161285");
+}
+
+TEST(CarmenLog, SkipsCommentsOdomAndUnknownMessages) {
+  CarmenReader r("/dev/null", {});
+  EXPECT_FALSE(r.ParseLine("# a comment"));
+  EXPECT_FALSE(r.ParseLine(""));
+  EXPECT_FALSE(r.ParseLine("SYNC tag 1.0 host 1.0"));
+  EXPECT_FALSE(r.ParseLine("ODOM 0.0 0.0 -0.002458 0.0 0.0 0.0 976052857.337284 nohost 0.0"));
+  EXPECT_EQ(r.odom_read(), 1u);
+}
+
+TEST(CarmenLog, EachKindOfBadLine) {
+  EXPECT_NE(Reason(Flaser(180, "1.0") + " extra").find("expected 191 tokens, found 192"), std::string::npos);
+  EXPECT_NE(Reason("FLASER 5 1.0 2.0").find("expected 16 tokens"), std::string::npos);
+  EXPECT_NE(Reason("FLASER x 1.0").find("beam count is not a count"), std::string::npos);
+  EXPECT_NE(Reason("FLASER").find("missing beam count"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "abc")).find("range 0 is not a number"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "nan")).find("must be finite"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "inf")).find("must be finite"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "-1.0")).find("must be finite and >= 0"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "1.0", "12:30")).find("ipc_timestamp"), std::string::npos);
+  EXPECT_NE(Reason("ODOM 1 2 3").find("expected 10 tokens"), std::string::npos);
+  EXPECT_NE(Reason("ROBOTLASER1 0 -1.5 3.1 0.01 80 0.01 0 2 1.0 1.0 0 1 2").find("ROBOTLASER1"),
+            std::string::npos);
+}
+
+TEST(CarmenLog, StreamCountsBadLinesOrThrowsInStrictMode) {
+  const std::string path = ::testing::TempDir() + "/log.clf";
+  std::ofstream(path) << Flaser(4, "1.0", "1.0") << "\n"
+                      << Flaser(4, "nan", "2.0") << "\n"
+                      << Flaser(4, "1.0", "1.5") << "\n";  // time goes backwards: still a scan
+  CarmenReader r(path, {});
+  int n = 0;
+  while (r.Next()) ++n;
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(r.malformed(), 1u);
+  EXPECT_NE(r.first_malformed().find("log.clf:2: range 0"), std::string::npos) << r.first_malformed();
+  CarmenReader strict(path, {BeamAngles::kCarmen, std::nullopt, true});
+  EXPECT_TRUE(strict.Next());
+  EXPECT_THROW(strict.Next(), InputError);
+  EXPECT_THROW(CarmenReader("/nonexistent.clf", {}), InputError);
+}
+
+}  // namespace
+}  // namespace rbpf::mapper

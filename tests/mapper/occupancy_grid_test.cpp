@@ -1,0 +1,139 @@
+#include "mapper/occupancy_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace rbpf::mapper {
+namespace {
+
+GridParams Params() {
+  GridParams p;
+  p.resolution_m = 0.05;
+  p.field_radius = 2;
+  return p;
+}
+
+TEST(OccupancyGrid, CopyIsIndependentAndSharesUntouchedTiles) {
+  OccupancyGrid a(Params());
+  a.IntegrateScan({0.0, 0.0}, {{3.0, 0.0}, {0.0, 3.0}}, {true, true});
+  OccupancyGrid b = a;
+  size_t shared = 0;
+  a.ForEachTile([&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared += ta == tb; }); });
+  EXPECT_EQ(shared, a.TileCount());  // a copy shares every tile
+
+  const Eigen::Array2i hit = a.WorldToCell({3.0, 0.0});
+  const auto before = a.At(hit).log_odds;
+  b.IntegrateScan({0.0, 0.0}, {{3.0, 0.0}}, {true});  // writes into b only
+  EXPECT_EQ(a.At(hit).log_odds, before);
+  EXPECT_GT(b.At(hit).log_odds, before);
+  size_t shared_after = 0;
+  a.ForEachTile([&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared_after += ta == tb; }); });
+  EXPECT_LT(shared_after, shared);  // the written tiles were cloned...
+  EXPECT_GT(shared_after, 0u);      // ...the others are still shared
+}
+
+TEST(OccupancyGrid, GrowsInEveryDirection) {
+  OccupancyGrid g(Params());
+  g.IntegrateScan({0.0, 0.0}, {{-40.0, -30.0}, {55.0, 2.0}, {1.0, 70.0}}, {true, true, true});
+  EXPECT_TRUE(g.At(g.WorldToCell({-40.0, -30.0})).occupied());
+  EXPECT_TRUE(g.At(g.WorldToCell({55.0, 2.0})).occupied());
+  EXPECT_TRUE(g.At(g.WorldToCell({1.0, 70.0})).occupied());
+  EXPECT_FALSE(g.At(g.WorldToCell({27.5, 1.0})).occupied());
+  EXPECT_TRUE(g.At(g.WorldToCell({27.5, 1.0})).known);
+  EXPECT_FALSE(g.At(g.WorldToCell({-200.0, 300.0})).known);  // outside: unknown, no allocation
+}
+
+TEST(OccupancyGrid, WorldCellRoundTrip) {
+  OccupancyGrid g(Params());
+  for (double x : {-3.01, -0.001, 0.0, 0.024, 0.051, 7.5}) {
+    const Eigen::Array2i c = g.WorldToCell({x, -x});
+    const Eigen::Vector2d center = g.CellCenter(c);
+    EXPECT_LE(std::abs(center.x() - x), 0.025 + 1e-12);
+    EXPECT_EQ((g.WorldToCell(center) == c).all(), true);
+  }
+}
+
+TEST(OccupancyGrid, NonHitBeamsOnlyClear) {
+  OccupancyGrid g(Params());
+  g.IntegrateScan({0.0, 0.0}, {{5.0, 0.0}}, {false});
+  const Eigen::Array2i end = g.WorldToCell({5.0, 0.0});
+  EXPECT_TRUE(g.At(end).known);
+  EXPECT_LT(g.At(end).log_odds, 0);
+  EXPECT_EQ(g.At(end).dist2, GridCell::kFar);
+}
+
+TEST(OccupancyGrid, LogOddsClampAndProbability) {
+  OccupancyGrid g(Params());
+  for (int k = 0; k < 50; ++k) g.IntegrateScan({0.0, 0.0}, {{1.0, 0.0}}, {true});
+  const Eigen::Array2i c = g.WorldToCell({1.0, 0.0});
+  EXPECT_NEAR(g.Probability(c.x(), c.y()), 0.97, 1e-3);
+  const Eigen::Array2i f = g.WorldToCell({0.5, 0.0});
+  EXPECT_NEAR(g.Probability(f.x(), f.y()), 0.12, 1e-3);
+  EXPECT_DOUBLE_EQ(g.Probability(1000, 1000), 0.5);
+}
+
+// Oracle: the digital line visits one cell per step of the major axis, 8-connected, and each
+// cell's minor coordinate is a nearest integer to the exact line there.
+TEST(OccupancyGrid, TraceLineMatchesBruteForce) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> d(-40, 40);
+  std::vector<Eigen::Array2i> cells;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Array2i a(d(rng), d(rng)), b(d(rng), d(rng));
+    OccupancyGrid::TraceLine(a, b, &cells);
+    const Eigen::Array2i delta = b - a;
+    const int n = std::max(std::abs(delta.x()), std::abs(delta.y()));
+    ASSERT_EQ(static_cast<int>(cells.size()), n + 1);
+    EXPECT_TRUE((cells.front() == a).all());
+    EXPECT_TRUE((cells.back() == b).all());
+    const bool x_major = std::abs(delta.x()) >= std::abs(delta.y());
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Array2i c = cells[static_cast<size_t>(k)];
+      if (k > 0) {
+        EXPECT_LE((c - cells[static_cast<size_t>(k - 1)]).abs().maxCoeff(), 1);
+      }
+      const double t = n == 0 ? 0.0 : static_cast<double>(k) / n;
+      const double exact_minor = x_major ? a.y() + t * delta.y() : a.x() + t * delta.x();
+      const int major = x_major ? c.x() : c.y();
+      const int expected_major = x_major ? a.x() + (delta.x() >= 0 ? k : -k)
+                                         : a.y() + (delta.y() >= 0 ? k : -k);
+      EXPECT_EQ(major, expected_major);
+      const int minor = x_major ? c.y() : c.x();
+      EXPECT_LE(std::abs(minor - exact_minor), 0.5 + 1e-9) << "trial " << trial << " k " << k;
+    }
+  }
+}
+
+// The incrementally repaired likelihood field equals a from-scratch computation.
+TEST(OccupancyGrid, FieldMatchesBruteForce) {
+  OccupancyGrid g(Params());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int scan = 0; scan < 40; ++scan) {
+    std::vector<Eigen::Vector2d> ends;
+    std::vector<bool> hits;
+    for (int k = 0; k < 30; ++k) {
+      ends.emplace_back(u(rng), u(rng));
+      hits.push_back(k % 5 != 0);
+    }
+    g.IntegrateScan({u(rng) * 0.2, u(rng) * 0.2}, ends, hits);
+  }
+  const int r = g.params().field_radius;
+  const Eigen::Array2i lo = g.WorldToCell({-3.5, -3.5}), hi = g.WorldToCell({3.5, 3.5});
+  int occupied = 0;
+  for (int j = lo.y(); j <= hi.y(); ++j)
+    for (int i = lo.x(); i <= hi.x(); ++i) {
+      int best = GridCell::kFar;
+      for (int dj = -r; dj <= r; ++dj)
+        for (int di = -r; di <= r; ++di)
+          if (g.At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
+      ASSERT_EQ(g.At(i, j).dist2, best) << i << "," << j;
+      occupied += g.At(i, j).occupied();
+    }
+  EXPECT_GT(occupied, 100);
+}
+
+}  // namespace
+}  // namespace rbpf::mapper

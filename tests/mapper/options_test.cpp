@@ -1,0 +1,66 @@
+#include "mapper/options.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mapper/error.h"
+
+namespace rbpf::mapper {
+namespace {
+
+std::string Message(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  const std::string path = ::testing::TempDir() + "/cfg.yaml";
+  std::ofstream(path) << yaml;
+  try {
+    LoadMapperOptions(path, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Options, DefaultsLoadAndValidate) {
+  const MapperOptions o = LoadMapperOptions("", {});
+  EXPECT_EQ(o.particles, 30);
+  EXPECT_DOUBLE_EQ(o.delta_m, 0.05);
+  EXPECT_DOUBLE_EQ(o.resample_threshold, 0.5);
+  EXPECT_EQ(o.proposal.samples, 27);
+  EXPECT_FALSE(o.laser_offset_m.has_value());
+}
+
+TEST(Options, FileAndSetOverride) {
+  const std::string path = ::testing::TempDir() + "/ok.yaml";
+  std::ofstream(path) << "particles: 12\nproposal:\n  samples: 40\nlaserOffset: -0.04\n";
+  const MapperOptions o = LoadMapperOptions(path, {"maxRange=49.9", "proposal.xyRange=0.05"});
+  EXPECT_EQ(o.particles, 12);
+  EXPECT_EQ(o.proposal.samples, 40);
+  EXPECT_DOUBLE_EQ(o.max_range_m, 49.9);
+  EXPECT_DOUBLE_EQ(o.proposal.xy_range_m, 0.05);
+  EXPECT_DOUBLE_EQ(*o.laser_offset_m, -0.04);
+}
+
+TEST(Options, UnknownKeysAreErrorsWithTheirPath) {
+  EXPECT_NE(Message("particlez: 3\n").find("cfg.yaml:1: unknown key 'particlez'"), std::string::npos);
+  EXPECT_NE(Message("proposal:\n  sample: 3\n").find(":2: unknown key 'proposal.sample'"),
+            std::string::npos);
+  EXPECT_NE(Message("", {"nope=1"}).find("unknown key 'nope'"), std::string::npos);
+}
+
+TEST(Options, TypeAndRangeErrors) {
+  EXPECT_NE(Message("particles: many\n").find("key 'particles' must be an integer"), std::string::npos);
+  EXPECT_NE(Message("delta: -1\n").find("'delta'"), std::string::npos);
+  EXPECT_NE(Message("proposal: 3\n").find("must be a mapping"), std::string::npos);
+  EXPECT_NE(Message("beamAngles: sideways\n").find("beamAngles"), std::string::npos);
+  EXPECT_NE(Message("particles: [1, 2\n").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(Message("", {"maxUrange=100"}).find("maxUrange"), std::string::npos);
+  EXPECT_NE(Message("", {"particles"}).find("expected KEY=VALUE"), std::string::npos);
+  EXPECT_EQ(Message("# only a comment\n"), "");
+}
+
+TEST(Options, MissingConfigFile) {
+  EXPECT_THROW(LoadMapperOptions("/nonexistent/config.yaml", {}), InputError);
+}
+
+}  // namespace
+}  // namespace rbpf::mapper

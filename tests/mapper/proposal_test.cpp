@@ -1,0 +1,92 @@
+#include "mapper/proposal.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+
+#include "mapper/rbpf.h"
+#include "mapper/test_world.h"
+
+namespace rbpf::mapper {
+namespace {
+
+// With integer weights, the weighted moments equal the plain moments of the samples repeated
+// that many times.
+TEST(FitGaussian, EqualsWeightedMomentsOfSamples) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<Eigen::Vector3d> s;
+  std::vector<double> log_tau;
+  std::vector<Eigen::Vector3d> expanded;
+  for (int j = 0; j < 12; ++j) {
+    s.emplace_back(u(rng), u(rng), u(rng));
+    const int count = 1 + j % 4;
+    log_tau.push_back(std::log(count) - 30.0);  // a common offset must not matter
+    for (int c = 0; c < count; ++c) expanded.push_back(s.back());
+  }
+  const GaussianFit fit = FitGaussian(s, log_tau);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& e : expanded) mean += e;
+  mean /= static_cast<double>(expanded.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& e : expanded) cov += (e - mean) * (e - mean).transpose();
+  cov /= static_cast<double>(expanded.size());
+  EXPECT_LT((fit.mean - mean).norm(), 1e-12);
+  EXPECT_LT((fit.cov - cov).norm(), 1e-12);
+  EXPECT_NEAR(fit.log_eta, std::log(static_cast<double>(expanded.size())) - 30.0, 1e-9);
+}
+
+TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
+  const MapperOptions o = LoadMapperOptions("", {});
+  const auto room = testing::TestRoom();
+  OccupancyGrid map(GridParamsFrom(o));
+  const ScanMatcher matcher(o);
+  const MotionModel motion(o.srr, o.srt, o.str, o.stt);
+  const ImprovedProposal proposal(o, matcher, motion);
+  for (const Pose2& p : {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}}) {
+    const LaserScan s = testing::MakeScan(room, p, p, 0.0);
+    std::vector<Eigen::Vector2d> ends;
+    std::vector<bool> hit;
+    for (size_t i = 0; i < s.ranges_m.size(); ++i) {
+      ends.push_back(p * Eigen::Vector2d(s.ranges_m[i] * std::cos(s.angles_rad[i]),
+                                         s.ranges_m[i] * std::sin(s.angles_rad[i])));
+      hit.push_back(true);
+    }
+    map.IntegrateScan(p.translation(), ends, hit);
+  }
+  const Pose2 prev{0.0, -1.0, 0.2}, truth{0.8, -0.9, 0.35};
+  const Pose2 u_true = Between(prev, truth);
+  const Pose2 u_odom{u_true.x + 0.06, u_true.y - 0.04, u_true.theta + 0.03};  // biased odometry
+  const auto pts = matcher.MatchPoints(testing::MakeScan(room, truth, truth, 0.0));
+  std::mt19937_64 rng(9);
+  ASSERT_EQ(proposal.offsets().size(), static_cast<size_t>(o.proposal.samples));
+  for (int k = 0; k < 20; ++k) {
+    const ProposalDraw d = proposal.Draw(map, prev, u_odom, pts, rng);
+    ASSERT_FALSE(d.fallback);
+    EXPECT_NEAR(d.mode.x, truth.x, 0.03);
+    EXPECT_NEAR(d.mode.y, truth.y, 0.03);
+    EXPECT_NEAR(d.pose.x, truth.x, 0.1);
+    EXPECT_NEAR(d.pose.y, truth.y, 0.1);
+    EXPECT_NEAR(NormalizeAngle(d.pose.theta - truth.theta), 0.0, 0.03);
+    const double volume = 8.0 * o.proposal.xy_range_m * o.proposal.xy_range_m * o.proposal.theta_range_rad;
+    EXPECT_NEAR(d.log_weight_increment, d.fit.log_eta + std::log(volume / o.proposal.samples), 1e-9);
+    EXPECT_GT(d.fit.cov.determinant(), 0.0);
+  }
+}
+
+TEST(ImprovedProposal, FallsBackOnAnEmptyMap) {
+  const MapperOptions o = LoadMapperOptions("", {});
+  const OccupancyGrid empty(GridParamsFrom(o));
+  const ScanMatcher matcher(o);
+  const MotionModel motion(o.srr, o.srt, o.str, o.stt);
+  const ImprovedProposal proposal(o, matcher, motion);
+  const auto pts = matcher.MatchPoints(testing::MakeScan(testing::TestRoom(), {}, {}, 0.0));
+  std::mt19937_64 rng(1);
+  const ProposalDraw d = proposal.Draw(empty, {}, {1.0, 0.0, 0.0}, pts, rng);
+  EXPECT_TRUE(d.fallback);
+  EXPECT_NEAR(d.pose.x, 1.0, 0.6);
+}
+
+}  // namespace
+}  // namespace rbpf::mapper
