@@ -35,6 +35,8 @@ class Progress {
 
 // Peak resident set size of this process in MB.
 double PeakRssMb();
+// CPU time (user + system, all threads) of this process so far, in seconds.
+double CpuSeconds();
 
 // Creates the directory (and parents); throws InputError naming it on failure.
 void MakeDirs(const std::string& dir);

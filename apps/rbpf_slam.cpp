@@ -1,5 +1,6 @@
 // rbpf-slam: runs the RBPF mapper over a CARMEN log and writes map, trajectory and figures.
 #include <chrono>
+#include <memory>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -58,7 +59,8 @@ int Run(int argc, char** argv) {
   apps::MakeDirs(out);
 
   const auto t0 = std::chrono::steady_clock::now();
-  mapper::RbpfSlam slam(options);
+  auto slam_ptr = std::make_unique<mapper::RbpfSlam>(options);
+  mapper::RbpfSlam& slam = *slam_ptr;
   std::vector<ScanRecord> records;
   double t_min = 0.0, t_max = 0.0;
   apps::Progress progress("rbpf-slam");
@@ -76,10 +78,17 @@ int Run(int argc, char** argv) {
   progress.Finish();
   if (records.empty()) throw mapper::InputError(args.Get("--log") + ": no laser scans in the log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double filter_rss = apps::PeakRssMb();
+  const double cpu = apps::CpuSeconds();  // before the exports below allocate their own
 
   // Trajectory: processed scans take the best particle's pose; the others chain the raw
   // odometry increment onto the last processed pose (REFERENCE.md scoring protocol).
-  const mapper::Particle& best = slam.best();
+  // Keep only what the outputs need (best map and path, figures) and free the other particles
+  // before the exports allocate, so peak memory is the larger of the two, not their sum.
+  const mapper::FilterStats st = slam.stats();
+  const std::size_t distinct_tiles = slam.DistinctTiles();
+  const mapper::Particle best = slam.best();
+  slam_ptr.reset();
   const auto path = mapper::PathTo(best.node.get());
   std::vector<Pose2> by_step(path.size());
   for (const auto* n : path) by_step[static_cast<size_t>(n->step())] = n->pose();
@@ -106,7 +115,6 @@ int Run(int argc, char** argv) {
   mapper::WriteMapPng(image, by_step, out + "/map.png");
   mapper::WriteOctomap(best.map, options.octomap_height_m, out + "/map.bt");
 
-  const auto& st = slam.stats();
   const double rss = apps::PeakRssMb();
   std::ostringstream js;
   js << "{\n"
@@ -120,9 +128,13 @@ int Run(int argc, char** argv) {
      << "  \"resamples\": " << st.resamples << ",\n"
      << "  \"proposals\": " << st.proposals << ",\n"
      << "  \"proposal_fallbacks\": " << st.fallbacks << ",\n"
-     << "  \"distinct_tiles\": " << slam.DistinctTiles() << ",\n"
+     << "  \"distinct_tiles\": " << distinct_tiles << ",\n"
+     << "  \"peak_live_tiles\": " << st.peak_live_tiles << ",\n"
+     << "  \"tile_bytes\": " << sizeof(mapper::Tile) << ",\n"
      << "  \"wall_s\": " << Json(wall) << ",\n"
+     << "  \"cpu_s\": " << Json(cpu) << ",\n"
      << "  \"realtime_factor\": " << Json((t_max - t_min) / std::max(wall, 1e-9)) << ",\n"
+     << "  \"peak_rss_mb_filter\": " << Json(filter_rss) << ",\n"
      << "  \"peak_rss_mb\": " << Json(rss) << "\n"
      << "}\n";
   mapper::WriteFileAtomic(out + "/stats.json", js.str());
@@ -132,8 +144,9 @@ int Run(int argc, char** argv) {
               reader.malformed() ? (reader.first_malformed() + ")").c_str() : "");
   std::printf("particles %d, resamples %zu, proposal fallbacks %zu of %zu\n", options.particles,
               st.resamples, st.fallbacks, st.proposals);
-  std::printf("wall %.2f s, realtime factor %.1f, peak RSS %.1f MB\n", wall,
-              (t_max - t_min) / std::max(wall, 1e-9), rss);
+  std::printf("cpu %.2f s, ", cpu);
+  std::printf("wall %.2f s, realtime factor %.1f, peak RSS %.1f MB (%.1f MB before writing maps)\n",
+              wall, (t_max - t_min) / std::max(wall, 1e-9), rss, filter_rss);
   std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json}\n", out.c_str());
   return 0;
 }

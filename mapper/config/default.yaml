@@ -45,14 +45,19 @@ proposal:
   xyRange: 0.03          # half-width of the sampled box in x and y [m]
   thetaRange: 0.02       # half-width in theta [rad]
   minBeams: 20           # fewer valid beams at the mode than this: fall back to the motion model
+  startSpread: 0.3       # each particle's search starts from a draw of the motion model with its
+                         # std scaled by this (0: all start at the prediction)
 
 # --- Laser-corrected odometry (Haehnel, Burgard, Fox, Thrun, IROS 2003) ---
-odometryCorrection:      # every incoming scan is matched once against the best particle's map
-                         # (MAP: observation likelihood x motion prior of that scan's step) and the
-                         # filter is fed the corrected increments, which keeps wheel slip between
-                         # processed scans within the matcher's basin. trajectory.txt still
-                         # chains the raw odometry between processed scans.
+odometryCorrection:      # every incoming scan is matched once against a local map of the recent
+                         # scans (MAP: likelihood x motion prior of that scan's step); each
+                         # particle's scan-match search starts from this laser-odometry prediction,
+                         # which keeps wheel slip between processed scans within the matcher's
+                         # basin. The proposal's motion prior stays the raw-odometry model, and
+                         # trajectory.txt still chains the raw odometry between processed scans.
   enabled: true
+  window: 50             # scans per local map (two alternate, so matching sees the last 50-100)
+  beamStride: 1          # match every beamStride-th usable beam
   minSigmaXy: 0.05       # floors of the motion prior's std for one scan's step [m] ...
   minSigmaTheta: 0.05    # ... and [rad]: real odometry slips far beyond the motion model
 

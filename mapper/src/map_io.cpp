@@ -43,7 +43,7 @@ GridImage RasterizeTrinary(const OccupancyGrid& grid, int margin) {
     const int j = box.max.y() - row;
     for (int col = 0; col < img.width; ++col) {
       const GridCell& c = grid.At(box.min.x() + col, j);
-      if (!c.known) continue;
+      if (!c.known()) continue;
       img.pixels[static_cast<size_t>(row) * static_cast<size_t>(img.width) +
                  static_cast<size_t>(col)] = c.occupied() ? 0 : 254;
     }
@@ -88,6 +88,7 @@ std::string EncodePngRgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
     throw std::runtime_error("libpng: encoding failed");
   }
   png_set_write_fn(png, &out, PngWrite, PngFlush);
+  png_set_compression_level(png, 3);
   png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);

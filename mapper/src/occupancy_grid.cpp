@@ -17,8 +17,8 @@ const GridCell OccupancyGrid::kUnknown{};
 
 namespace {
 
-std::int16_t QuantizedLogit(double p) {
-  return static_cast<std::int16_t>(std::lround(std::log(p / (1.0 - p)) * kLogOddsScale));
+int QuantizedLogit(double p) {
+  return static_cast<int>(std::lround(std::log(p / (1.0 - p)) * kLogOddsScale));
 }
 
 // Calls f(i, j) for each cell of the 8-connected digital line from a to b, both included.
@@ -61,11 +61,14 @@ std::int64_t PackKey(int i, int j) {
 // traversal enters another tile. The grid must already cover every cell written.
 class TileCursor {
  public:
-  explicit TileCursor(OccupancyGrid& g) : g_(g) {}
+  // The layout is copied into members of the cursor: cell writes are through int8 (which may
+  // alias anything), so reading it from the grid would be reloaded after every write.
+  explicit TileCursor(OccupancyGrid& g)
+      : g_(g), x0_(g.tile_x0_), y0_(g.tile_y0_), w_(g.tiles_w_) {}
   GridCell& At(int i, int j) {
-    const int tx = (i >> kTileBits) - g_.tile_x0_;
-    const int ty = (j >> kTileBits) - g_.tile_y0_;
-    const size_t index = static_cast<size_t>(ty * g_.tiles_w_ + tx);
+    const int tx = (i >> kTileBits) - x0_;
+    const int ty = (j >> kTileBits) - y0_;
+    const size_t index = static_cast<size_t>(ty * w_ + tx);
     if (index != index_) {
       tile_ = g_.OwnTile(index);
       index_ = index;
@@ -75,6 +78,7 @@ class TileCursor {
 
  private:
   OccupancyGrid& g_;
+  const int x0_, y0_, w_;
   size_t index_ = static_cast<size_t>(-1);
   Tile* tile_ = nullptr;
 };
@@ -100,6 +104,7 @@ Tile* OccupancyGrid::OwnTile(size_t index) {
   } else if (t.use_count() > 1) {
     t = std::make_shared<Tile>(*t);
   }
+  raw_[index] = t.get();
   return t.get();
 }
 
@@ -129,6 +134,8 @@ void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Ar
       grown[static_cast<size_t>((y + tile_y0_ - ny0) * nw + (x + tile_x0_ - nx0))] =
           std::move(tiles_[static_cast<size_t>(y * tiles_w_ + x)]);
   tiles_ = std::move(grown);
+  raw_.resize(tiles_.size());
+  for (size_t k = 0; k < tiles_.size(); ++k) raw_[k] = tiles_[k].get();
   tile_x0_ = nx0;
   tile_y0_ = ny0;
   tiles_w_ = nw;
@@ -164,18 +171,40 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
     ForEachLineCell(o.x(), o.y(), e.x(), e.y(), [&](int i, int j) {
       if (is_hit && i == e.x() && j == e.y()) return;
       GridCell& c = cursor.At(i, j);
-      const std::int16_t before = c.log_odds;
-      c.log_odds = std::max<std::int16_t>(static_cast<std::int16_t>(before + miss_), min_);
-      c.known = 1;
+      const int before = c.log_odds;
+      c.log_odds = static_cast<std::int8_t>(std::max(before + miss_, min_));
+      c.field |= GridCell::kKnownBit;
       if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
     });
     if (is_hit) {
       GridCell& c = cursor.At(e.x(), e.y());
-      const std::int16_t before = c.log_odds;
-      c.log_odds = std::min<std::int16_t>(static_cast<std::int16_t>(before + hit_), max_);
-      c.known = 1;
+      const int before = c.log_odds;
+      c.log_odds = static_cast<std::int8_t>(std::min(before + hit_, max_));
+      c.field |= GridCell::kKnownBit;
       if (before <= 0 && c.log_odds > 0) flipped.push_back(e);
     }
+  }
+  RepairField(flipped);
+}
+
+void OccupancyGrid::IntegrateHits(const std::vector<Eigen::Vector2d>& endpoints) {
+  if (endpoints.empty()) return;
+  std::vector<Eigen::Array2i> cells(endpoints.size());
+  Eigen::Array2i lo = WorldToCell(endpoints[0]), hi = lo;
+  for (size_t k = 0; k < endpoints.size(); ++k) {
+    cells[k] = WorldToCell(endpoints[k]);
+    lo = lo.min(cells[k]);
+    hi = hi.max(cells[k]);
+  }
+  EnsureCovers(lo - params_.field_radius, hi + params_.field_radius);
+  std::vector<Eigen::Array2i> flipped;
+  TileCursor cursor(*this);
+  for (const Eigen::Array2i& e : cells) {
+    GridCell& c = cursor.At(e.x(), e.y());
+    const int before = c.log_odds;
+    c.log_odds = static_cast<std::int8_t>(std::min(before + hit_, max_));
+    c.field |= GridCell::kKnownBit;
+    if (before <= 0 && c.log_odds > 0) flipped.push_back(e);
   }
   RepairField(flipped);
 }
@@ -183,19 +212,23 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
 void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   if (changed.empty()) return;
   const int r = params_.field_radius;
-  std::vector<std::int64_t> keys;
-  keys.reserve(changed.size() * static_cast<size_t>((2 * r + 1) * (2 * r + 1)));
   Eigen::Array2i lo = changed.front(), hi = changed.front();
   for (const auto& c : changed) {
     lo = lo.min(c);
     hi = hi.max(c);
+  }
+  EnsureCovers(lo - r, hi + r);
+  TileCursor cursor(*this);
+  // A cell that became free can raise its neighbours' distances: recompute its window from the
+  // (final) occupancy. A cell that became occupied can only lower them: push the new minimum.
+  std::vector<std::int64_t> keys;
+  for (const auto& c : changed) {
+    if (At(c).occupied()) continue;
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di) keys.push_back(PackKey(c.x() + di, c.y() + dj));
   }
-  EnsureCovers(lo - r, hi + r);
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  TileCursor cursor(*this);
   for (const std::int64_t key : keys) {
     const int i = static_cast<int>(key >> 32);
     const int j = static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff));
@@ -203,7 +236,20 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di)
         if (At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
-    if (At(i, j).dist2 != best) cursor.At(i, j).dist2 = static_cast<std::uint8_t>(best);
+    if (At(i, j).dist2() != best) {
+      GridCell& cell = cursor.At(i, j);
+      cell.field = static_cast<std::uint8_t>((cell.field & GridCell::kKnownBit) | best);
+    }
+  }
+  for (const auto& c : changed) {
+    if (!At(c).occupied()) continue;
+    for (int dj = -r; dj <= r; ++dj)
+      for (int di = -r; di <= r; ++di) {
+        const int d2 = di * di + dj * dj;
+        if (At(c.x() + di, c.y() + dj).dist2() <= d2) continue;
+        GridCell& cell = cursor.At(c.x() + di, c.y() + dj);
+        cell.field = static_cast<std::uint8_t>((cell.field & GridCell::kKnownBit) | d2);
+      }
   }
 }
 
@@ -215,7 +261,7 @@ CellBox OccupancyGrid::KnownBounds() const {
       const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
       if (!t) continue;
       for (int k = 0; k < kTileSize * kTileSize; ++k) {
-        if (!t->cells[static_cast<size_t>(k)].known) continue;
+        if (!t->cells[static_cast<size_t>(k)].known()) continue;
         const Eigen::Array2i c((tile_x0_ + tx) * kTileSize + (k & kTileMask),
                                (tile_y0_ + ty) * kTileSize + (k >> kTileBits));
         if (!any) {

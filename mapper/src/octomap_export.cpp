@@ -1,6 +1,9 @@
-// Adapter to OctoMap (Hornung et al., Autonomous Robots 2013): the only file that includes it.
+// Adapter to OctoMap (Hornung et al., "OctoMap: an efficient probabilistic 3D mapping framework
+// based on octrees", Autonomous Robots 2013): the only file that includes it.
 #include <octomap/OcTree.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "mapper/error.h"
@@ -8,24 +11,30 @@
 
 namespace rbpf::mapper {
 
+// Occupied cells become columns of occupied voxels from the floor to height_m; free cells become
+// two free voxels at the floor (a full 2x2x2 block under 2x2 free cells, so OctoMap prunes free
+// space into large nodes). The tree is pruned every 64 rows to bound memory while it is built.
 void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string& file) {
   const double res = grid.resolution();
   octomap::OcTree tree(res);
   const CellBox box = grid.KnownBounds();
-  const int layers = std::max(1, static_cast<int>(std::lround(height_m / res)));
+  const int layers = std::max(2, static_cast<int>(std::lround(height_m / res)));
+  auto z = [&](int k) { return static_cast<float>((k + 0.5) * res); };
   if (!box.empty()) {
-    for (int j = box.min.y(); j <= box.max.y(); ++j)
+    for (int j = box.min.y(); j <= box.max.y(); ++j) {
       for (int i = box.min.x(); i <= box.max.x(); ++i) {
         const GridCell& c = grid.At(i, j);
-        if (!c.known) continue;
+        if (!c.known()) continue;
         const float x = static_cast<float>((i + 0.5) * res), y = static_cast<float>((j + 0.5) * res);
         if (c.occupied()) {
-          for (int k = 0; k < layers; ++k)
-            tree.updateNode(octomap::point3d(x, y, static_cast<float>((k + 0.5) * res)), true, true);
+          for (int k = 0; k < layers; ++k) tree.updateNode(octomap::point3d(x, y, z(k)), true, true);
         } else {
-          tree.updateNode(octomap::point3d(x, y, static_cast<float>(0.5 * res)), false, true);
+          tree.updateNode(octomap::point3d(x, y, z(0)), false, true);
+          tree.updateNode(octomap::point3d(x, y, z(1)), false, true);
         }
       }
+      if ((j - box.min.y()) % 64 == 63) tree.prune();
+    }
   }
   tree.updateInnerOccupancy();
   tree.prune();

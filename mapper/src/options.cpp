@@ -50,9 +50,13 @@ void MapperOptions::Validate() const {
   Require(proposal.xy_range_m > 0.0, "proposal.xyRange", "must be > 0");
   Require(proposal.theta_range_rad > 0.0, "proposal.thetaRange", "must be > 0");
   Require(proposal.min_beams >= 0, "proposal.minBeams", "must be >= 0");
+  Require(proposal.start_spread >= 0.0 && proposal.start_spread <= 10.0, "proposal.startSpread",
+          "must be in [0, 10]");
   Require(odometry_correction.min_sigma_xy_m > 0.0, "odometryCorrection.minSigmaXy", "must be > 0");
   Require(odometry_correction.min_sigma_theta_rad > 0.0, "odometryCorrection.minSigmaTheta",
           "must be > 0");
+  Require(odometry_correction.beam_stride >= 1, "odometryCorrection.beamStride", "must be >= 1");
+  Require(odometry_correction.window >= 1, "odometryCorrection.window", "must be >= 1");
   Require(linear_update_m >= 0.0, "linearUpdate", "must be >= 0");
   Require(angular_update_rad >= 0.0, "angularUpdate", "must be >= 0");
   Require(resample_threshold >= 0.0 && resample_threshold <= 1.0, "resampleThreshold",
@@ -102,10 +106,13 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
   o.str = cfg.GetDouble("str");
   o.stt = cfg.GetDouble("stt");
   o.proposal = {cfg.GetInt("proposal.samples"), cfg.GetDouble("proposal.xyRange"),
-                cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams")};
+                cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams"),
+                cfg.GetDouble("proposal.startSpread")};
   o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
                            cfg.GetDouble("odometryCorrection.minSigmaXy"),
-                           cfg.GetDouble("odometryCorrection.minSigmaTheta")};
+                           cfg.GetDouble("odometryCorrection.minSigmaTheta"),
+                           cfg.GetInt("odometryCorrection.window"),
+                           cfg.GetInt("odometryCorrection.beamStride")};
   o.linear_update_m = cfg.GetDouble("linearUpdate");
   o.angular_update_rad = cfg.GetDouble("angularUpdate");
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");

@@ -44,10 +44,13 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
       threads_(options.threads > 0 ? options.threads : omp_get_num_procs()),
       matcher_(options),
       motion_(options.srr, options.srt, options.str, options.stt),
+      start_spread_(options.srr * options.proposal.start_spread, options.srt * options.proposal.start_spread,
+                    options.str * options.proposal.start_spread, options.stt * options.proposal.start_spread, 0.0, 0.0),
       correction_prior_(options.srr, options.srt, options.str, options.stt,
                         options.odometry_correction.min_sigma_xy_m,
                         options.odometry_correction.min_sigma_theta_rad),
-      proposal_(options, matcher_, motion_) {
+      proposal_(options, matcher_, motion_),
+      laser_odometry_(std::make_unique<LaserOdometry>(options, matcher_, correction_prior_)) {
   particles_.assign(static_cast<size_t>(options.particles),
                     Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, 0.0, nullptr});
 }
@@ -64,23 +67,14 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     const Pose2 step = Between(last_offered_odom_, scan.odom);
     linear_since_ += step.translation().norm();
     angular_since_ += std::abs(step.theta);
-    corrected_ = corrected_ * step;
-    if (options_.odometry_correction.enabled && (step.translation().norm() > 1e-6 || std::abs(step.theta) > 1e-6)) {
-      // MAP pose of this scan: observation log-likelihood plus the motion prior of this step,
-      // so that directions the scan does not constrain (a corridor) stay with the odometry.
-      const Pose2 before = corrected_ * step.inverse();
-      const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
-      const OccupancyGrid& map = best().map;
-      const MatchScore at_start = matcher_.Evaluate(map, corrected_, points);
-      if (at_start.valid_beams >= options_.proposal.min_beams) {
-        corrected_ = matcher_.Climb(corrected_, [&](const Pose2& x) {
-          return matcher_.Evaluate(map, x, points).log_likelihood +
-                 correction_prior_.LogDensity(before, step, x);
-        });
-      }
+    if (options_.odometry_correction.enabled &&
+        (step.translation().norm() > 1e-6 || std::abs(step.theta) > 1e-6)) {
+      corrected_ = laser_odometry_->Track(scan, step, Pose2{});
       ++stats_.corrections;
     }
   }
+  if (!started_ && options_.odometry_correction.enabled)
+    corrected_ = laser_odometry_->Track(scan, Pose2{}, scan.odom);
   last_offered_odom_ = scan.odom;
   const bool due = !started_ || linear_since_ >= options_.linear_update_m ||
                    angular_since_ >= options_.angular_update_rad ||
@@ -111,15 +105,21 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     for (int i = 1; i < n; ++i) particles_[static_cast<size_t>(i)] = first;
     started_ = true;
   } else {
-    const Pose2 u = options_.odometry_correction.enabled ? Between(corrected_at_update_, corrected_)
-                                                 : Between(last_processed_odom_, scan.odom);
+    const Pose2 u = Between(last_processed_odom_, scan.odom);
+    const Pose2 u_start = options_.odometry_correction.enabled
+                              ? Between(corrected_at_update_, corrected_)
+                              : u;
     const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
     std::vector<char> fell_back(static_cast<size_t>(n), 0);
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
     for (int i = 0; i < n; ++i) {
       Particle& p = particles_[static_cast<size_t>(i)];
       std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(i)));
-      const ProposalDraw d = proposal_.Draw(p.map, p.pose, u, points, rng);
+      // Each particle starts its search from its own draw of a narrowed motion model around the
+      // prediction (GMapping's drawFromMotion + optimize, with the spread scaled by
+      // proposal.startSpread): diverse where the scan is ambiguous, yet within the basin.
+      const Pose2 start = start_spread_.Sample(p.pose, u_start, rng);
+      const ProposalDraw d = proposal_.Draw(p.map, p.pose, u, start, points, rng);
       p.pose = d.pose;
       p.log_weight += d.log_weight_increment;
       fell_back[static_cast<size_t>(i)] = d.fallback;
@@ -155,10 +155,11 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     }
   }
   last_processed_odom_ = scan.odom;
-  corrected_ = corrected_at_update_ = best().pose;
+  corrected_at_update_ = corrected_;
   last_processed_time_ = scan.timestamp_s;
   linear_since_ = angular_since_ = 0.0;
   ++stats_.updates;
+  stats_.peak_live_tiles = std::max(stats_.peak_live_tiles, Tile::live.load());
   return true;
 }
 

@@ -15,23 +15,24 @@ constexpr float kNullLikelihood = -0.5f;  // GMapping's nullLikelihood
 
 ScanMatcher::ScanMatcher(const MapperOptions& options) : options_(options) {
   const double r2 = options.delta_m * options.delta_m;
-  for (int code = 0; code < 256; ++code) {
+  for (int byte = 0; byte < 256; ++byte) {  // indexed by GridCell::field (known bit ignored)
+    const int code = byte & 0x7f;
     if (code == GridCell::kFar) {
-      score_lut_[static_cast<size_t>(code)] = 0.0f;
-      ll_lut_[static_cast<size_t>(code)] = kNullLikelihood;
+      score_lut_[static_cast<size_t>(byte)] = 0.0f;
+      ll_lut_[static_cast<size_t>(byte)] = kNullLikelihood;
     } else {
       const double d2 = code * r2;
-      score_lut_[static_cast<size_t>(code)] = static_cast<float>(std::exp(-d2 / options.sigma));
+      score_lut_[static_cast<size_t>(byte)] = static_cast<float>(std::exp(-d2 / options.sigma));
       // Never below the no-hit value: a far hit must not score worse than no hit.
-      ll_lut_[static_cast<size_t>(code)] =
+      ll_lut_[static_cast<size_t>(byte)] =
           std::max(kNullLikelihood, static_cast<float>(-d2 / options.lsigma));
     }
   }
 }
 
-std::vector<Eigen::Vector2f> ScanMatcher::MatchPoints(const LaserScan& scan) const {
+std::vector<Eigen::Vector2f> ScanMatcher::MatchPoints(const LaserScan& scan, int skip) const {
   std::vector<Eigen::Vector2f> pts;
-  const size_t stride = static_cast<size_t>(options_.lskip) + 1;
+  const size_t stride = static_cast<size_t>(skip < 0 ? options_.lskip : skip) + 1;
   pts.reserve(scan.ranges_m.size() / stride + 1);
   for (size_t i = 0; i < scan.ranges_m.size(); i += stride) {
     const double r = scan.ranges_m[i];
@@ -43,8 +44,19 @@ std::vector<Eigen::Vector2f> ScanMatcher::MatchPoints(const LaserScan& scan) con
   return pts;
 }
 
-MatchScore ScanMatcher::Evaluate(const OccupancyGrid& grid, const Pose2& pose,
-                                 const std::vector<Eigen::Vector2f>& points) const {
+namespace {
+
+// floor() without a libm call (baseline x86-64 has no SSE4.1 rounding instruction).
+inline int FastFloor(float x) {
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i));
+}
+
+}  // namespace
+
+template <bool kWithLikelihood>
+MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
+                                     const std::vector<Eigen::Vector2f>& points) const {
   const float inv = static_cast<float>(1.0 / grid.resolution());
   const float c = static_cast<float>(std::cos(pose.theta));
   const float s = static_cast<float>(std::sin(pose.theta));
@@ -52,29 +64,58 @@ MatchScore ScanMatcher::Evaluate(const OccupancyGrid& grid, const Pose2& pose,
   const float ox = static_cast<float>(pose.x) * inv - 0.5f;
   const float oy = static_cast<float>(pose.y) * inv - 0.5f;
   const float cs = c * inv, ss = s * inv;
-  double score = 0.0, ll = 0.0;
+  float score = 0.0f, ll = 0.0f;
   int valid = 0;
   for (const Eigen::Vector2f& p : points) {
     const float gx = ox + cs * p.x() - ss * p.y();
     const float gy = oy + ss * p.x() + cs * p.y();
-    const float fx0 = std::floor(gx), fy0 = std::floor(gy);
-    const int i = static_cast<int>(fx0), j = static_cast<int>(fy0);
-    const float fx = gx - fx0, fy = gy - fy0;
-    const std::uint8_t d00 = grid.At(i, j).dist2, d10 = grid.At(i + 1, j).dist2;
-    const std::uint8_t d01 = grid.At(i, j + 1).dist2, d11 = grid.At(i + 1, j + 1).dist2;
+    const int i = FastFloor(gx), j = FastFloor(gy);
+    const float fx = gx - static_cast<float>(i), fy = gy - static_cast<float>(j);
+    std::uint8_t d00, d10, d01, d11;
+    if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
+      // All four corners in one tile: one lookup.
+      const Tile* t = grid.TileAt(i, j);
+      if (!t) {  // nothing mapped here: the beam scores 0 and the null likelihood
+        if (kWithLikelihood) ll += kNullLikelihood;
+        continue;
+      }
+      const GridCell* cell =
+          &t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+      d00 = cell[0].field;
+      d10 = cell[1].field;
+      d01 = cell[kTileSize].field;
+      d11 = cell[kTileSize + 1].field;
+    } else {
+      d00 = grid.At(i, j).field;
+      d10 = grid.At(i + 1, j).field;
+      d01 = grid.At(i, j + 1).field;
+      d11 = grid.At(i + 1, j + 1).field;
+    }
     const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
     score += w00 * score_lut_[d00] + w10 * score_lut_[d10] + w01 * score_lut_[d01] +
              w11 * score_lut_[d11];
-    ll += w00 * ll_lut_[d00] + w10 * ll_lut_[d10] + w01 * ll_lut_[d01] + w11 * ll_lut_[d11];
-    valid += (d00 & d10 & d01 & d11) != GridCell::kFar;
+    if (kWithLikelihood) {
+      ll += w00 * ll_lut_[d00] + w10 * ll_lut_[d10] + w01 * ll_lut_[d01] + w11 * ll_lut_[d11];
+      valid += ((d00 & d10 & d01 & d11) & 0x7f) != GridCell::kFar;
+    }
   }
   return {score, ll, valid};
+}
+
+MatchScore ScanMatcher::Evaluate(const OccupancyGrid& grid, const Pose2& pose,
+                                 const std::vector<Eigen::Vector2f>& points) const {
+  return EvaluateImpl<true>(grid, pose, points);
+}
+
+double ScanMatcher::Score(const OccupancyGrid& grid, const Pose2& pose,
+                          const std::vector<Eigen::Vector2f>& points) const {
+  return EvaluateImpl<false>(grid, pose, points).score;
 }
 
 Pose2 ScanMatcher::Optimize(const OccupancyGrid& grid, const Pose2& start,
                             const std::vector<Eigen::Vector2f>& points, MatchScore* at_mode) const {
   const Pose2 mode =
-      Climb(start, [&](const Pose2& x) { return Evaluate(grid, x, points).score; });
+      Climb(start, [&](const Pose2& x) { return Score(grid, x, points); });
   if (at_mode) *at_mode = Evaluate(grid, mode, points);
   return mode;
 }

@@ -41,8 +41,8 @@ TEST(OccupancyGrid, GrowsInEveryDirection) {
   EXPECT_TRUE(g.At(g.WorldToCell({55.0, 2.0})).occupied());
   EXPECT_TRUE(g.At(g.WorldToCell({1.0, 70.0})).occupied());
   EXPECT_FALSE(g.At(g.WorldToCell({27.5, 1.0})).occupied());
-  EXPECT_TRUE(g.At(g.WorldToCell({27.5, 1.0})).known);
-  EXPECT_FALSE(g.At(g.WorldToCell({-200.0, 300.0})).known);  // outside: unknown, no allocation
+  EXPECT_TRUE(g.At(g.WorldToCell({27.5, 1.0})).known());
+  EXPECT_FALSE(g.At(g.WorldToCell({-200.0, 300.0})).known());  // outside: unknown, no allocation
 }
 
 TEST(OccupancyGrid, WorldCellRoundTrip) {
@@ -59,9 +59,9 @@ TEST(OccupancyGrid, NonHitBeamsOnlyClear) {
   OccupancyGrid g(Params());
   g.IntegrateScan({0.0, 0.0}, {{5.0, 0.0}}, {false});
   const Eigen::Array2i end = g.WorldToCell({5.0, 0.0});
-  EXPECT_TRUE(g.At(end).known);
+  EXPECT_TRUE(g.At(end).known());
   EXPECT_LT(g.At(end).log_odds, 0);
-  EXPECT_EQ(g.At(end).dist2, GridCell::kFar);
+  EXPECT_EQ(g.At(end).dist2(), GridCell::kFar);
 }
 
 TEST(OccupancyGrid, LogOddsClampAndProbability) {
@@ -129,7 +129,7 @@ TEST(OccupancyGrid, FieldMatchesBruteForce) {
       for (int dj = -r; dj <= r; ++dj)
         for (int di = -r; di <= r; ++di)
           if (g.At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
-      ASSERT_EQ(g.At(i, j).dist2, best) << i << "," << j;
+      ASSERT_EQ(g.At(i, j).dist2(), best) << i << "," << j;
       occupied += g.At(i, j).occupied();
     }
   EXPECT_GT(occupied, 100);

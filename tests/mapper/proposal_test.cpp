@@ -62,15 +62,22 @@ TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
   std::mt19937_64 rng(9);
   ASSERT_EQ(proposal.offsets().size(), static_cast<size_t>(o.proposal.samples));
   for (int k = 0; k < 20; ++k) {
-    const ProposalDraw d = proposal.Draw(map, prev, u_odom, pts, rng);
+    const ProposalDraw d = proposal.Draw(map, prev, u_odom, prev * u_odom, pts, rng);
     ASSERT_FALSE(d.fallback);
     EXPECT_NEAR(d.mode.x, truth.x, 0.03);
     EXPECT_NEAR(d.mode.y, truth.y, 0.03);
     EXPECT_NEAR(d.pose.x, truth.x, 0.1);
     EXPECT_NEAR(d.pose.y, truth.y, 0.1);
     EXPECT_NEAR(NormalizeAngle(d.pose.theta - truth.theta), 0.0, 0.03);
+    // The weight: (V/K) Σ_j p(z|x_j)^(1/ogain) p(x_j|prev,u), recomputed here.
     const double volume = 8.0 * o.proposal.xy_range_m * o.proposal.xy_range_m * o.proposal.theta_range_rad;
-    EXPECT_NEAR(d.log_weight_increment, d.fit.log_eta + std::log(volume / o.proposal.samples), 1e-9);
+    double eta = 0.0;
+    for (const Eigen::Vector3d& off : proposal.offsets()) {
+      const Pose2 xj{d.mode.x + off.x(), d.mode.y + off.y(), NormalizeAngle(d.mode.theta + off.z())};
+      eta += std::exp(matcher.Evaluate(map, xj, pts).log_likelihood / o.ogain +
+                      motion.LogDensity(prev, u_odom, xj));
+    }
+    EXPECT_NEAR(d.log_weight_increment, std::log(eta * volume / o.proposal.samples), 1e-6);
     EXPECT_GT(d.fit.cov.determinant(), 0.0);
   }
 }
@@ -83,7 +90,7 @@ TEST(ImprovedProposal, FallsBackOnAnEmptyMap) {
   const ImprovedProposal proposal(o, matcher, motion);
   const auto pts = matcher.MatchPoints(testing::MakeScan(testing::TestRoom(), {}, {}, 0.0));
   std::mt19937_64 rng(1);
-  const ProposalDraw d = proposal.Draw(empty, {}, {1.0, 0.0, 0.0}, pts, rng);
+  const ProposalDraw d = proposal.Draw(empty, {}, {1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, pts, rng);
   EXPECT_TRUE(d.fallback);
   EXPECT_NEAR(d.pose.x, 1.0, 0.6);
 }

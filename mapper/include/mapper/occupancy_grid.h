@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -10,24 +11,33 @@
 
 namespace rbpf::mapper {
 
-// One cell: quantized log-odds, an "observed" flag and the likelihood field (squared distance,
-// in cells², from this cell's centre to the nearest occupied cell within the field radius).
+// One cell in two bytes: quantized log-odds, and one byte holding an "observed" flag (bit 7) and
+// the likelihood field (bits 0-6: squared distance, in cells², from this cell's centre to the
+// nearest occupied cell within the field radius; kFar if none).
 struct GridCell {
-  static constexpr std::uint8_t kFar = 255;  // no occupied cell within the field radius
-  std::int16_t log_odds = 0;                  // log-odds * kLogOddsScale
-  std::uint8_t dist2 = kFar;
-  std::uint8_t known = 0;
+  static constexpr std::uint8_t kFar = 127;
+  static constexpr std::uint8_t kKnownBit = 0x80;
+  std::int8_t log_odds = 0;  // log-odds * kLogOddsScale
+  std::uint8_t field = kFar;
   bool occupied() const { return log_odds > 0; }
+  bool known() const { return (field & kKnownBit) != 0; }
+  std::uint8_t dist2() const { return field & 0x7f; }
 };
-static_assert(sizeof(GridCell) == 4, "cells are packed");
+static_assert(sizeof(GridCell) == 2, "cells are packed");
 
-constexpr double kLogOddsScale = 1000.0;
-constexpr int kTileBits = 5;
-constexpr int kTileSize = 1 << kTileBits;  // 32 x 32 cells per tile
+constexpr double kLogOddsScale = 20.0;  // 0.05 log-odds steps; int8 spans +-6.35
+constexpr int kTileBits = 4;
+constexpr int kTileSize = 1 << kTileBits;  // 16 x 16 cells per tile
 constexpr int kTileMask = kTileSize - 1;
 
 struct Tile {
-  std::array<GridCell, kTileSize * kTileSize> cells;
+  Tile() { live.fetch_add(1, std::memory_order_relaxed); }
+  Tile(const Tile& other) : cells(other.cells) { live.fetch_add(1, std::memory_order_relaxed); }
+  Tile& operator=(const Tile&) = default;
+  ~Tile() { live.fetch_sub(1, std::memory_order_relaxed); }
+  std::array<GridCell, kTileSize * kTileSize> cells{};
+  // Tiles alive in the process (all grids), for memory statistics.
+  static inline std::atomic<long> live{0};
 };
 
 // Inclusive box of cell indices.
@@ -71,11 +81,21 @@ class OccupancyGrid {
     if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
         static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
       return kUnknown;
-    const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
+    const Tile* t = raw_[static_cast<size_t>(ty * tiles_w_ + tx)];
     return t ? t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))]
              : kUnknown;
   }
   const GridCell& At(const Eigen::Array2i& c) const { return At(c.x(), c.y()); }
+
+  // The tile holding cell (i, j), or nullptr if none is allocated there.
+  const Tile* TileAt(int i, int j) const {
+    const int tx = (i >> kTileBits) - tile_x0_;
+    const int ty = (j >> kTileBits) - tile_y0_;
+    if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
+        static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
+      return nullptr;
+    return raw_[static_cast<size_t>(ty * tiles_w_ + tx)];
+  }
 
   // Occupancy probability; 0.5 for unknown cells.
   double Probability(int i, int j) const;
@@ -89,6 +109,9 @@ class OccupancyGrid {
   // Beams that are not hits (no return, or clipped at the usable range) only clear free space.
   void IntegrateScan(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& endpoints,
                      const std::vector<bool>& hit);
+
+  // Integrates hits only (no free-space update): each endpoint cell becomes more occupied.
+  void IntegrateHits(const std::vector<Eigen::Vector2d>& endpoints);
 
   // Recomputes the likelihood field of every cell within field_radius of `changed` cells.
   void RepairField(const std::vector<Eigen::Array2i>& changed);
@@ -118,9 +141,10 @@ class OccupancyGrid {
   GridParams params_;
   double resolution_;
   double inv_resolution_;
-  std::int16_t hit_, miss_, min_, max_;
+  int hit_, miss_, min_, max_;
   int tile_x0_ = 0, tile_y0_ = 0, tiles_w_ = 0, tiles_h_ = 0;
   std::vector<std::shared_ptr<Tile>> tiles_;
+  std::vector<const Tile*> raw_;  // tiles_[k].get(), for reads without touching the shared_ptr
 };
 
 }  // namespace rbpf::mapper

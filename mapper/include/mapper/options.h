@@ -28,6 +28,7 @@ struct ProposalOptions {
   double xy_range_m;  // half-width of the sampled box in x and y
   double theta_range_rad;
   int min_beams;  // degenerate-match threshold on valid beams at the mode
+  double start_spread;  // scale of the motion-model spread of each particle's search start
 };
 
 // Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field
@@ -57,6 +58,8 @@ struct MapperOptions {
     bool enabled;               // odometryCorrection.enabled
     double min_sigma_xy_m;      // odometryCorrection.minSigmaXy
     double min_sigma_theta_rad; // odometryCorrection.minSigmaTheta
+    int window;                 // odometryCorrection.window
+    int beam_stride;            // odometryCorrection.beamStride
   } odometry_correction;
   double linear_update_m;            // linearUpdate
   double angular_update_rad;         // angularUpdate

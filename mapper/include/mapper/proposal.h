@@ -32,10 +32,10 @@ struct ProposalDraw {
 };
 
 // The improved proposal of Grisetti, Stachniss, Burgard, IEEE T-RO 2007, Sec. IV:
-// find the scan-match mode x̂ from the odometry prediction; evaluate K poses x_j around it
+// find the scan-match mode x̂ by hill climbing from the prediction; evaluate K poses x_j around it
 // (x̂ plus K−1 points of a Halton sequence filling the box ±(xyRange, xyRange, thetaRange));
-// τ_j = p(z | m, x_j) · p(x_j | x_{t−1}, u) with p(z|·) = exp(log-likelihood / ogain);
-// fit the Gaussian of eq. 16-18, draw x_t from it, and multiply the weight by
+// τ_j = p(z | m, x_j) · p(x_j | x_{t−1}, u) with p(z|·) = exp(log-likelihood / ogain) (GMapping's
+// tempering); fit the Gaussian of eq. 16-18 to τ, draw x_t from it, and multiply the weight by
 // η ≈ ∫ p(z|x) p(x|x_{t−1},u) dx ≈ (V/K) Σ τ_j (eq. 19-20; V the volume of the box).
 // Degenerate matches (fewer than minBeams valid beams at the mode, score ≤ minimumScore, or a
 // likelihood flat over all K samples, or a covariance that is not positive definite) fall back
@@ -45,8 +45,11 @@ class ImprovedProposal {
   ImprovedProposal(const MapperOptions& options, const ScanMatcher& matcher,
                    const MotionModel& motion);
 
+  // `predicted` is where the mode search starts (prev ⊕ odom_increment, or a better guess such
+  // as the laser-odometry prediction); the motion prior is always that of odom_increment.
   ProposalDraw Draw(const OccupancyGrid& map, const Pose2& prev, const Pose2& odom_increment,
-                    const std::vector<Eigen::Vector2f>& points, std::mt19937_64& rng) const;
+                    const Pose2& predicted, const std::vector<Eigen::Vector2f>& points,
+                    std::mt19937_64& rng) const;
 
   const std::vector<Eigen::Vector3d>& offsets() const { return offsets_; }
 

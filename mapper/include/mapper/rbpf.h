@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "mapper/laser_odometry.h"
 #include "mapper/laser_scan.h"
 #include "mapper/motion_model.h"
 #include "mapper/occupancy_grid.h"
@@ -29,16 +30,17 @@ struct FilterStats {
   std::size_t resamples = 0;
   std::size_t corrections = 0;  // scans matched for laser-corrected odometry
   double last_neff = 0.0;
+  long peak_live_tiles = 0;     // most tiles alive at the end of any update
 };
 
 // Rao-Blackwellized particle filter for grid SLAM (Grisetti, Stachniss, Burgard, IEEE T-RO 2007,
 // Table I): per processed scan, each particle draws its pose from the improved proposal, its
 // weight is multiplied by η; when N_eff < resampleThreshold·N the particles are resampled
 // (low variance); then each particle integrates the scan into its own map.
-// With odometryCorrection, every offered scan is first matched once against the best particle's
-// map (laser-corrected odometry, Hähnel et al., IROS 2003) and the filter's motion increments
-// are those corrected poses' increments, so wheel slip between processed scans stays within
-// the matcher's basin. Particles are processed in parallel; every particle of every update draws from its own RNG
+// With odometryCorrection, every offered scan is first tracked by LaserOdometry (Hähnel et al.,
+// IROS 2003); each particle's scan-match search then starts from the laser-odometry prediction
+// (so wheel slip between processed scans stays within the matcher's basin), while the motion
+// prior of the proposal and of the weights remains the raw-odometry model. Particles are processed in parallel; every particle of every update draws from its own RNG
 // stream derived from (seed, update, particle index), so output is independent of thread count.
 class RbpfSlam {
  public:
@@ -64,13 +66,15 @@ class RbpfSlam {
   int threads_;
   ScanMatcher matcher_;
   MotionModel motion_;
+  MotionModel start_spread_;      // the motion model narrowed by proposal.startSpread
   MotionModel correction_prior_;  // the motion model with the odometryCorrection floors
   ImprovedProposal proposal_;
+  std::unique_ptr<LaserOdometry> laser_odometry_;
   std::vector<Particle> particles_;
   FilterStats stats_;
   bool started_ = false;
   Pose2 last_processed_odom_, last_offered_odom_;
-  // Laser-corrected odometry in the best particle's frame: now, and at the last processed scan.
+  // Laser-odometry pose (its own frame): now, and at the last processed scan.
   Pose2 corrected_, corrected_at_update_;
   double last_processed_time_ = 0.0;
   double linear_since_ = 0.0, angular_since_ = 0.0;

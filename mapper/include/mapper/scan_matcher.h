@@ -1,7 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "mapper/laser_scan.h"
@@ -27,11 +29,15 @@ class ScanMatcher {
  public:
   explicit ScanMatcher(const MapperOptions& options);
 
-  // Robot-frame endpoints of the beams used for matching: r < maxUrange, every (lskip+1)-th.
-  std::vector<Eigen::Vector2f> MatchPoints(const LaserScan& scan) const;
+  // Robot-frame endpoints of the beams used for matching: r < maxUrange, every (skip+1)-th
+  // (skip = lskip unless given).
+  std::vector<Eigen::Vector2f> MatchPoints(const LaserScan& scan, int skip = -1) const;
 
   MatchScore Evaluate(const OccupancyGrid& grid, const Pose2& pose,
                       const std::vector<Eigen::Vector2f>& points) const;
+  // Evaluate(...).score alone (what the hill climbing needs), cheaper.
+  double Score(const OccupancyGrid& grid, const Pose2& pose,
+               const std::vector<Eigen::Vector2f>& points) const;
 
   // Hill climbing of the score from `start` (GMapping ScanMatcher::optimize): six moves
   // (±x, ±y in the world frame, ±θ); steps lstep/astep are halved when no move improves, until
@@ -41,36 +47,46 @@ class ScanMatcher {
 
   // The same hill climbing on any objective f(pose) (larger is better), e.g. a MAP objective of
   // log-likelihood plus a motion prior. Returns the local maximum found.
+  // `coarse_levels_skipped` starts at lstep/2^k, astep/2^k with k fewer halvings (same final
+  // resolution), for starts known to be close.
   template <class Objective>
-  Pose2 Climb(const Pose2& start, Objective&& f) const;
+  Pose2 Climb(const Pose2& start, Objective&& f, int coarse_levels_skipped = 0) const;
 
-  // Lookup tables indexed by GridCell::dist2 (exposed for tests).
-  float ScoreOf(std::uint8_t dist2) const { return score_lut_[dist2]; }
-  float LogLikelihoodOf(std::uint8_t dist2) const { return ll_lut_[dist2]; }
+  // Lookup tables indexed by GridCell::field (exposed for tests).
+  float ScoreOf(std::uint8_t field) const { return score_lut_[field]; }
+  float LogLikelihoodOf(std::uint8_t field) const { return ll_lut_[field]; }
 
  private:
+  template <bool kWithLikelihood>
+  MatchScore EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
+                          const std::vector<Eigen::Vector2f>& points) const;
+
   MapperOptions options_;
   std::array<float, 256> score_lut_{};
   std::array<float, 256> ll_lut_{};
 };
 
 template <class Objective>
-Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f) const {
+Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f, int coarse_levels_skipped) const {
   Pose2 current = start;
   double current_value = f(current);
-  double ldelta = options_.lstep_m, adelta = options_.astep_rad;
+  const int skip = std::min(coarse_levels_skipped, options_.iterations);
+  double ldelta = std::ldexp(options_.lstep_m, -skip), adelta = std::ldexp(options_.astep_rad, -skip);
   double best_value = current_value;
-  int refinement = 0;
+  int refinement = skip;
   bool first = true;
+  int came_from = -1;  // index of the move that led here; its opposite is the pose we left
   do {
     if (!first && best_value >= current_value) {
       ++refinement;
       ldelta *= 0.5;
       adelta *= 0.5;
+      came_from = -1;  // new step size: every move is new
     }
     first = false;
     best_value = current_value;
     Pose2 best_local = current;
+    int best_move = -1;
     const Pose2 moves[6] = {
         {current.x + ldelta, current.y, current.theta},
         {current.x - ldelta, current.y, current.theta},
@@ -79,14 +95,17 @@ Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f) const {
         {current.x, current.y, NormalizeAngle(current.theta + adelta)},
         {current.x, current.y, NormalizeAngle(current.theta - adelta)},
     };
-    for (const Pose2& m : moves) {
-      const double v = f(m);
+    for (int m = 0; m < 6; ++m) {
+      if (came_from >= 0 && m == (came_from ^ 1)) continue;  // known to be worse
+      const double v = f(moves[m]);
       if (v > current_value) {
         current_value = v;
-        best_local = m;
+        best_local = moves[m];
+        best_move = m;
       }
     }
     current = best_local;
+    came_from = best_move;
   } while (current_value > best_value || refinement < options_.iterations);
   return current;
 }

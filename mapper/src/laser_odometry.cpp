@@ -1,0 +1,62 @@
+// Laser-corrected odometry: Hähnel, Burgard, Fox, Thrun, IROS 2003, Sec. III (scan matching of
+// each scan against the recent local map, used as the odometry of the particle filter).
+#include "mapper/laser_odometry.h"
+
+#include <cmath>
+
+#include "mapper/rbpf.h"
+
+namespace rbpf::mapper {
+
+LaserOdometry::LaserOdometry(const MapperOptions& options, const ScanMatcher& matcher,
+                             const MotionModel& prior)
+    : options_(options),
+      matcher_(matcher),
+      prior_(prior),
+      active_(GridParamsFrom(options)),
+      next_(GridParamsFrom(options)) {}
+
+void LaserOdometry::Insert(const LaserScan& scan) {
+  const Pose2 laser = pose_ * scan.robot_T_laser;
+  std::vector<Eigen::Vector2d> ends;
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    if (r <= 0.0 || r >= options_.max_range_m || r > options_.max_usable_range_m) continue;
+    const double a = scan.angles_rad[i];
+    ends.push_back(laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
+  }
+  active_.IntegrateHits(ends);
+  next_.IntegrateHits(ends);
+  if (++scans_in_next_ >= options_.odometry_correction.window) {
+    active_ = std::move(next_);
+    next_ = OccupancyGrid(GridParamsFrom(options_));
+    scans_in_next_ = 0;
+  }
+}
+
+Pose2 LaserOdometry::Track(const LaserScan& scan, const Pose2& odom_step, const Pose2& first_pose) {
+  if (!started_) {
+    started_ = true;
+    pose_ = first_pose;
+    Insert(scan);
+    return pose_;
+  }
+  const Pose2 before = pose_;
+  pose_ = pose_ * odom_step;
+  // Every beamStride-th usable beam (independent of lskip, which thins the particles' matching).
+  std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan, /*skip=*/0);
+  const size_t stride = static_cast<size_t>(options_.odometry_correction.beam_stride);
+  size_t kept = 0;
+  for (size_t k = 0; k < points.size(); k += stride) points[kept++] = points[k];
+  points.resize(kept);
+  if (matcher_.Evaluate(active_, pose_, points).valid_beams >= options_.proposal.min_beams) {
+    pose_ = matcher_.Climb(pose_, [&](const Pose2& x) {
+      return matcher_.Evaluate(active_, x, points).log_likelihood +
+             prior_.LogDensity(before, odom_step, x);
+    });
+  }
+  Insert(scan);
+  return pose_;
+}
+
+}  // namespace rbpf::mapper
