@@ -44,7 +44,8 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& value_flags,
 }
 
 bool Args::Has(const std::string& flag) const {
-  return std::any_of(values_.begin(), values_.end(), [&](const auto& p) { return p.first == flag; });
+  return std::any_of(values_.begin(), values_.end(),
+                     [&](const auto& p) { return p.first == flag; });
 }
 
 std::string Args::Get(const std::string& flag, const std::string& fallback) const {

@@ -13,13 +13,15 @@ constexpr const char* kUsage =
     "Relation metric of Kuemmerle et al. 2009 over a trajectory of 'timestamp x y theta' lines.\n";
 
 int Run(int argc, char** argv) {
-  const rbpf::apps::Args args(argc, argv, {"--relations", "--trajectory"}, {"--json", "--help", "-h"});
+  const rbpf::apps::Args args(argc, argv, {"--relations", "--trajectory"},
+                              {"--json", "--help", "-h"});
   if (args.Has("--help") || args.Has("-h")) {
     std::cout << kUsage;
     return 0;
   }
   if (!args.Has("--relations") || !args.Has("--trajectory"))
-    throw rbpf::mapper::InputError(std::string("usage: --relations and --trajectory are required\n") + kUsage);
+    throw rbpf::mapper::InputError(
+        std::string("usage: --relations and --trajectory are required\n") + kUsage);
   const auto rel = rbpf::mapper::ReadRelations(args.Get("--relations"));
   const auto traj = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
   const auto r = rbpf::mapper::EvaluateRelations(rel, traj);

@@ -1,8 +1,8 @@
 // rbpf-slam: runs the RBPF mapper over a CARMEN log and writes map, trajectory and figures.
 #include <chrono>
-#include <memory>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "cli.h"
@@ -38,9 +38,9 @@ std::string Json(double v) {
 }
 
 int Run(int argc, char** argv) {
-  const apps::Args args(argc, argv,
-                        {"--log", "--config", "--set", "--particles", "--seed", "--threads", "--out"},
-                        {"--strict", "--help", "-h"});
+  const apps::Args args(
+      argc, argv, {"--log", "--config", "--set", "--particles", "--seed", "--threads", "--out"},
+      {"--strict", "--help", "-h"});
   if (args.Has("--help") || args.Has("-h")) {
     std::cout << kUsage;
     return 0;
@@ -93,7 +93,8 @@ int Run(int argc, char** argv) {
   std::vector<Pose2> by_step(path.size());
   for (const auto* n : path) by_step[static_cast<size_t>(n->step())] = n->pose();
   std::ostringstream traj;
-  traj << "# timestamp x y theta (best particle; unprocessed scans: last processed pose + odometry)\n";
+  traj << "# timestamp x y theta (best particle; unprocessed scans: last processed pose + "
+          "odometry)\n";
   Pose2 anchor_pose, anchor_odom;
   char line[160];
   for (const ScanRecord& r : records) {
@@ -147,7 +148,8 @@ int Run(int argc, char** argv) {
   std::printf("cpu %.2f s, ", cpu);
   std::printf("wall %.2f s, realtime factor %.1f, peak RSS %.1f MB (%.1f MB before writing maps)\n",
               wall, (t_max - t_min) / std::max(wall, 1e-9), rss, filter_rss);
-  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json}\n", out.c_str());
+  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json}\n",
+              out.c_str());
   return 0;
 }
 

@@ -16,16 +16,19 @@ row() {  # row NAME LOG FLAGS...
 import json, sys
 name, log, stats, err = sys.argv[1], sys.argv[2], json.load(open(sys.argv[3])), json.loads(sys.argv[4])
 t = err["translation_m"]; r = err["rotation_deg"]
-print(f"| {name} | {log} | {stats['particles']} | {stats['scans_processed']} | "
+print(f"| {name} | {stats['particles']} | {stats['scans_processed']} | "
       f"{t['mean']:.4f} ± {t['std']:.4f} (max {t['max']:.3f}) | {r['mean']:.2f} ± {r['std']:.2f} | "
-      f"{stats['wall_s']:.2f} | {stats['peak_rss_mb']:.1f} | {stats['resamples']} | {stats['proposal_fallbacks']} |")
+      f"{stats['wall_s']:.2f} | {stats['cpu_s']:.2f} | {stats['peak_rss_mb_filter']:.1f} | "
+      f"{stats['peak_rss_mb']:.1f} | {stats['resamples']} | {stats['proposal_fallbacks']} |", flush=True)
 PY
 }
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo none)"
-echo "| run | log | particles | updates | translational error [m] | rotational error [deg] | wall [s] | peak RSS [MB] | resamples | fallbacks |"
-echo "|---|---|---|---|---|---|---|---|---|---|"
-row intel-30 intel
-row fr079-30 fr079
+echo "| run | particles | updates | translational error [m] | rotational error [deg] | wall [s] | CPU [s] | peak RSS, filter [MB] | peak RSS, with exports [MB] | resamples | fallbacks |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+for seed in 1 2 3 4 5; do
+  row intel-30-seed$seed intel --seed $seed
+  row fr079-30-seed$seed fr079 --seed $seed
+done
 row intel-30-1thread intel --threads 1
 if [ "${1:-}" = "--scale" ]; then
   row intel-100 intel --particles 100

@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(mapper_tests
   mapper/carmen_log_test.cpp
+  mapper/map_io_test.cpp
   mapper/motion_model_test.cpp
   mapper/occupancy_grid_test.cpp
   mapper/options_test.cpp
@@ -15,7 +16,7 @@ target_include_directories(mapper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mapper_tests PRIVATE
   RBPF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   RBPF_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(mapper_tests PRIVATE rbpf::mapper rbpf_warnings GTest::gmock GTest::gtest_main)
+target_link_libraries(mapper_tests PRIVATE rbpf::mapper rbpf_warnings octomap::octomap GTest::gmock GTest::gtest_main)
 gtest_discover_tests(mapper_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 # The command-line tools: bad input is one clear line and exit code 2.

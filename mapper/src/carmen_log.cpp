@@ -42,8 +42,7 @@ size_t Count(std::string_view tok, const char* field) {
   long long v = 0;
   const auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
   if (ec != std::errc() || p != tok.data() + tok.size() || v < 0 || v > 100000)
-    throw std::invalid_argument(std::string(field) + " is not a count: '" + std::string(tok) +
-                                "'");
+    throw std::invalid_argument(std::string(field) + " is not a count: '" + std::string(tok) + "'");
   return static_cast<size_t>(v);
 }
 
@@ -108,7 +107,8 @@ CarmenReader::CarmenReader(const std::string& path, const CarmenReaderOptions& o
   if (!in_) throw InputError(path + ": cannot open log file");
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a log");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a log");
   if (!ec && size > 0) file_size_ = static_cast<double>(size);
 }
 

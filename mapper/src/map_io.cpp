@@ -52,9 +52,8 @@ GridImage RasterizeTrinary(const OccupancyGrid& grid, int margin) {
 }
 
 void WriteMapServer(const GridImage& image, const std::string& dir, const std::string& stem) {
-  std::string pgm = "P5\n# CREATOR: rbpf-explore " + std::to_string(image.resolution) +
-                    " m/pix\n" + std::to_string(image.width) + " " +
-                    std::to_string(image.height) + "\n255\n";
+  std::string pgm = "P5\n# CREATOR: rbpf-explore " + std::to_string(image.resolution) + " m/pix\n" +
+                    std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
   pgm.append(reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size());
   WriteFileAtomic(dir + "/" + stem + ".pgm", pgm);
   char origin[128];
@@ -94,7 +93,8 @@ std::string EncodePngRgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
                PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < h; ++y)
-    png_write_row(png, const_cast<png_bytep>(&rgb[static_cast<size_t>(y) * static_cast<size_t>(w) * 3]));
+    png_write_row(png,
+                  const_cast<png_bytep>(&rgb[static_cast<size_t>(y) * static_cast<size_t>(w) * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
@@ -114,7 +114,8 @@ void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const s
     const int col = static_cast<int>(std::floor((x - image.origin_x) / image.resolution));
     const int row = h - 1 - static_cast<int>(std::floor((y - image.origin_y) / image.resolution));
     if (col < 0 || row < 0 || col >= w || row >= h) return;
-    const size_t k = (static_cast<size_t>(row) * static_cast<size_t>(w) + static_cast<size_t>(col)) * 3;
+    const size_t k =
+        (static_cast<size_t>(row) * static_cast<size_t>(w) + static_cast<size_t>(col)) * 3;
     rgb[k] = r;
     rgb[k + 1] = gg;
     rgb[k + 2] = b;

@@ -63,8 +63,7 @@ class TileCursor {
  public:
   // The layout is copied into members of the cursor: cell writes are through int8 (which may
   // alias anything), so reading it from the grid would be reloaded after every write.
-  explicit TileCursor(OccupancyGrid& g)
-      : g_(g), x0_(g.tile_x0_), y0_(g.tile_y0_), w_(g.tiles_w_) {}
+  explicit TileCursor(OccupancyGrid& g) : g_(g), x0_(g.tile_x0_), y0_(g.tile_y0_), w_(g.tiles_w_) {}
   GridCell& At(int i, int j) {
     const int tx = (i >> kTileBits) - x0_;
     const int ty = (j >> kTileBits) - y0_;
@@ -104,7 +103,6 @@ Tile* OccupancyGrid::OwnTile(size_t index) {
   } else if (t.use_count() > 1) {
     t = std::make_shared<Tile>(*t);
   }
-  raw_[index] = t.get();
   return t.get();
 }
 
@@ -116,12 +114,12 @@ void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Ar
     return;
   int nx0 = tx0, ny0 = ty0, nx1 = tx1, ny1 = ty1;
   if (tiles_w_ > 0) {
-    // Grow with a margin of half the current extent so repeated growth is amortized.
+    // Grow with a margin of a quarter of the current extent so repeated growth is amortized.
     nx0 = std::min(nx0, tile_x0_);
     ny0 = std::min(ny0, tile_y0_);
     nx1 = std::max(nx1, tile_x0_ + tiles_w_ - 1);
     ny1 = std::max(ny1, tile_y0_ + tiles_h_ - 1);
-    const int mx = tiles_w_ / 2 + 1, my = tiles_h_ / 2 + 1;
+    const int mx = tiles_w_ / 4 + 1, my = tiles_h_ / 4 + 1;
     if (tx0 < tile_x0_) nx0 -= mx;
     if (ty0 < tile_y0_) ny0 -= my;
     if (tx1 >= tile_x0_ + tiles_w_) nx1 += mx;
@@ -134,8 +132,6 @@ void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Ar
       grown[static_cast<size_t>((y + tile_y0_ - ny0) * nw + (x + tile_x0_ - nx0))] =
           std::move(tiles_[static_cast<size_t>(y * tiles_w_ + x)]);
   tiles_ = std::move(grown);
-  raw_.resize(tiles_.size());
-  for (size_t k = 0; k < tiles_.size(); ++k) raw_[k] = tiles_[k].get();
   tile_x0_ = nx0;
   tile_y0_ = ny0;
   tiles_w_ = nw;

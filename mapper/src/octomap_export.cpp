@@ -1,10 +1,13 @@
 // Adapter to OctoMap (Hornung et al., "OctoMap: an efficient probabilistic 3D mapping framework
 // based on octrees", Autonomous Robots 2013): the only file that includes it.
+#include <fcntl.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "mapper/error.h"
 #include "mapper/map_io.h"
@@ -25,9 +28,11 @@ void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string&
       for (int i = box.min.x(); i <= box.max.x(); ++i) {
         const GridCell& c = grid.At(i, j);
         if (!c.known()) continue;
-        const float x = static_cast<float>((i + 0.5) * res), y = static_cast<float>((j + 0.5) * res);
+        const float x = static_cast<float>((i + 0.5) * res),
+                    y = static_cast<float>((j + 0.5) * res);
         if (c.occupied()) {
-          for (int k = 0; k < layers; ++k) tree.updateNode(octomap::point3d(x, y, z(k)), true, true);
+          for (int k = 0; k < layers; ++k)
+            tree.updateNode(octomap::point3d(x, y, z(k)), true, true);
         } else {
           tree.updateNode(octomap::point3d(x, y, z(0)), false, true);
           tree.updateNode(octomap::point3d(x, y, z(1)), false, true);
@@ -38,9 +43,22 @@ void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string&
   }
   tree.updateInnerOccupancy();
   tree.prune();
-  const std::string tmp = file + ".tmp";
-  if (!tree.writeBinary(tmp)) throw InputError(file + ": cannot write octree");
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) throw InputError(file + ": cannot rename");
+  std::ostringstream bytes;
+  // OctoMap's debug build prints progress to stderr (C stdio) while it encodes; keep it off the
+  // user's terminal by pointing fd 2 at /dev/null for the call (single-threaded here).
+  std::fflush(stderr);
+  const int saved = dup(2);
+  const int devnull = open("/dev/null", O_WRONLY);
+  if (saved >= 0 && devnull >= 0) dup2(devnull, 2);
+  const bool ok = tree.writeBinaryConst(bytes);
+  std::fflush(stderr);
+  if (saved >= 0) {
+    dup2(saved, 2);
+    close(saved);
+  }
+  if (devnull >= 0) close(devnull);
+  if (!ok) throw InputError(file + ": cannot encode octree");
+  WriteFileAtomic(file, bytes.str());
 }
 
 }  // namespace rbpf::mapper

@@ -108,11 +108,10 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
   o.proposal = {cfg.GetInt("proposal.samples"), cfg.GetDouble("proposal.xyRange"),
                 cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams"),
                 cfg.GetDouble("proposal.startSpread")};
-  o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
-                           cfg.GetDouble("odometryCorrection.minSigmaXy"),
-                           cfg.GetDouble("odometryCorrection.minSigmaTheta"),
-                           cfg.GetInt("odometryCorrection.window"),
-                           cfg.GetInt("odometryCorrection.beamStride")};
+  o.odometry_correction = {
+      cfg.GetBool("odometryCorrection.enabled"), cfg.GetDouble("odometryCorrection.minSigmaXy"),
+      cfg.GetDouble("odometryCorrection.minSigmaTheta"), cfg.GetInt("odometryCorrection.window"),
+      cfg.GetInt("odometryCorrection.beamStride")};
   o.linear_update_m = cfg.GetDouble("linearUpdate");
   o.angular_update_rad = cfg.GetDouble("angularUpdate");
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");

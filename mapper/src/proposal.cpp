@@ -55,8 +55,8 @@ ImprovedProposal::ImprovedProposal(const MapperOptions& options, const ScanMatch
   log_volume_per_sample_ = std::log(volume / p.samples);
 }
 
-ProposalDraw ImprovedProposal::Fallback(const OccupancyGrid& map, const Pose2& prev,
-                                        const Pose2& u, const std::vector<Eigen::Vector2f>& points,
+ProposalDraw ImprovedProposal::Fallback(const OccupancyGrid& map, const Pose2& prev, const Pose2& u,
+                                        const std::vector<Eigen::Vector2f>& points,
                                         std::mt19937_64& rng) const {
   ProposalDraw d;
   d.fallback = true;
@@ -76,8 +76,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   // biased odometry prior.
   const Pose2 mode = matcher_.Optimize(map, predicted, points, nullptr);
   const MatchScore at_mode = matcher_.Evaluate(map, mode, points);
-  if (at_mode.valid_beams < options_.proposal.min_beams ||
-      at_mode.score <= options_.minimum_score)
+  if (at_mode.valid_beams < options_.proposal.min_beams || at_mode.score <= options_.minimum_score)
     return Fallback(map, prev, odom_increment, points, rng);
 
   // τ_j with the observation likelihood tempered by 1/ogain (GMapping's smoothing). Fitting the

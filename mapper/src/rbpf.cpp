@@ -44,8 +44,10 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
       threads_(options.threads > 0 ? options.threads : omp_get_num_procs()),
       matcher_(options),
       motion_(options.srr, options.srt, options.str, options.stt),
-      start_spread_(options.srr * options.proposal.start_spread, options.srt * options.proposal.start_spread,
-                    options.str * options.proposal.start_spread, options.stt * options.proposal.start_spread, 0.0, 0.0),
+      start_spread_(options.srr * options.proposal.start_spread,
+                    options.srt * options.proposal.start_spread,
+                    options.str * options.proposal.start_spread,
+                    options.stt * options.proposal.start_spread, 0.0, 0.0),
       correction_prior_(options.srr, options.srt, options.str, options.stt,
                         options.odometry_correction.min_sigma_xy_m,
                         options.odometry_correction.min_sigma_theta_rad),
@@ -106,9 +108,8 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     started_ = true;
   } else {
     const Pose2 u = Between(last_processed_odom_, scan.odom);
-    const Pose2 u_start = options_.odometry_correction.enabled
-                              ? Between(corrected_at_update_, corrected_)
-                              : u;
+    const Pose2 u_start =
+        options_.odometry_correction.enabled ? Between(corrected_at_update_, corrected_) : u;
     const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
     std::vector<char> fell_back(static_cast<size_t>(n), 0);
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
@@ -128,16 +129,23 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
     stats_.fallbacks += static_cast<size_t>(std::count(fell_back.begin(), fell_back.end(), 1));
 
     std::vector<double> lw(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) lw[static_cast<size_t>(i)] = particles_[static_cast<size_t>(i)].log_weight;
+    for (int i = 0; i < n; ++i)
+      lw[static_cast<size_t>(i)] = particles_[static_cast<size_t>(i)].log_weight;
     const std::vector<double> w = NormalizeLogWeights(lw);
     stats_.last_neff = EffectiveSampleSize(w);
     if (stats_.last_neff < options_.resample_threshold * n) {
       std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(n)));
       const double u0 = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
       const std::vector<int> pick = LowVarianceResample(w, u0);
+      // The last copy of each survivor is moved, not copied, so that resampling never holds
+      // two full sets of tile directories.
       std::vector<Particle> next;
       next.reserve(static_cast<size_t>(n));
-      for (int k : pick) next.push_back(particles_[static_cast<size_t>(k)]);
+      for (size_t m = 0; m < pick.size(); ++m) {
+        Particle& src = particles_[static_cast<size_t>(pick[m])];
+        const bool last = m + 1 == pick.size() || pick[m + 1] != pick[m];
+        next.push_back(last ? std::move(src) : src);
+      }
       particles_ = std::move(next);
       for (Particle& p : particles_) p.log_weight = 0.0;
       ++stats_.resamples;

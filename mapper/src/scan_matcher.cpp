@@ -38,7 +38,8 @@ std::vector<Eigen::Vector2f> ScanMatcher::MatchPoints(const LaserScan& scan, int
     const double r = scan.ranges_m[i];
     if (r >= options_.max_usable_range_m || r >= options_.max_range_m || r <= 0.0) continue;
     const double a = scan.angles_rad[i];
-    const Eigen::Vector2d p = scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    const Eigen::Vector2d p =
+        scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
     pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
   }
   return pts;
@@ -114,8 +115,7 @@ double ScanMatcher::Score(const OccupancyGrid& grid, const Pose2& pose,
 
 Pose2 ScanMatcher::Optimize(const OccupancyGrid& grid, const Pose2& start,
                             const std::vector<Eigen::Vector2f>& points, MatchScore* at_mode) const {
-  const Pose2 mode =
-      Climb(start, [&](const Pose2& x) { return Score(grid, x, points); });
+  const Pose2 mode = Climb(start, [&](const Pose2& x) { return Score(grid, x, points); });
   if (at_mode) *at_mode = Evaluate(grid, mode, points);
   return mode;
 }

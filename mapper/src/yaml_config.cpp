@@ -45,10 +45,14 @@ Kind KindOf(const std::string& default_scalar) {
 
 const char* KindName(Kind k) {
   switch (k) {
-    case Kind::kBool: return "true or false";
-    case Kind::kInt: return "an integer";
-    case Kind::kDouble: return "a finite number";
-    case Kind::kString: return "a string";
+    case Kind::kBool:
+      return "true or false";
+    case Kind::kInt:
+      return "an integer";
+    case Kind::kDouble:
+      return "a finite number";
+    case Kind::kString:
+      return "a string";
   }
   return "?";
 }
@@ -57,10 +61,14 @@ bool Matches(Kind k, const std::string& v) {
   long l;
   double d;
   switch (k) {
-    case Kind::kBool: return IsBool(v);
-    case Kind::kInt: return ParseLong(v, &l);
-    case Kind::kDouble: return ParseDouble(v, &d);
-    case Kind::kString: return true;
+    case Kind::kBool:
+      return IsBool(v);
+    case Kind::kInt:
+      return ParseLong(v, &l);
+    case Kind::kDouble:
+      return ParseDouble(v, &d);
+    case Kind::kString:
+      return true;
   }
   return false;
 }
@@ -94,8 +102,7 @@ void StrictConfig::MergeText(const std::string& yaml, const std::string& source)
   try {
     user = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " +
-                     e.msg);
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!user || user.IsNull()) return;  // an empty file overrides nothing
   if (!user.IsMap()) throw InputError(source + LineOf(user) + ": top level must be a mapping");

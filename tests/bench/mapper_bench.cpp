@@ -5,11 +5,11 @@
 
 #include <random>
 
+#include "../mapper/test_world.h"
 #include "mapper/options.h"
 #include "mapper/proposal.h"
 #include "mapper/rbpf.h"
 #include "mapper/scan_matcher.h"
-#include "../mapper/test_world.h"
 
 namespace {
 
@@ -61,7 +61,8 @@ void BM_Proposal(benchmark::State& state) {
   std::mt19937_64 rng(1);
   const Pose2 prev{0.0, -1.0, 0.5};
   const Pose2 u = Between(prev, f.truth);
-  for (auto _ : state) benchmark::DoNotOptimize(proposal.Draw(f.map, prev, u, prev * u, f.pts, rng));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(proposal.Draw(f.map, prev, u, prev * u, f.pts, rng));
 }
 BENCHMARK(BM_Proposal);
 

@@ -87,7 +87,8 @@ TEST(CarmenLog, SkipsCommentsOdomAndUnknownMessages) {
 }
 
 TEST(CarmenLog, EachKindOfBadLine) {
-  EXPECT_NE(Reason(Flaser(180, "1.0") + " extra").find("expected 191 tokens, found 192"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(180, "1.0") + " extra").find("expected 191 tokens, found 192"),
+            std::string::npos);
   EXPECT_NE(Reason("FLASER 5 1.0 2.0").find("expected 16 tokens"), std::string::npos);
   EXPECT_NE(Reason("FLASER x 1.0").find("beam count is not a count"), std::string::npos);
   EXPECT_NE(Reason("FLASER").find("missing beam count"), std::string::npos);
@@ -111,7 +112,8 @@ TEST(CarmenLog, StreamCountsBadLinesOrThrowsInStrictMode) {
   while (r.Next()) ++n;
   EXPECT_EQ(n, 2);
   EXPECT_EQ(r.malformed(), 1u);
-  EXPECT_NE(r.first_malformed().find("log.clf:2: range 0"), std::string::npos) << r.first_malformed();
+  EXPECT_NE(r.first_malformed().find("log.clf:2: range 0"), std::string::npos)
+      << r.first_malformed();
   CarmenReader strict(path, {BeamAngles::kCarmen, std::nullopt, true});
   EXPECT_TRUE(strict.Next());
   EXPECT_THROW(strict.Next(), InputError);

@@ -20,7 +20,8 @@ TEST(OccupancyGrid, CopyIsIndependentAndSharesUntouchedTiles) {
   a.IntegrateScan({0.0, 0.0}, {{3.0, 0.0}, {0.0, 3.0}}, {true, true});
   OccupancyGrid b = a;
   size_t shared = 0;
-  a.ForEachTile([&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared += ta == tb; }); });
+  a.ForEachTile(
+      [&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared += ta == tb; }); });
   EXPECT_EQ(shared, a.TileCount());  // a copy shares every tile
 
   const Eigen::Array2i hit = a.WorldToCell({3.0, 0.0});
@@ -29,7 +30,8 @@ TEST(OccupancyGrid, CopyIsIndependentAndSharesUntouchedTiles) {
   EXPECT_EQ(a.At(hit).log_odds, before);
   EXPECT_GT(b.At(hit).log_odds, before);
   size_t shared_after = 0;
-  a.ForEachTile([&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared_after += ta == tb; }); });
+  a.ForEachTile(
+      [&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared_after += ta == tb; }); });
   EXPECT_LT(shared_after, shared);  // the written tiles were cloned...
   EXPECT_GT(shared_after, 0u);      // ...the others are still shared
 }
@@ -97,8 +99,8 @@ TEST(OccupancyGrid, TraceLineMatchesBruteForce) {
       const double t = n == 0 ? 0.0 : static_cast<double>(k) / n;
       const double exact_minor = x_major ? a.y() + t * delta.y() : a.x() + t * delta.x();
       const int major = x_major ? c.x() : c.y();
-      const int expected_major = x_major ? a.x() + (delta.x() >= 0 ? k : -k)
-                                         : a.y() + (delta.y() >= 0 ? k : -k);
+      const int expected_major =
+          x_major ? a.x() + (delta.x() >= 0 ? k : -k) : a.y() + (delta.y() >= 0 ? k : -k);
       EXPECT_EQ(major, expected_major);
       const int minor = x_major ? c.y() : c.x();
       EXPECT_LE(std::abs(minor - exact_minor), 0.5 + 1e-9) << "trial " << trial << " k " << k;

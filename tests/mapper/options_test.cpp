@@ -41,14 +41,16 @@ TEST(Options, FileAndSetOverride) {
 }
 
 TEST(Options, UnknownKeysAreErrorsWithTheirPath) {
-  EXPECT_NE(Message("particlez: 3\n").find("cfg.yaml:1: unknown key 'particlez'"), std::string::npos);
+  EXPECT_NE(Message("particlez: 3\n").find("cfg.yaml:1: unknown key 'particlez'"),
+            std::string::npos);
   EXPECT_NE(Message("proposal:\n  sample: 3\n").find(":2: unknown key 'proposal.sample'"),
             std::string::npos);
   EXPECT_NE(Message("", {"nope=1"}).find("unknown key 'nope'"), std::string::npos);
 }
 
 TEST(Options, TypeAndRangeErrors) {
-  EXPECT_NE(Message("particles: many\n").find("key 'particles' must be an integer"), std::string::npos);
+  EXPECT_NE(Message("particles: many\n").find("key 'particles' must be an integer"),
+            std::string::npos);
   EXPECT_NE(Message("delta: -1\n").find("'delta'"), std::string::npos);
   EXPECT_NE(Message("proposal: 3\n").find("must be a mapping"), std::string::npos);
   EXPECT_NE(Message("beamAngles: sideways\n").find("beamAngles"), std::string::npos);

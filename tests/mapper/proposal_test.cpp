@@ -70,10 +70,12 @@ TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
     EXPECT_NEAR(d.pose.y, truth.y, 0.1);
     EXPECT_NEAR(NormalizeAngle(d.pose.theta - truth.theta), 0.0, 0.03);
     // The weight: (V/K) Σ_j p(z|x_j)^(1/ogain) p(x_j|prev,u), recomputed here.
-    const double volume = 8.0 * o.proposal.xy_range_m * o.proposal.xy_range_m * o.proposal.theta_range_rad;
+    const double volume =
+        8.0 * o.proposal.xy_range_m * o.proposal.xy_range_m * o.proposal.theta_range_rad;
     double eta = 0.0;
     for (const Eigen::Vector3d& off : proposal.offsets()) {
-      const Pose2 xj{d.mode.x + off.x(), d.mode.y + off.y(), NormalizeAngle(d.mode.theta + off.z())};
+      const Pose2 xj{d.mode.x + off.x(), d.mode.y + off.y(),
+                     NormalizeAngle(d.mode.theta + off.z())};
       eta += std::exp(matcher.Evaluate(map, xj, pts).log_likelihood / o.ogain +
                       motion.LogDensity(prev, u_odom, xj));
     }

@@ -98,7 +98,8 @@ TEST(Rbpf, TracksTheTruthBetterThanOdometry) {
   const Pose2 ref = Between(t_first, t_last);
   const double est_err = std::hypot(est.x - ref.x, est.y - ref.y);
   const double odo_err = std::hypot(odo.x - ref.x, odo.y - ref.y);
-  std::printf("relative pose error over the drive: filter %.3f m, odometry %.3f m\n", est_err, odo_err);
+  std::printf("relative pose error over the drive: filter %.3f m, odometry %.3f m\n", est_err,
+              odo_err);
   EXPECT_LT(est_err, 0.25);
   EXPECT_GT(odo_err, 3 * est_err);
   EXPECT_GT(slam.DistinctTiles(), 0u);

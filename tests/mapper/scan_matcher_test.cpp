@@ -23,7 +23,8 @@ OccupancyGrid MapOfRoom(const MapperOptions& o) {
     std::vector<bool> hit;
     for (size_t i = 0; i < s.ranges_m.size(); ++i) {
       const double r = std::min<double>(s.ranges_m[i], o.max_usable_range_m);
-      ends.push_back(p * Eigen::Vector2d(r * std::cos(s.angles_rad[i]), r * std::sin(s.angles_rad[i])));
+      ends.push_back(p *
+                     Eigen::Vector2d(r * std::cos(s.angles_rad[i]), r * std::sin(s.angles_rad[i])));
       hit.push_back(s.ranges_m[i] < o.max_usable_range_m);
     }
     g.IntegrateScan(p.translation(), ends, hit);

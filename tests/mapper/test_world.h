@@ -16,8 +16,8 @@ struct Segment {
 
 // A 10 x 8 m room with a few inner walls and a pillar, so poses are well constrained.
 inline std::vector<Segment> TestRoom() {
-  return {{-5, -4, 5, -4}, {5, -4, 5, 4},   {5, 4, -5, 4},    {-5, 4, -5, -4},
-          {-2, -4, -2, -1}, {1, 4, 1, 1.5}, {3, -1, 5, -1},   {-1, 0.5, -0.5, 0.5},
+  return {{-5, -4, 5, -4},      {5, -4, 5, 4},    {5, 4, -5, 4},   {-5, 4, -5, -4},
+          {-2, -4, -2, -1},     {1, 4, 1, 1.5},   {3, -1, 5, -1},  {-1, 0.5, -0.5, 0.5},
           {-0.5, 0.5, -0.5, 1}, {-0.5, 1, -1, 1}, {-1, 1, -1, 0.5}};
 }
 
@@ -43,7 +43,8 @@ inline mapper::LaserScan MakeScan(const std::vector<Segment>& world, const mappe
   for (int i = 0; i < 180; ++i) {
     const double a = -M_PI / 2 + i * M_PI / 180;
     s.angles_rad.push_back(static_cast<float>(a));
-    s.ranges_m.push_back(static_cast<float>(CastRay(world, truth.x, truth.y, truth.theta + a, max_range)));
+    s.ranges_m.push_back(
+        static_cast<float>(CastRay(world, truth.x, truth.y, truth.theta + a, max_range)));
   }
   s.odom = odom;
   s.timestamp_s = t;

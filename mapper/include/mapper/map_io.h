@@ -18,7 +18,7 @@ struct GridImage {
   int width = 0, height = 0;
   double origin_x = 0.0, origin_y = 0.0;  // world position of the lower-left corner
   double resolution = 0.05;
-  std::vector<std::uint8_t> pixels;      // 254 free, 0 occupied, 205 unknown
+  std::vector<std::uint8_t> pixels;  // 254 free, 0 occupied, 205 unknown
   CellBox box;
 };
 

@@ -26,7 +26,12 @@ class MotionModel {
 
   MotionModel(double srr, double srt, double str, double stt, double min_sigma_xy = kMinSigmaXy,
               double min_sigma_theta = kMinSigmaTheta)
-      : srr_(srr), srt_(srt), str_(str), stt_(stt), min_xy_(min_sigma_xy), min_theta_(min_sigma_theta) {}
+      : srr_(srr),
+        srt_(srt),
+        str_(str),
+        stt_(stt),
+        min_xy_(min_sigma_xy),
+        min_theta_(min_sigma_theta) {}
 
   // Standard deviations (x, y, θ) of the noise on increment `u`.
   Eigen::Vector3d Sigmas(const Pose2& u) const;

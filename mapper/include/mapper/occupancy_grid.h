@@ -81,7 +81,7 @@ class OccupancyGrid {
     if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
         static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
       return kUnknown;
-    const Tile* t = raw_[static_cast<size_t>(ty * tiles_w_ + tx)];
+    const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
     return t ? t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))]
              : kUnknown;
   }
@@ -94,7 +94,7 @@ class OccupancyGrid {
     if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
         static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
       return nullptr;
-    return raw_[static_cast<size_t>(ty * tiles_w_ + tx)];
+    return tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
   }
 
   // Occupancy probability; 0.5 for unknown cells.
@@ -144,7 +144,6 @@ class OccupancyGrid {
   int hit_, miss_, min_, max_;
   int tile_x0_ = 0, tile_y0_ = 0, tiles_w_ = 0, tiles_h_ = 0;
   std::vector<std::shared_ptr<Tile>> tiles_;
-  std::vector<const Tile*> raw_;  // tiles_[k].get(), for reads without touching the shared_ptr
 };
 
 }  // namespace rbpf::mapper

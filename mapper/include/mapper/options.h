@@ -27,45 +27,45 @@ struct ProposalOptions {
   int samples;        // K >= 7 poses evaluated around the scan-match mode
   double xy_range_m;  // half-width of the sampled box in x and y
   double theta_range_rad;
-  int min_beams;  // degenerate-match threshold on valid beams at the mode
+  int min_beams;        // degenerate-match threshold on valid beams at the mode
   double start_spread;  // scale of the motion-model spread of each particle's search start
 };
 
 // Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field
 // is documented there under its YAML name (given after the field).
 struct MapperOptions {
-  int particles;                     // particles
-  std::uint64_t seed;                // seed
-  int threads;                       // threads (0 = all cores)
-  double delta_m;                    // delta
-  OccupancyOptions occupancy;        // occupancy.*
-  double max_range_m;                // maxRange
-  double max_usable_range_m;         // maxUrange
-  BeamAngles beam_angles;            // beamAngles: carmen | symmetric
+  int particles;                         // particles
+  std::uint64_t seed;                    // seed
+  int threads;                           // threads (0 = all cores)
+  double delta_m;                        // delta
+  OccupancyOptions occupancy;            // occupancy.*
+  double max_range_m;                    // maxRange
+  double max_usable_range_m;             // maxUrange
+  BeamAngles beam_angles;                // beamAngles: carmen | symmetric
   std::optional<double> laser_offset_m;  // laserOffset (nullopt = from the log's PARAM)
-  double sigma;                      // sigma
-  int kernel_size;                   // kernelSize
-  double lstep_m;                    // lstep
-  double astep_rad;                  // astep
-  int iterations;                    // iterations
-  double lsigma;                     // lsigma
-  double ogain;                      // ogain
-  int lskip;                         // lskip
-  double minimum_score;              // minimumScore
-  double srr, srt, str, stt;         // motion model, see motion_model.h
-  ProposalOptions proposal;          // proposal.*
+  double sigma;                          // sigma
+  int kernel_size;                       // kernelSize
+  double lstep_m;                        // lstep
+  double astep_rad;                      // astep
+  int iterations;                        // iterations
+  double lsigma;                         // lsigma
+  double ogain;                          // ogain
+  int lskip;                             // lskip
+  double minimum_score;                  // minimumScore
+  double srr, srt, str, stt;             // motion model, see motion_model.h
+  ProposalOptions proposal;              // proposal.*
   struct OdometryCorrection {
-    bool enabled;               // odometryCorrection.enabled
-    double min_sigma_xy_m;      // odometryCorrection.minSigmaXy
-    double min_sigma_theta_rad; // odometryCorrection.minSigmaTheta
-    int window;                 // odometryCorrection.window
-    int beam_stride;            // odometryCorrection.beamStride
+    bool enabled;                // odometryCorrection.enabled
+    double min_sigma_xy_m;       // odometryCorrection.minSigmaXy
+    double min_sigma_theta_rad;  // odometryCorrection.minSigmaTheta
+    int window;                  // odometryCorrection.window
+    int beam_stride;             // odometryCorrection.beamStride
   } odometry_correction;
-  double linear_update_m;            // linearUpdate
-  double angular_update_rad;         // angularUpdate
-  double temporal_update_s;          // temporalUpdate (< 0: off)
-  double resample_threshold;         // resampleThreshold, fraction of particles
-  double octomap_height_m;           // octomapHeight
+  double linear_update_m;     // linearUpdate
+  double angular_update_rad;  // angularUpdate
+  double temporal_update_s;   // temporalUpdate (< 0: off)
+  double resample_threshold;  // resampleThreshold, fraction of particles
+  double octomap_height_m;    // octomapHeight
 
   // Throws InputError naming the key of the first out-of-range value.
   void Validate() const;

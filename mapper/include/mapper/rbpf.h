@@ -18,19 +18,19 @@ namespace rbpf::mapper {
 // One hypothesis of the filter: a trajectory (through the shared tree) and its map.
 struct Particle {
   OccupancyGrid map;
-  Pose2 pose;                 // newest pose (== node->pose())
-  double log_weight = 0.0;    // accumulated since the last resampling
-  TrajectoryNodePtr node;     // newest node of this particle's path
+  Pose2 pose;               // newest pose (== node->pose())
+  double log_weight = 0.0;  // accumulated since the last resampling
+  TrajectoryNodePtr node;   // newest node of this particle's path
 };
 
 struct FilterStats {
-  std::size_t updates = 0;      // processed scans (the first one included)
-  std::size_t proposals = 0;    // particle proposals drawn
-  std::size_t fallbacks = 0;    // of which fell back to the motion model
+  std::size_t updates = 0;    // processed scans (the first one included)
+  std::size_t proposals = 0;  // particle proposals drawn
+  std::size_t fallbacks = 0;  // of which fell back to the motion model
   std::size_t resamples = 0;
   std::size_t corrections = 0;  // scans matched for laser-corrected odometry
   double last_neff = 0.0;
-  long peak_live_tiles = 0;     // most tiles alive at the end of any update
+  long peak_live_tiles = 0;  // most tiles alive at the end of any update
 };
 
 // Rao-Blackwellized particle filter for grid SLAM (Grisetti, Stachniss, Burgard, IEEE T-RO 2007,
@@ -40,8 +40,9 @@ struct FilterStats {
 // With odometryCorrection, every offered scan is first tracked by LaserOdometry (Hähnel et al.,
 // IROS 2003); each particle's scan-match search then starts from the laser-odometry prediction
 // (so wheel slip between processed scans stays within the matcher's basin), while the motion
-// prior of the proposal and of the weights remains the raw-odometry model. Particles are processed in parallel; every particle of every update draws from its own RNG
-// stream derived from (seed, update, particle index), so output is independent of thread count.
+// prior of the proposal and of the weights remains the raw-odometry model. Particles are processed
+// in parallel; every particle of every update draws from its own RNG stream derived from (seed,
+// update, particle index), so output is independent of thread count.
 class RbpfSlam {
  public:
   explicit RbpfSlam(const MapperOptions& options);

@@ -71,7 +71,8 @@ Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f, int coarse_levels_sk
   Pose2 current = start;
   double current_value = f(current);
   const int skip = std::min(coarse_levels_skipped, options_.iterations);
-  double ldelta = std::ldexp(options_.lstep_m, -skip), adelta = std::ldexp(options_.astep_rad, -skip);
+  double ldelta = std::ldexp(options_.lstep_m, -skip),
+         adelta = std::ldexp(options_.astep_rad, -skip);
   double best_value = current_value;
   int refinement = skip;
   bool first = true;
