@@ -51,6 +51,14 @@ void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f) {
   }
 }
 
+// The clamped log-odds update of a beam endpoint; true if the cell became occupied.
+bool ApplyHit(GridCell& c, int hit, int max) {
+  const int before = c.log_odds;
+  c.log_odds = static_cast<std::int8_t>(std::min(before + hit, max));
+  c.field |= GridCell::kKnownBit;
+  return before <= 0 && c.log_odds > 0;
+}
+
 std::int64_t PackKey(int i, int j) {
   return (static_cast<std::int64_t>(i) << 32) | static_cast<std::uint32_t>(j);
 }
@@ -172,13 +180,7 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
       c.field |= GridCell::kKnownBit;
       if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
     });
-    if (is_hit) {
-      GridCell& c = cursor.At(e.x(), e.y());
-      const int before = c.log_odds;
-      c.log_odds = static_cast<std::int8_t>(std::min(before + hit_, max_));
-      c.field |= GridCell::kKnownBit;
-      if (before <= 0 && c.log_odds > 0) flipped.push_back(e);
-    }
+    if (is_hit && ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
   }
   RepairField(flipped);
 }
@@ -195,13 +197,8 @@ void OccupancyGrid::IntegrateHits(const std::vector<Eigen::Vector2d>& endpoints)
   EnsureCovers(lo - params_.field_radius, hi + params_.field_radius);
   std::vector<Eigen::Array2i> flipped;
   TileCursor cursor(*this);
-  for (const Eigen::Array2i& e : cells) {
-    GridCell& c = cursor.At(e.x(), e.y());
-    const int before = c.log_odds;
-    c.log_odds = static_cast<std::int8_t>(std::min(before + hit_, max_));
-    c.field |= GridCell::kKnownBit;
-    if (before <= 0 && c.log_odds > 0) flipped.push_back(e);
-  }
+  for (const Eigen::Array2i& e : cells)
+    if (ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
   RepairField(flipped);
 }
 

@@ -24,17 +24,7 @@ struct Fixture {
   Pose2 truth{0.3, -0.8, 0.9};
   Fixture() {
     const auto room = rbpf::testing::TestRoom();
-    for (const Pose2& p : {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}}) {
-      const LaserScan s = rbpf::testing::MakeScan(room, p, p, 0.0);
-      std::vector<Eigen::Vector2d> ends;
-      std::vector<bool> hit;
-      for (size_t i = 0; i < s.ranges_m.size(); ++i) {
-        ends.push_back(p * Eigen::Vector2d(s.ranges_m[i] * std::cos(s.angles_rad[i]),
-                                           s.ranges_m[i] * std::sin(s.angles_rad[i])));
-        hit.push_back(true);
-      }
-      map.IntegrateScan(p.translation(), ends, hit);
-    }
+    rbpf::testing::MapFromTruth(map, room, {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}});
     scan = rbpf::testing::MakeScan(room, truth, truth, 0.0);
     pts = matcher.MatchPoints(scan);
   }

@@ -44,17 +44,7 @@ TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
   const ScanMatcher matcher(o);
   const MotionModel motion(o.srr, o.srt, o.str, o.stt);
   const ImprovedProposal proposal(o, matcher, motion);
-  for (const Pose2& p : {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}}) {
-    const LaserScan s = testing::MakeScan(room, p, p, 0.0);
-    std::vector<Eigen::Vector2d> ends;
-    std::vector<bool> hit;
-    for (size_t i = 0; i < s.ranges_m.size(); ++i) {
-      ends.push_back(p * Eigen::Vector2d(s.ranges_m[i] * std::cos(s.angles_rad[i]),
-                                         s.ranges_m[i] * std::sin(s.angles_rad[i])));
-      hit.push_back(true);
-    }
-    map.IntegrateScan(p.translation(), ends, hit);
-  }
+  testing::MapFromTruth(map, room, {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}});
   const Pose2 prev{0.0, -1.0, 0.2}, truth{0.8, -0.9, 0.35};
   const Pose2 u_true = Between(prev, truth);
   const Pose2 u_odom{u_true.x + 0.06, u_true.y - 0.04, u_true.theta + 0.03};  // biased odometry

@@ -15,20 +15,10 @@ MapperOptions Defaults() { return LoadMapperOptions("", {}); }
 
 OccupancyGrid MapOfRoom(const MapperOptions& o) {
   OccupancyGrid g(GridParamsFrom(o));
-  const auto room = testing::TestRoom();
-  for (const Pose2& p : {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}, Pose2{0, 2.5, 3.0},
-                         Pose2{3.5, 2.5, -2.0}}) {
-    const LaserScan s = testing::MakeScan(room, p, p, 0.0);
-    std::vector<Eigen::Vector2d> ends;
-    std::vector<bool> hit;
-    for (size_t i = 0; i < s.ranges_m.size(); ++i) {
-      const double r = std::min<double>(s.ranges_m[i], o.max_usable_range_m);
-      ends.push_back(p *
-                     Eigen::Vector2d(r * std::cos(s.angles_rad[i]), r * std::sin(s.angles_rad[i])));
-      hit.push_back(s.ranges_m[i] < o.max_usable_range_m);
-    }
-    g.IntegrateScan(p.translation(), ends, hit);
-  }
+  testing::MapFromTruth(g, testing::TestRoom(),
+                        {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}, Pose2{0, 2.5, 3.0},
+                         Pose2{3.5, 2.5, -2.0}},
+                        o.max_usable_range_m);
   return g;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 // A tiny analytic 2-D world of line segments for synthetic scans in tests.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "mapper/laser_scan.h"
+#include "mapper/occupancy_grid.h"
 #include "mapper/pose2.h"
 
 namespace rbpf::testing {
@@ -50,6 +52,24 @@ inline mapper::LaserScan MakeScan(const std::vector<Segment>& world, const mappe
   s.timestamp_s = t;
   s.timestamp_text = std::to_string(t);
   return s;
+}
+
+// Integrates the true scans of `world` from each of `poses` into `grid` (beams at or beyond
+// `max_usable_m` clear free space only).
+inline void MapFromTruth(mapper::OccupancyGrid& grid, const std::vector<Segment>& world,
+                         const std::vector<mapper::Pose2>& poses, double max_usable_m = 30.0) {
+  for (const mapper::Pose2& p : poses) {
+    const mapper::LaserScan s = MakeScan(world, p, p, 0.0);
+    std::vector<Eigen::Vector2d> ends;
+    std::vector<bool> hit;
+    for (size_t i = 0; i < s.ranges_m.size(); ++i) {
+      const double r = std::min<double>(s.ranges_m[i], max_usable_m);
+      ends.push_back(p *
+                     Eigen::Vector2d(r * std::cos(s.angles_rad[i]), r * std::sin(s.angles_rad[i])));
+      hit.push_back(s.ranges_m[i] < max_usable_m);
+    }
+    grid.IntegrateScan(p.translation(), ends, hit);
+  }
 }
 
 }  // namespace rbpf::testing
