@@ -96,6 +96,8 @@ int Run(int argc, char** argv) {
   traj << "# timestamp x y theta (best particle; unprocessed scans: last processed pose + "
           "odometry)\n";
   Pose2 anchor_pose, anchor_odom;
+  std::vector<Pose2> per_scan;  // what map.png draws: one pose per scan, as trajectory.txt
+  per_scan.reserve(records.size());
   char line[160];
   for (const ScanRecord& r : records) {
     Pose2 p;
@@ -106,6 +108,7 @@ int Run(int argc, char** argv) {
     } else {
       p = anchor_pose * mapper::Between(anchor_odom, r.odom);
     }
+    per_scan.push_back(p);
     std::snprintf(line, sizeof line, " %.6f %.6f %.6f\n", p.x, p.y, p.theta);
     traj << r.timestamp << line;
   }
@@ -113,7 +116,7 @@ int Run(int argc, char** argv) {
 
   const mapper::GridImage image = mapper::RasterizeTrinary(best.map);
   mapper::WriteMapServer(image, out, "map");
-  mapper::WriteMapPng(image, by_step, out + "/map.png");
+  mapper::WriteMapPng(image, per_scan, out + "/map.png");
   mapper::WriteOctomap(best.map, options.octomap_height_m, out + "/map.bt");
 
   const double rss = apps::PeakRssMb();
