@@ -1,13 +1,17 @@
 // rbpf-slam: runs the RBPF mapper over a CARMEN log and writes map, trajectory and figures.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "cli.h"
 #include "mapper/carmen_log.h"
 #include "mapper/error.h"
+#include "mapper/laser_odometry.h"
 #include "mapper/map_io.h"
 #include "mapper/options.h"
 #include "mapper/rbpf.h"
@@ -64,18 +68,46 @@ int Run(int argc, char** argv) {
   std::vector<ScanRecord> records;
   double t_min = 0.0, t_max = 0.0;
   apps::Progress progress("rbpf-slam");
-  while (auto scan = reader.Next()) {
-    if (records.empty()) t_min = t_max = scan->timestamp_s;
-    t_min = std::min(t_min, scan->timestamp_s);
-    t_max = std::max(t_max, scan->timestamp_s);
+
+  // A reader thread parses the log and runs the laser odometry (which needs no filter state)
+  // ahead of the filter; the filter takes the scans in order, so the output is the same as
+  // with a single thread.
+  struct Item {
+    mapper::LaserScan scan;
+    Pose2 laser_odometry;
+  };
+  apps::BoundedQueue<Item> queue(256);
+  std::atomic<double> fraction{0.0};
+  std::exception_ptr reader_error;
+  std::thread reader_thread([&] {
+    try {
+      mapper::LaserOdometry odometry(options);
+      size_t n = 0;
+      while (auto scan = reader.Next()) {
+        const Pose2 lo = options.odometry_correction.enabled ? odometry.Track(*scan) : Pose2{};
+        if (++n % 32 == 0) fraction = reader.Fraction();
+        queue.Push({std::move(*scan), lo});
+      }
+    } catch (...) {
+      reader_error = std::current_exception();
+    }
+    queue.Close();
+  });
+  while (auto item = queue.Pop()) {
+    const mapper::LaserScan& scan = item->scan;
+    if (records.empty()) t_min = t_max = scan.timestamp_s;
+    t_min = std::min(t_min, scan.timestamp_s);
+    t_max = std::max(t_max, scan.timestamp_s);
     const int step = static_cast<int>(slam.stats().updates);
-    const bool processed = slam.AddScan(*scan);
-    records.push_back({scan->timestamp_text, scan->odom, processed ? step : -1});
+    const bool processed = slam.AddScan(scan, item->laser_odometry);
+    records.push_back({scan.timestamp_text, scan.odom, processed ? step : -1});
     if (records.size() % 32 == 0)
-      progress.Update(reader.Fraction(), std::to_string(records.size()) + " scans, " +
-                                             std::to_string(slam.stats().updates) + " updates");
+      progress.Update(fraction, std::to_string(records.size()) + " scans, " +
+                                    std::to_string(slam.stats().updates) + " updates");
   }
+  reader_thread.join();
   progress.Finish();
+  if (reader_error) std::rethrow_exception(reader_error);
   if (records.empty()) throw mapper::InputError(args.Get("--log") + ": no laser scans in the log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double filter_rss = apps::PeakRssMb();

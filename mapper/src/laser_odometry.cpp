@@ -8,11 +8,12 @@
 
 namespace rbpf::mapper {
 
-LaserOdometry::LaserOdometry(const MapperOptions& options, const ScanMatcher& matcher,
-                             const MotionModel& prior)
+LaserOdometry::LaserOdometry(const MapperOptions& options)
     : options_(options),
-      matcher_(matcher),
-      prior_(prior),
+      matcher_(options),
+      prior_(options.srr, options.srt, options.str, options.stt,
+             options.odometry_correction.min_sigma_xy_m,
+             options.odometry_correction.min_sigma_theta_rad),
       active_(GridParamsFrom(options)),
       next_(GridParamsFrom(options)) {}
 
@@ -34,13 +35,16 @@ void LaserOdometry::Insert(const LaserScan& scan) {
   }
 }
 
-Pose2 LaserOdometry::Track(const LaserScan& scan, const Pose2& odom_step, const Pose2& first_pose) {
+Pose2 LaserOdometry::Track(const LaserScan& scan) {
   if (!started_) {
     started_ = true;
-    pose_ = first_pose;
+    pose_ = last_odom_ = scan.odom;
     Insert(scan);
     return pose_;
   }
+  const Pose2 odom_step = Between(last_odom_, scan.odom);
+  last_odom_ = scan.odom;
+  if (odom_step.translation().norm() <= 1e-6 && std::abs(odom_step.theta) <= 1e-6) return pose_;
   const Pose2 before = pose_;
   pose_ = pose_ * odom_step;
   // Every beamStride-th usable beam (independent of lskip, which thins the particles' matching).

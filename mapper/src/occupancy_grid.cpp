@@ -59,8 +59,10 @@ bool ApplyHit(GridCell& c, int hit, int max) {
   return before <= 0 && c.log_odds > 0;
 }
 
-std::int64_t PackKey(int i, int j) {
-  return (static_cast<std::int64_t>(i) << 32) | static_cast<std::uint32_t>(j);
+// (i, j) as one sortable 64-bit key (bit patterns, so negative indices need no signed shift).
+std::uint64_t PackKey(int i, int j) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+         static_cast<std::uint32_t>(j);
 }
 
 }  // namespace
@@ -214,7 +216,7 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   TileCursor cursor(*this);
   // A cell that became free can raise its neighbours' distances: recompute its window from the
   // (final) occupancy. A cell that became occupied can only lower them: push the new minimum.
-  std::vector<std::int64_t> keys;
+  std::vector<std::uint64_t> keys;
   for (const auto& c : changed) {
     if (At(c).occupied()) continue;
     for (int dj = -r; dj <= r; ++dj)
@@ -222,9 +224,9 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  for (const std::int64_t key : keys) {
-    const int i = static_cast<int>(key >> 32);
-    const int j = static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff));
+  for (const std::uint64_t key : keys) {
+    const int i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+    const int j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
     int best = GridCell::kFar;
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di)

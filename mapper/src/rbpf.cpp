@@ -48,11 +48,8 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
                     options.srt * options.proposal.start_spread,
                     options.str * options.proposal.start_spread,
                     options.stt * options.proposal.start_spread, 0.0, 0.0),
-      correction_prior_(options.srr, options.srt, options.str, options.stt,
-                        options.odometry_correction.min_sigma_xy_m,
-                        options.odometry_correction.min_sigma_theta_rad),
       proposal_(options, matcher_, motion_),
-      laser_odometry_(std::make_unique<LaserOdometry>(options, matcher_, correction_prior_)) {
+      laser_odometry_(std::make_unique<LaserOdometry>(options)) {
   particles_.assign(static_cast<size_t>(options.particles),
                     Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, 0.0, nullptr});
 }
@@ -65,18 +62,18 @@ void RbpfSlam::Integrate(Particle& p, const LaserScan& scan) const {
 }
 
 bool RbpfSlam::AddScan(const LaserScan& scan) {
+  const Pose2 lo = options_.odometry_correction.enabled ? laser_odometry_->Track(scan) : Pose2{};
+  return AddScan(scan, lo);
+}
+
+bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) {
+  corrected_ = laser_odometry_pose;
   if (started_) {
     const Pose2 step = Between(last_offered_odom_, scan.odom);
     linear_since_ += step.translation().norm();
     angular_since_ += std::abs(step.theta);
-    if (options_.odometry_correction.enabled &&
-        (step.translation().norm() > 1e-6 || std::abs(step.theta) > 1e-6)) {
-      corrected_ = laser_odometry_->Track(scan, step, Pose2{});
-      ++stats_.corrections;
-    }
+    if (step.translation().norm() > 1e-6 || std::abs(step.theta) > 1e-6) ++stats_.corrections;
   }
-  if (!started_ && options_.odometry_correction.enabled)
-    corrected_ = laser_odometry_->Track(scan, Pose2{}, scan.odom);
   last_offered_odom_ = scan.odom;
   const bool due = !started_ || linear_since_ >= options_.linear_update_m ||
                    angular_since_ >= options_.angular_update_rad ||

@@ -19,11 +19,13 @@ namespace rbpf::mapper {
 // submaps), so a scan is never pulled back toward the part of the world mapped earlier.
 class LaserOdometry {
  public:
-  LaserOdometry(const MapperOptions& options, const ScanMatcher& matcher, const MotionModel& prior);
+  explicit LaserOdometry(const MapperOptions& options);
 
-  // Tracks one scan given the raw odometry step since the previous scan; returns its pose in
-  // the laser-odometry frame. The first scan starts the frame at `first_pose`.
-  Pose2 Track(const LaserScan& scan, const Pose2& odom_step, const Pose2& first_pose);
+  // Tracks the next scan of the stream (scans in order, every one of them); returns its pose in
+  // the laser-odometry frame, which starts at the first scan's odometry pose. Scans taken
+  // without odometry motion are not matched again. Independent of the particle filter, so it
+  // may run in another thread, ahead of it.
+  Pose2 Track(const LaserScan& scan);
 
   const Pose2& pose() const { return pose_; }
 
@@ -31,8 +33,9 @@ class LaserOdometry {
   void Insert(const LaserScan& scan);
 
   MapperOptions options_;
-  const ScanMatcher& matcher_;
-  const MotionModel& prior_;
+  ScanMatcher matcher_;
+  MotionModel prior_;  // the motion model with the odometryCorrection floors
+  Pose2 last_odom_;
   OccupancyGrid active_, next_;
   int scans_in_next_ = 0;
   bool started_ = false;

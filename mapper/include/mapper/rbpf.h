@@ -51,6 +51,10 @@ class RbpfSlam {
   // linearUpdate / turned angularUpdate (summed over all scans offered) or temporalUpdate
   // passed since the last processed scan. Returns whether it was processed.
   bool AddScan(const LaserScan& scan);
+  // The same, with the scan's laser-odometry pose computed elsewhere (by a LaserOdometry with the
+  // same options fed every scan in order, e.g. in a reader thread). Ignored when
+  // odometryCorrection is disabled.
+  bool AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose);
 
   const std::vector<Particle>& particles() const { return particles_; }
   std::size_t BestParticleIndex() const;
@@ -67,8 +71,8 @@ class RbpfSlam {
   int threads_;
   ScanMatcher matcher_;
   MotionModel motion_;
-  MotionModel start_spread_;      // the motion model narrowed by proposal.startSpread
-  MotionModel correction_prior_;  // the motion model with the odometryCorrection floors
+  MotionModel start_spread_;  // the motion model narrowed by proposal.startSpread  // the motion
+                              // model with the odometryCorrection floors
   ImprovedProposal proposal_;
   std::unique_ptr<LaserOdometry> laser_odometry_;
   std::vector<Particle> particles_;
