@@ -148,13 +148,6 @@ void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Ar
   tiles_h_ = nh;
 }
 
-GridCell& OccupancyGrid::Mutable(int i, int j) {
-  EnsureCovers({i, j}, {i, j});
-  const int tx = (i >> kTileBits) - tile_x0_, ty = (j >> kTileBits) - tile_y0_;
-  Tile* t = OwnTile(static_cast<size_t>(ty * tiles_w_ + tx));
-  return t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
-}
-
 void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
                                   const std::vector<Eigen::Vector2d>& endpoints,
                                   const std::vector<bool>& hit) {

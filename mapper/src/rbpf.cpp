@@ -72,7 +72,6 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     const Pose2 step = Between(last_offered_odom_, scan.odom);
     linear_since_ += step.translation().norm();
     angular_since_ += std::abs(step.theta);
-    if (step.translation().norm() > 1e-6 || std::abs(step.theta) > 1e-6) ++stats_.corrections;
   }
   last_offered_odom_ = scan.odom;
   const bool due = !started_ || linear_since_ >= options_.linear_update_m ||

@@ -100,9 +100,6 @@ class OccupancyGrid {
   // Occupancy probability; 0.5 for unknown cells.
   double Probability(int i, int j) const;
 
-  // Writable cell: grows the grid and clones a shared tile as needed.
-  GridCell& Mutable(int i, int j);
-
   // Integrates one scan (endpoints in the world frame) from `origin` (laser position):
   // cells along each beam become freer, the endpoint cell of a `hit` beam more occupied, then
   // the likelihood field is repaired around every cell whose occupancy flipped.

@@ -28,7 +28,6 @@ struct FilterStats {
   std::size_t proposals = 0;  // particle proposals drawn
   std::size_t fallbacks = 0;  // of which fell back to the motion model
   std::size_t resamples = 0;
-  std::size_t corrections = 0;  // scans matched for laser-corrected odometry
   double last_neff = 0.0;
   long peak_live_tiles = 0;  // most tiles alive at the end of any update
 };

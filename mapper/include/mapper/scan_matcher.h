@@ -52,10 +52,6 @@ class ScanMatcher {
   template <class Objective>
   Pose2 Climb(const Pose2& start, Objective&& f, int coarse_levels_skipped = 0) const;
 
-  // Lookup tables indexed by GridCell::field (exposed for tests).
-  float ScoreOf(std::uint8_t field) const { return score_lut_[field]; }
-  float LogLikelihoodOf(std::uint8_t field) const { return ll_lut_[field]; }
-
  private:
   template <bool kWithLikelihood>
   MatchScore EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
