@@ -224,19 +224,15 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di)
         if (At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
-    if (At(i, j).dist2() != best) {
-      GridCell& cell = cursor.At(i, j);
-      cell.field = static_cast<std::uint8_t>((cell.field & GridCell::kKnownBit) | best);
-    }
+    if (At(i, j).dist2() != best) cursor.At(i, j).set_dist2(best);
   }
   for (const auto& c : changed) {
     if (!At(c).occupied()) continue;
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di) {
         const int d2 = di * di + dj * dj;
-        if (At(c.x() + di, c.y() + dj).dist2() <= d2) continue;
-        GridCell& cell = cursor.At(c.x() + di, c.y() + dj);
-        cell.field = static_cast<std::uint8_t>((cell.field & GridCell::kKnownBit) | d2);
+        if (At(c.x() + di, c.y() + dj).dist2() > d2)
+          cursor.At(c.x() + di, c.y() + dj).set_dist2(d2);
       }
   }
 }

@@ -74,8 +74,8 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   // the full target τ (likelihood × motion prior) was tried and is worse on the benchmark logs:
   // GMapping's likelihood is calibrated for weights and too flat to locate a mode against a
   // biased odometry prior.
-  const Pose2 mode = matcher_.Optimize(map, predicted, points, nullptr);
-  const MatchScore at_mode = matcher_.Evaluate(map, mode, points);
+  MatchScore at_mode;
+  const Pose2 mode = matcher_.Optimize(map, predicted, points, &at_mode);
   if (at_mode.valid_beams < options_.proposal.min_beams || at_mode.score <= options_.minimum_score)
     return Fallback(map, prev, odom_increment, points, rng);
 

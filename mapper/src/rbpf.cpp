@@ -67,7 +67,6 @@ bool RbpfSlam::AddScan(const LaserScan& scan) {
 }
 
 bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) {
-  corrected_ = laser_odometry_pose;
   if (started_) {
     const Pose2 step = Between(last_offered_odom_, scan.odom);
     linear_since_ += step.translation().norm();
@@ -104,8 +103,9 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     started_ = true;
   } else {
     const Pose2 u = Between(last_processed_odom_, scan.odom);
-    const Pose2 u_start =
-        options_.odometry_correction.enabled ? Between(corrected_at_update_, corrected_) : u;
+    const Pose2 u_start = options_.odometry_correction.enabled
+                              ? Between(laser_odometry_at_update_, laser_odometry_pose)
+                              : u;
     const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
     std::vector<char> fell_back(static_cast<size_t>(n), 0);
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
@@ -159,7 +159,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     }
   }
   last_processed_odom_ = scan.odom;
-  corrected_at_update_ = corrected_;
+  laser_odometry_at_update_ = laser_odometry_pose;
   last_processed_time_ = scan.timestamp_s;
   linear_since_ = angular_since_ = 0.0;
   ++stats_.updates;

@@ -22,6 +22,7 @@ struct GridCell {
   bool occupied() const { return log_odds > 0; }
   bool known() const { return (field & kKnownBit) != 0; }
   std::uint8_t dist2() const { return field & 0x7f; }
+  void set_dist2(int d2) { field = static_cast<std::uint8_t>((field & kKnownBit) | d2); }
 };
 static_assert(sizeof(GridCell) == 2, "cells are packed");
 

@@ -70,16 +70,15 @@ class RbpfSlam {
   int threads_;
   ScanMatcher matcher_;
   MotionModel motion_;
-  MotionModel start_spread_;  // the motion model narrowed by proposal.startSpread  // the motion
-                              // model with the odometryCorrection floors
+  MotionModel start_spread_;  // the motion model narrowed by proposal.startSpread
   ImprovedProposal proposal_;
   std::unique_ptr<LaserOdometry> laser_odometry_;
   std::vector<Particle> particles_;
   FilterStats stats_;
   bool started_ = false;
   Pose2 last_processed_odom_, last_offered_odom_;
-  // Laser-odometry pose (its own frame): now, and at the last processed scan.
-  Pose2 corrected_, corrected_at_update_;
+  // Laser-odometry pose (its own frame) of the last processed scan.
+  Pose2 laser_odometry_at_update_;
   double last_processed_time_ = 0.0;
   double linear_since_ = 0.0, angular_since_ = 0.0;
   // Beam endpoints of the current scan in the laser frame and whether each is a hit.

@@ -1,9 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <array>
-#include <cmath>
 #include <vector>
 
 #include "mapper/laser_scan.h"
@@ -47,10 +45,8 @@ class ScanMatcher {
 
   // The same hill climbing on any objective f(pose) (larger is better), e.g. a MAP objective of
   // log-likelihood plus a motion prior. Returns the local maximum found.
-  // `coarse_levels_skipped` starts at lstep/2^k, astep/2^k with k fewer halvings (same final
-  // resolution), for starts known to be close.
   template <class Objective>
-  Pose2 Climb(const Pose2& start, Objective&& f, int coarse_levels_skipped = 0) const;
+  Pose2 Climb(const Pose2& start, Objective&& f) const;
 
  private:
   template <bool kWithLikelihood>
@@ -63,14 +59,12 @@ class ScanMatcher {
 };
 
 template <class Objective>
-Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f, int coarse_levels_skipped) const {
+Pose2 ScanMatcher::Climb(const Pose2& start, Objective&& f) const {
   Pose2 current = start;
   double current_value = f(current);
-  const int skip = std::min(coarse_levels_skipped, options_.iterations);
-  double ldelta = std::ldexp(options_.lstep_m, -skip),
-         adelta = std::ldexp(options_.astep_rad, -skip);
+  double ldelta = options_.lstep_m, adelta = options_.astep_rad;
   double best_value = current_value;
-  int refinement = skip;
+  int refinement = 0;
   bool first = true;
   int came_from = -1;  // index of the move that led here; its opposite is the pose we left
   do {
