@@ -25,6 +25,7 @@ include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 add_subdirectory(mapper)
+add_subdirectory(sim)
 add_subdirectory(apps)
 
 if(RBPF_BUILD_TESTS)

@@ -6,4 +6,10 @@ add_executable(rbpf-slam rbpf_slam.cpp)
 target_link_libraries(rbpf-slam PRIVATE rbpf_cli rbpf::mapper rbpf_warnings Threads::Threads)
 
 add_executable(rbpf-eval rbpf_eval.cpp)
-target_link_libraries(rbpf-eval PRIVATE rbpf_cli rbpf::mapper rbpf_warnings)
+target_link_libraries(rbpf-eval PRIVATE rbpf_cli rbpf::mapper rbpf::sim rbpf_warnings)
+
+add_executable(rbpf-sim rbpf_sim.cpp)
+target_link_libraries(rbpf-sim PRIVATE rbpf_cli rbpf::sim rbpf_warnings)
+
+add_executable(rbpf-make-worlds rbpf_make_worlds.cpp)
+target_link_libraries(rbpf-make-worlds PRIVATE rbpf_cli rbpf::sim rbpf_warnings)

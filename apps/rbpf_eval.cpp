@@ -5,23 +5,49 @@
 #include "cli.h"
 #include "mapper/error.h"
 #include "mapper/relations.h"
+#include "sim/metrics.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: rbpf-eval --relations FILE --trajectory FILE [--json]\n"
-    "Relation metric of Kuemmerle et al. 2009 over a trajectory of 'timestamp x y theta' lines.\n";
+    "usage: rbpf-eval --trajectory FILE (--relations FILE | --truth FILE) [--json]\n"
+    "--relations: the relation metric of Kuemmerle et al. 2009;\n"
+    "--truth: ATE (after least-squares rigid alignment, and after aligning the first pose) and\n"
+    "         RPE per metre against a ground-truth trajectory (rbpf-sim's truth.txt), poses\n"
+    "         paired by timestamp. All files hold 'timestamp x y theta' lines.\n";
 
 int Run(int argc, char** argv) {
-  const rbpf::apps::Args args(argc, argv, {"--relations", "--trajectory"},
+  const rbpf::apps::Args args(argc, argv, {"--relations", "--trajectory", "--truth"},
                               {"--json", "--help", "-h"});
   if (args.Has("--help") || args.Has("-h")) {
     std::cout << kUsage;
     return 0;
   }
-  if (!args.Has("--relations") || !args.Has("--trajectory"))
+  if ((!args.Has("--relations") && !args.Has("--truth")) || !args.Has("--trajectory"))
     throw rbpf::mapper::InputError(
-        std::string("usage: --relations and --trajectory are required\n") + kUsage);
+        std::string("usage: --trajectory and --relations or --truth are required\n") + kUsage);
+  if (args.Has("--truth")) {
+    const auto truth = rbpf::mapper::ReadTrajectory(args.Get("--truth"));
+    const auto est = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
+    std::vector<rbpf::mapper::Pose2> a, b;
+    const size_t missing = rbpf::sim::PairByTime(truth, est, &a, &b);
+    const auto e = rbpf::sim::EvaluateTrajectory(a, b);
+    if (args.Has("--json")) {
+      std::printf(
+          "{\"poses\": %zu, \"missing\": %zu, \"ate_rmse_m\": %.6f, \"ate_first_pose_rmse_m\": "
+          "%.6f, \"ate_max_m\": %.6f, \"rpe_trans_per_m\": %.6f, \"rpe_rot_deg_per_m\": %.6f}\n",
+          e.poses, missing, e.ate_rmse_m, e.ate_first_pose_rmse_m, e.ate_max_m, e.rpe_trans_per_m,
+          e.rpe_rot_deg_per_m);
+    } else {
+      std::printf("poses %zu paired, %zu without a truth timestamp\n", e.poses, missing);
+      std::printf(
+          "ATE %.4f m RMSE (max %.4f) after rigid alignment; %.4f m aligned by the first pose\n",
+          e.ate_rmse_m, e.ate_max_m, e.ate_first_pose_rmse_m);
+      std::printf("RPE %.3f %% of distance, %.3f deg per m (1 m segments)\n",
+                  100.0 * e.rpe_trans_per_m, e.rpe_rot_deg_per_m);
+    }
+    if (!args.Has("--relations")) return 0;
+  }
   const auto rel = rbpf::mapper::ReadRelations(args.Get("--relations"));
   const auto traj = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
   const auto r = rbpf::mapper::EvaluateRelations(rel, traj);

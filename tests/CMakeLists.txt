@@ -19,29 +19,61 @@ target_compile_definitions(mapper_tests PRIVATE
 target_link_libraries(mapper_tests PRIVATE rbpf::mapper rbpf_warnings octomap::octomap GTest::gmock GTest::gtest_main)
 gtest_discover_tests(mapper_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
+add_executable(sim_tests
+  sim/map_server_test.cpp
+  sim/metrics_test.cpp
+  sim/robot_test.cpp
+  sim/simulator_test.cpp
+  sim/world_test.cpp)
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sim_tests PRIVATE
+  RBPF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sim_tests PRIVATE rbpf::sim rbpf::mapper rbpf_warnings GTest::gtest_main)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
 # The command-line tools: bad input is one clear line and exit code 2.
-add_test(NAME apps.slam_missing_log
-  COMMAND rbpf-slam --log ${CMAKE_CURRENT_BINARY_DIR}/no_such.clf --out ${CMAKE_CURRENT_BINARY_DIR}/out_missing)
-set_tests_properties(apps.slam_missing_log PROPERTIES
-  PASS_REGULAR_EXPRESSION "no_such.clf: cannot open log file")
-add_test(NAME apps.slam_unknown_key
-  COMMAND rbpf-slam --log ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --set nosuchkey=1 --out ${CMAKE_CURRENT_BINARY_DIR}/out_key)
-set_tests_properties(apps.slam_unknown_key PROPERTIES PASS_REGULAR_EXPRESSION "unknown key 'nosuchkey'")
-add_test(NAME apps.slam_strict_bad_line
-  COMMAND rbpf-slam --strict --log ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --out ${CMAKE_CURRENT_BINARY_DIR}/out_strict)
-set_tests_properties(apps.slam_strict_bad_line PROPERTIES PASS_REGULAR_EXPRESSION "tiny.clf:6: ")
-add_test(NAME apps.slam_tiny_log
-  COMMAND rbpf-slam --log ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --particles 3 --out ${CMAKE_CURRENT_BINARY_DIR}/out_tiny)
-set_tests_properties(apps.slam_tiny_log PROPERTIES PASS_REGULAR_EXPRESSION "scans read 3, processed [0-9]+, malformed 1")
-add_test(NAME apps.eval_missing_file
-  COMMAND rbpf-eval --relations ${CMAKE_CURRENT_BINARY_DIR}/none.relations --trajectory ${CMAKE_CURRENT_BINARY_DIR}/none.txt)
-set_tests_properties(apps.eval_missing_file PROPERTIES PASS_REGULAR_EXPRESSION "none.relations: cannot open file")
-foreach(t apps.slam_missing_log apps.slam_unknown_key apps.slam_strict_bad_line apps.eval_missing_file)
-  # PASS_REGULAR_EXPRESSION ignores the exit code; a wrapper checks it is exactly 2.
-  add_test(NAME ${t}.exit2 COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh 2 $<TARGET_FILE:rbpf-slam> $<TARGET_FILE:rbpf-eval> ${t} ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR})
-endforeach()
+function(rbpf_app_test name code pattern)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh ${code} "${pattern}" ${ARGN})
+endfunction()
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(bin ${CMAKE_CURRENT_BINARY_DIR}/app_tests)
+set(worlds ${PROJECT_SOURCE_DIR}/worlds)
+rbpf_app_test(apps.slam_missing_log 2 "no_such.clf: cannot open log file"
+  $<TARGET_FILE:rbpf-slam> --log ${bin}/no_such.clf --out ${bin}/missing)
+rbpf_app_test(apps.slam_unknown_key 2 "unknown key 'nosuchkey'"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --set nosuchkey=1 --out ${bin}/key)
+rbpf_app_test(apps.slam_strict_bad_line 2 "tiny.clf:6: "
+  $<TARGET_FILE:rbpf-slam> --strict --log ${data}/tiny.clf --out ${bin}/strict)
+rbpf_app_test(apps.slam_tiny_log 0 "scans read 3, processed [0-9]+, malformed 1"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --particles 3 --out ${bin}/tiny)
+rbpf_app_test(apps.eval_missing_file 2 "none.relations: cannot open file"
+  $<TARGET_FILE:rbpf-eval> --relations ${bin}/none.relations --trajectory ${bin}/none.txt)
+rbpf_app_test(apps.sim_missing_world 2 "nowhere.yaml: cannot open config file"
+  $<TARGET_FILE:rbpf-sim> --world ${bin}/nowhere.yaml --route ${worlds}/tiny/route.yaml --out ${bin}/sim0)
+rbpf_app_test(apps.sim_bad_set 2 "key 'laser.noise' must be >= 0"
+  $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
+  --set laser.noise=-1 --out ${bin}/sim1)
+rbpf_app_test(apps.sim_bad_seed 2 "--seed x: must be a non-negative integer"
+  $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
+  --seed x --out ${bin}/sim2)
+rbpf_app_test(apps.sim_tiny 0 "route reached after [0-9.]+ s, [0-9.]+ m, [0-9]+ scans, 0 collisions"
+  $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
+  --out ${bin}/sim_tiny)
+# SLAM on the simulated log, scored against its ground truth (depends on the run above).
+rbpf_app_test(apps.slam_on_sim 0 "scans read [0-9]+"
+  $<TARGET_FILE:rbpf-slam> --log ${bin}/sim_tiny/log.clf --particles 5 --out ${bin}/slam_tiny)
+rbpf_app_test(apps.eval_truth 0 "ATE [0-9.]+ m RMSE"
+  $<TARGET_FILE:rbpf-eval> --truth ${bin}/sim_tiny/truth.txt --trajectory ${bin}/slam_tiny/trajectory.txt)
+set_tests_properties(apps.slam_on_sim PROPERTIES DEPENDS apps.sim_tiny)
+set_tests_properties(apps.eval_truth PROPERTIES DEPENDS apps.slam_on_sim)
+rbpf_app_test(apps.eval_truth_missing 2 "nope.txt: cannot open file"
+  $<TARGET_FILE:rbpf-eval> --truth ${bin}/nope.txt --trajectory ${bin}/nope2.txt)
 
 if(RBPF_BUILD_BENCHMARKS)
   add_executable(mapper_bench bench/mapper_bench.cpp)
   target_link_libraries(mapper_bench PRIVATE rbpf::mapper benchmark::benchmark_main)
+  add_executable(sim_bench bench/sim_bench.cpp)
+  target_compile_definitions(sim_bench PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(sim_bench PRIVATE rbpf::sim benchmark::benchmark_main)
 endif()

@@ -19,6 +19,10 @@ occupancy:               # log-odds update of a cell, given as probabilities (Oc
 maxRange: 80.0           # a reading >= maxRange is "no return": never a hit (Intel 81.83, FR079 81.91)
 maxUrange: 30.0          # usable range: free space is cleared up to it; longer beams are not hits
                          # and are not used for matching
+rangeMargin: 1.0         # when the log states the sensor's maximum range (ROBOTLASER1, PARAM
+                         # robot_front_laser_max), beams in its outer rangeMargin are mapped but
+                         # not matched: the map ends there, and matching them drags the pose
+                         # back toward the mapped area [m]
 beamAngles: carmen       # carmen: beam i at -90deg + i*step;  symmetric: GMapping's layout about 0
 laserOffset: auto        # laser x offset in the robot frame [m]; auto = PARAM robot_frontlaser_offset
 

@@ -124,6 +124,8 @@ std::optional<LaserScan> CarmenReader::ParseLine(const std::string& line) {
   if (name == "PARAM") {
     if (t.size() >= 3 && t[1] == "robot_frontlaser_offset")
       param_laser_offset_m_ = Number(t[2], "robot_frontlaser_offset");
+    if (t.size() >= 3 && t[1] == "robot_front_laser_max")
+      param_laser_max_m_ = Number(t[2], "robot_front_laser_max");
     return std::nullopt;
   }
   if (name == "ODOM") {
@@ -142,12 +144,14 @@ std::optional<LaserScan> CarmenReader::ParseLine(const std::string& line) {
     PoseAt(t, n + 2, "FLASER laser pose");
     scan.angles_rad = DefaultBeamAngles(n, options_.beam_angles);
     scan.robot_T_laser = {options_.laser_offset_m.value_or(param_laser_offset_m_), 0.0, 0.0};
+    scan.max_range_m = param_laser_max_m_;
     scan.timestamp_text = std::string(t[n + 8]);
   } else if (name == "ROBOTLASER1") {
     if (t.size() < 10) throw std::invalid_argument("ROBOTLASER1: too few tokens");
     const double start = Number(t[2], "ROBOTLASER1 start_angle");
     Number(t[3], "ROBOTLASER1 field_of_view");
     const double res = Number(t[4], "ROBOTLASER1 angular_resolution");
+    scan.max_range_m = std::max(0.0, Number(t[5], "ROBOTLASER1 maximum_range"));
     const size_t n = Count(t[8], "ROBOTLASER1 beam count");
     if (t.size() < n + 10) throw std::invalid_argument("ROBOTLASER1: fewer ranges than its count");
     const size_t m = Count(t[9 + n], "ROBOTLASER1 remission count");

@@ -20,9 +20,10 @@ LaserOdometry::LaserOdometry(const MapperOptions& options)
 void LaserOdometry::Insert(const LaserScan& scan) {
   const Pose2 laser = pose_ * scan.robot_T_laser;
   std::vector<Eigen::Vector2d> ends;
+  const double no_return = NoReturnRange(scan, options_.max_range_m);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
-    if (r <= 0.0 || r >= options_.max_range_m || r > options_.max_usable_range_m) continue;
+    if (r <= 0.0 || r >= no_return || r > options_.max_usable_range_m) continue;
     const double a = scan.angles_rad[i];
     ends.push_back(laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
   }

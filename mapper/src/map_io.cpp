@@ -102,37 +102,73 @@ std::string EncodePngRgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
 
 }  // namespace
 
-void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const std::string& file) {
-  const int w = image.width, h = image.height;
-  std::vector<std::uint8_t> rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
-  for (size_t k = 0; k < image.pixels.size(); ++k) {
-    const std::uint8_t v = image.pixels[k];
-    const std::uint8_t g = v == 0 ? 0 : (v == 254 ? 255 : 180);
-    rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = g;
+Canvas::Canvas(int width, int height, double origin_x, double origin_y, double resolution)
+    : width_(width),
+      height_(height),
+      origin_x_(origin_x),
+      origin_y_(origin_y),
+      resolution_(resolution),
+      rgb_(static_cast<size_t>(width) * static_cast<size_t>(height) * 3, 255) {}
+
+void Canvas::SetPixel(int col, int row_from_top, Rgb c) {
+  if (col < 0 || row_from_top < 0 || col >= width_ || row_from_top >= height_) return;
+  const size_t k =
+      (static_cast<size_t>(row_from_top) * static_cast<size_t>(width_) + static_cast<size_t>(col)) *
+      3;
+  rgb_[k] = c.r;
+  rgb_[k + 1] = c.g;
+  rgb_[k + 2] = c.b;
+}
+
+void Canvas::Plot(double x, double y, Rgb c) {
+  const int col = static_cast<int>(std::floor((x - origin_x_) / resolution_));
+  const int row = height_ - 1 - static_cast<int>(std::floor((y - origin_y_) / resolution_));
+  SetPixel(col, row, c);
+}
+
+void Canvas::Line(double x0, double y0, double x1, double y1, Rgb c) {
+  const double dx = x1 - x0, dy = y1 - y0;
+  const int steps = 1 + static_cast<int>(std::hypot(dx, dy) / (0.5 * resolution_));
+  for (int s = 0; s <= steps; ++s) {
+    const double t = static_cast<double>(s) / steps;
+    Plot(x0 + t * dx, y0 + t * dy, c);
   }
-  auto put = [&](double x, double y, std::uint8_t r, std::uint8_t gg, std::uint8_t b) {
-    const int col = static_cast<int>(std::floor((x - image.origin_x) / image.resolution));
-    const int row = h - 1 - static_cast<int>(std::floor((y - image.origin_y) / image.resolution));
-    if (col < 0 || row < 0 || col >= w || row >= h) return;
-    const size_t k =
-        (static_cast<size_t>(row) * static_cast<size_t>(w) + static_cast<size_t>(col)) * 3;
-    rgb[k] = r;
-    rgb[k + 1] = gg;
-    rgb[k + 2] = b;
-  };
-  for (size_t i = 1; i < path.size(); ++i) {
-    const double dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
-    const int steps = 1 + static_cast<int>(std::hypot(dx, dy) / (0.5 * image.resolution));
-    for (int s = 0; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / steps;
-      put(path[i - 1].x + t * dx, path[i - 1].y + t * dy, 220, 30, 30);
+}
+
+void Canvas::Path(const std::vector<Pose2>& path, Rgb c) {
+  for (size_t i = 1; i < path.size(); ++i)
+    Line(path[i - 1].x, path[i - 1].y, path[i].x, path[i].y, c);
+}
+
+void Canvas::Dot(double x, double y, int radius_px, Rgb c) {
+  for (int dy = -radius_px; dy <= radius_px; ++dy)
+    for (int dx = -radius_px; dx <= radius_px; ++dx)
+      if (dx * dx + dy * dy <= radius_px * radius_px + radius_px)
+        Plot(x + dx * resolution_, y + dy * resolution_, c);
+}
+
+std::string Canvas::EncodePng() const { return EncodePngRgb(width_, height_, rgb_); }
+
+void Canvas::WritePng(const std::string& file) const { WriteFileAtomic(file, EncodePng()); }
+
+Canvas CanvasFrom(const GridImage& image) {
+  Canvas canvas(image.width, image.height, image.origin_x, image.origin_y, image.resolution);
+  for (int row = 0; row < image.height; ++row)
+    for (int col = 0; col < image.width; ++col) {
+      const std::uint8_t v =
+          image.pixels[static_cast<size_t>(row) * static_cast<size_t>(image.width) +
+                       static_cast<size_t>(col)];
+      const std::uint8_t g = v == 0 ? 0 : (v == 254 ? 255 : 180);
+      canvas.SetPixel(col, row, {g, g, g});
     }
-  }
-  if (!path.empty())
-    for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx)
-        put(path[0].x + dx * image.resolution, path[0].y + dy * image.resolution, 0, 170, 0);
-  WriteFileAtomic(file, EncodePngRgb(w, h, rgb));
+  return canvas;
+}
+
+void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const std::string& file) {
+  Canvas canvas = CanvasFrom(image);
+  canvas.Path(path, {220, 30, 30});
+  if (!path.empty()) canvas.Dot(path[0].x, path[0].y, 2, {0, 170, 0});
+  canvas.WritePng(file);
 }
 
 }  // namespace rbpf::mapper

@@ -33,6 +33,7 @@ void MapperOptions::Validate() const {
           "must be in (0, maxRange]");
   Require(!laser_offset_m || std::abs(*laser_offset_m) < 10.0, "laserOffset",
           "must be 'auto' or a number in (-10, 10) m");
+  Require(range_margin_m >= 0.0, "rangeMargin", "must be >= 0");
   Require(sigma > 0.0, "sigma", "must be > 0");
   Require(kernel_size >= 0 && kernel_size <= 6, "kernelSize", "must be in [0, 6]");
   Require(lstep_m > 0.0, "lstep", "must be > 0");
@@ -81,6 +82,7 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
                  cfg.GetDouble("occupancy.min"), cfg.GetDouble("occupancy.max")};
   o.max_range_m = cfg.GetDouble("maxRange");
   o.max_usable_range_m = cfg.GetDouble("maxUrange");
+  o.range_margin_m = cfg.GetDouble("rangeMargin");
   const std::string beams = cfg.GetString("beamAngles");
   if (beams == "carmen") {
     o.beam_angles = BeamAngles::kCarmen;

@@ -82,11 +82,13 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
   // Beam endpoints in the laser frame: hits up to maxUrange; others clear free space only.
   local_ends_.clear();
   local_hit_.clear();
+  const double no_return = NoReturnRange(scan, options_.max_range_m);
+  const double clear_len = std::min(options_.max_usable_range_m, no_return);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
     if (r <= 0.0) continue;
-    const bool hit = r < options_.max_range_m && r <= options_.max_usable_range_m;
-    const double len = hit ? r : options_.max_usable_range_m;
+    const bool hit = r < no_return && r <= options_.max_usable_range_m;
+    const double len = hit ? r : clear_len;
     const double a = scan.angles_rad[i];
     local_ends_.emplace_back(len * std::cos(a), len * std::sin(a));
     local_hit_.push_back(hit);

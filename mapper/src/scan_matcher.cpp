@@ -34,9 +34,16 @@ std::vector<Eigen::Vector2f> ScanMatcher::MatchPoints(const LaserScan& scan, int
   std::vector<Eigen::Vector2f> pts;
   const size_t stride = static_cast<size_t>(skip < 0 ? options_.lskip : skip) + 1;
   pts.reserve(scan.ranges_m.size() / stride + 1);
+  // Beams in the outer rangeMargin of a sensor whose maximum range the log states are not
+  // matched: the previous scans' map ends about there, and an endpoint just beyond the mapped
+  // area can only gain by moving into it, which drags the match back toward what is mapped
+  // (a steady lag along a corridor seen lengthwise).
+  double cutoff = std::min(options_.max_usable_range_m, NoReturnRange(scan, options_.max_range_m));
+  if (scan.max_range_m > 0.0 && scan.max_range_m - options_.range_margin_m < cutoff)
+    cutoff = scan.max_range_m - options_.range_margin_m;
   for (size_t i = 0; i < scan.ranges_m.size(); i += stride) {
     const double r = scan.ranges_m[i];
-    if (r >= options_.max_usable_range_m || r >= options_.max_range_m || r <= 0.0) continue;
+    if (r >= cutoff || r <= 0.0) continue;
     const double a = scan.angles_rad[i];
     const Eigen::Vector2d p =
         scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));

@@ -122,6 +122,13 @@ void StrictConfig::MergeNode(const YAML::Node& user, YAML::Node target, const st
       MergeNode(kv.second, target[key], path, source);
       continue;
     }
+    if (def.IsSequence()) {  // a list replaces the default list; its caller checks the items
+      if (!kv.second.IsSequence())
+        throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be a list");
+      target[key] = kv.second;
+      origin_.emplace_back(path, source + LineOf(kv.second));
+      continue;
+    }
     if (!kv.second.IsScalar())
       throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be a scalar");
     const Kind kind = KindOf(def.Scalar());
@@ -141,18 +148,33 @@ void StrictConfig::Set(const std::string& assignment) {
   const std::string value = assignment.substr(eq + 1);
   const YAML::Node def = Lookup(path);
   if (!def) throw InputError("--set " + assignment + ": unknown key '" + path + "'");
+  std::vector<std::string> parts;
+  {
+    std::stringstream ss(path);
+    std::string part;
+    while (std::getline(ss, part, '.')) parts.push_back(part);
+  }
+  YAML::Node node = merged_;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) node.reset(node[parts[i]]);
+  if (def.IsSequence()) {  // --set landmarks=[{x: 1, y: 2, radius: 0.1}]
+    YAML::Node list;
+    try {
+      list = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+      throw InputError("--set " + assignment + ": malformed YAML list: " + e.msg);
+    }
+    if (!list.IsSequence())
+      throw InputError("--set " + assignment + ": key '" + path + "' must be a list");
+    node[parts.back()] = list;
+    origin_.emplace_back(path, "--set " + assignment);
+    return;
+  }
   if (!def.IsScalar())
     throw InputError("--set " + assignment + ": key '" + path + "' is a mapping, not a value");
   const Kind kind = KindOf(def.Scalar());
   if (!Matches(kind, value))
     throw InputError("--set " + assignment + ": key '" + path + "' must be " + KindName(kind) +
                      ", got '" + value + "'");
-  YAML::Node node = merged_;
-  std::stringstream ss(path);
-  std::string part;
-  std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
-  for (size_t i = 0; i + 1 < parts.size(); ++i) node.reset(node[parts[i]]);
   node[parts.back()] = value;
   origin_.emplace_back(path, "--set " + assignment);
 }
@@ -177,13 +199,14 @@ std::string StrictConfig::Where(const std::string& path) const {
 }
 
 namespace {
+// Read-only descent (no clone, so list items keep their source marks for messages).
 YAML::Node Descend(const YAML::Node& root, const std::string& path) {
-  YAML::Node node = YAML::Clone(root);
+  YAML::Node node = root;
   std::stringstream ss(path);
   std::string part;
   while (std::getline(ss, part, '.')) {
-    YAML::Node child = node[part];
-    node.reset(child);
+    const YAML::Node& current = node;
+    node.reset(current[part]);
   }
   return node;
 }
@@ -207,5 +230,6 @@ bool StrictConfig::GetBool(const std::string& path) const {
 std::string StrictConfig::GetString(const std::string& path) const {
   return Descend(merged_, path).Scalar();
 }
+YAML::Node StrictConfig::GetNode(const std::string& path) const { return Descend(merged_, path); }
 
 }  // namespace rbpf::mapper

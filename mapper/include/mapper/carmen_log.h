@@ -17,10 +17,10 @@ struct CarmenReaderOptions {
 };
 
 // Streaming reader of CARMEN logs (FORMATS.md §1): FLASER and ROBOTLASER1 scans, ODOM lines
-// (validated and counted), PARAM robot_frontlaser_offset; comments, blank lines and other
-// messages are skipped. Lines are delivered in file order (real logs are not in time order).
-// A malformed line (wrong token count, count that disagrees with the tokens, non-numbers,
-// NaN/inf/negative range) is skipped and counted; in strict mode it throws InputError.
+// (validated and counted), PARAM robot_frontlaser_offset and robot_front_laser_max; comments, blank
+// lines and other messages are skipped. Lines are delivered in file order (real logs are not in
+// time order). A malformed line (wrong token count, count that disagrees with the tokens,
+// non-numbers, NaN/inf/negative range) is skipped and counted; in strict mode it throws InputError.
 class CarmenReader {
  public:
   // Throws InputError when the file cannot be opened.
@@ -48,6 +48,7 @@ class CarmenReader {
   std::size_t line_no_ = 0;
   double file_size_ = 1.0;
   double param_laser_offset_m_ = 0.0;
+  double param_laser_max_m_ = 0.0;  // PARAM robot_front_laser_max, 0 if absent
   std::size_t scans_read_ = 0, odom_read_ = 0, malformed_ = 0;
   std::string first_malformed_;
 };

@@ -30,6 +30,34 @@ GridImage RasterizeTrinary(const OccupancyGrid& grid, int margin = 5);
 // image, mode trinary, resolution, origin, negate 0, occupied_thresh 0.65, free_thresh 0.196.
 void WriteMapServer(const GridImage& image, const std::string& dir, const std::string& stem);
 
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+
+// An RGB picture of a metric area (row 0 = top = max y), white at first; drawn on in world
+// coordinates and encoded as PNG with libpng.
+class Canvas {
+ public:
+  Canvas(int width, int height, double origin_x, double origin_y, double resolution);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  void SetPixel(int col, int row_from_top, Rgb c);
+  void Plot(double x, double y, Rgb c);
+  void Line(double x0, double y0, double x1, double y1, Rgb c);
+  void Path(const std::vector<Pose2>& path, Rgb c);
+  void Dot(double x, double y, int radius_px, Rgb c);
+  std::string EncodePng() const;
+  void WritePng(const std::string& file) const;  // atomically
+
+ private:
+  int width_, height_;
+  double origin_x_, origin_y_, resolution_;
+  std::vector<std::uint8_t> rgb_;
+};
+
+// A canvas showing `image`: occupied black, free white, unknown grey.
+Canvas CanvasFrom(const GridImage& image);
+
 // The map as an RGB PNG (via libpng) with `path` drawn on it (red), start in green.
 void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const std::string& file);
 

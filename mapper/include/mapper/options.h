@@ -41,6 +41,7 @@ struct MapperOptions {
   OccupancyOptions occupancy;            // occupancy.*
   double max_range_m;                    // maxRange
   double max_usable_range_m;             // maxUrange
+  double range_margin_m = 1.0;           // rangeMargin
   BeamAngles beam_angles;                // beamAngles: carmen | symmetric
   std::optional<double> laser_offset_m;  // laserOffset (nullopt = from the log's PARAM)
   double sigma;                          // sigma

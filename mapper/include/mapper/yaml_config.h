@@ -10,7 +10,9 @@ namespace rbpf::mapper {
 // Strict layered configuration: a defaults document (which lists every key there is) overlaid
 // with a user file and with `--set key.path=value` overrides. Unknown keys, type mismatches and
 // malformed YAML are InputErrors naming the file, line and key path. Used by every component
-// whose options come from YAML (the Cartographer pattern: fail on keys nobody reads).
+// whose options come from YAML (the Cartographer pattern: fail on keys nobody reads). A key
+// whose default is a list takes a whole list (in a file, or `--set key=[...]` as YAML flow);
+// its items are checked by the caller.
 class StrictConfig {
  public:
   // `defaults_yaml` is trusted text; `defaults_name` names it in messages.
@@ -28,6 +30,8 @@ class StrictConfig {
   int GetInt(const std::string& path) const;
   bool GetBool(const std::string& path) const;
   std::string GetString(const std::string& path) const;
+  // The merged node at `path` (for lists, whose items the caller validates).
+  YAML::Node GetNode(const std::string& path) const;
 
   // Names a key in an error about its value: "<source of its last write>: key 'path'".
   std::string Where(const std::string& path) const;

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The simulator's figures in the README: per world and seed, the route driven by rbpf-sim, then
+# rbpf-slam (default parameters) on its log; ATE of raw odometry and of the mapper against the
+# ground truth; then the simulator micro-benchmarks.
+#   scripts/sim-bench.sh [SEEDS...]     (default seeds 1 2 3 4 5)
+source "$(dirname "$0")/common.sh"
+ensure_build
+seeds=("$@")
+[ ${#seeds[@]} -eq 0 ] && seeds=(1 2 3 4 5)
+out="$ROOT/out/sim-bench"
+mkdir -p "$out"
+echo "| world | seed | route [m] | scans | odometry ATE [m] | rbpf-slam ATE [m] | ratio | rbpf-slam wall [s] |"
+echo "|---|---|---|---|---|---|---|---|"
+for w in office corridor-loop; do
+  for seed in "${seeds[@]}"; do
+    d="$out/$w-$seed"
+    "$BUILD_DIR/apps/rbpf-sim" --world "$ROOT/worlds/$w/world.yaml" --route "$ROOT/worlds/$w/route.yaml" \
+      --seed "$seed" --out "$d/sim" > /dev/null
+    "$BUILD_DIR/apps/rbpf-slam" --log "$d/sim/log.clf" --seed "$seed" --out "$d/slam" > /dev/null 2>&1
+    "$BUILD_DIR/apps/rbpf-eval" --truth "$d/sim/truth.txt" --trajectory "$d/slam/trajectory.txt" --json > "$d/eval.json"
+    python3 - "$w" "$seed" "$d" <<'PY'
+import json, sys
+w, seed, d = sys.argv[1:4]
+s = json.load(open(f"{d}/sim/summary.json")); e = json.load(open(f"{d}/eval.json"))
+st = json.load(open(f"{d}/slam/stats.json"))
+o = s["odometry_ate_rmse_m"]; m = e["ate_rmse_m"]
+print(f"| {w} | {seed} | {s['distance_m']:.1f} | {s['scans']} | {o:.3f} | {m:.3f} | {m / o:.3f} | {st['wall_s']:.2f} |", flush=True)
+PY
+  done
+done
+"$BUILD_DIR/tests/sim_bench" --benchmark_min_time=0.2 2>&1 | grep -E "^BM_|^Benchmark" || true

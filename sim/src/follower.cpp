@@ -1,0 +1,127 @@
+#include "sim/follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rbpf::sim {
+
+const char* ToString(FollowStatus s) {
+  switch (s) {
+    case FollowStatus::kIdle:
+      return "idle";
+    case FollowStatus::kRunning:
+      return "running";
+    case FollowStatus::kReached:
+      return "reached";
+    case FollowStatus::kBlocked:
+      return "blocked";
+    case FollowStatus::kStuck:
+      return "stuck";
+  }
+  return "?";
+}
+
+PathFollower::PathFollower(const FollowerOptions& options, const RobotOptions& robot,
+                           double check_step_m)
+    : options_(options), robot_(robot), check_step_m_(check_step_m) {}
+
+void PathFollower::SetPath(std::vector<Eigen::Vector2d> path, double now_s) {
+  path_ = std::move(path);
+  cum_.assign(path_.size(), 0.0);
+  for (size_t i = 1; i < path_.size(); ++i)
+    cum_[i] = cum_[i - 1] + (path_[i] - path_[i - 1]).norm();
+  s_proj_ = 0.0;
+  best_progress_ = 0.0;
+  progress_time_ = now_s;
+  status_ = path_.empty() ? FollowStatus::kIdle : FollowStatus::kRunning;
+}
+
+Eigen::Vector2d PathFollower::PointAt(double s) const {
+  if (s <= 0.0) return path_.front();
+  if (s >= cum_.back()) return path_.back();
+  const size_t i =
+      static_cast<size_t>(std::upper_bound(cum_.begin(), cum_.end(), s) - cum_.begin());
+  const double seg = cum_[i] - cum_[i - 1];
+  const double t = seg > 0.0 ? (s - cum_[i - 1]) / seg : 0.0;
+  return path_[i - 1] + t * (path_[i] - path_[i - 1]);
+}
+
+Twist PathFollower::Step(const Pose2& pose, double now_s,
+                         const std::function<bool(double, double)>& free, bool collided) {
+  if (status_ != FollowStatus::kRunning) return {};
+  const Eigen::Vector2d p(pose.x, pose.y);
+  const double total = cum_.back();
+
+  // Projection onto the path within [s - 0.5 m, s + lookahead + 1 m].
+  const double lo = s_proj_ - 0.5, hi = s_proj_ + options_.lookahead_m + 1.0;
+  double best_d2 = std::numeric_limits<double>::infinity(), best_s = s_proj_;
+  for (size_t i = 1; i < path_.size(); ++i) {
+    if (cum_[i] < lo || cum_[i - 1] > hi) continue;
+    const Eigen::Vector2d a = path_[i - 1], ab = path_[i] - path_[i - 1];
+    const double len2 = ab.squaredNorm();
+    double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const double s = cum_[i - 1] + t * std::sqrt(len2);
+    if (s < lo || s > hi) continue;
+    const double d2 = (a + t * ab - p).squaredNorm();
+    // Ties (a path that comes back on itself) go to the later point: progress, not a loop.
+    if (d2 < best_d2 - 1e-4 || (d2 <= best_d2 + 1e-4 && s > best_s))
+      best_d2 = std::min(best_d2, d2), best_s = s;
+  }
+  s_proj_ = std::max(s_proj_, best_s);
+
+  if ((path_.back() - p).norm() <= options_.goal_tolerance_m &&
+      s_proj_ >= total - options_.lookahead_m - options_.goal_tolerance_m) {
+    status_ = FollowStatus::kReached;
+    return {};
+  }
+  if (collided) {
+    status_ = FollowStatus::kBlocked;
+    return {};
+  }
+  if (free && options_.blocked_lookahead_m > 0.0) {
+    const double end = std::min(total, s_proj_ + options_.blocked_lookahead_m);
+    for (double s = s_proj_; s <= end; s += check_step_m_) {
+      const Eigen::Vector2d q = PointAt(s);
+      if (!free(q.x(), q.y())) {
+        status_ = FollowStatus::kBlocked;
+        return {};
+      }
+    }
+  }
+  if (s_proj_ > best_progress_ + options_.stuck_progress_m) {
+    best_progress_ = s_proj_;
+    progress_time_ = now_s;
+  } else if (now_s - progress_time_ > options_.stuck_time_s) {
+    status_ = FollowStatus::kStuck;
+    return {};
+  }
+
+  // Lookahead point; near the end aim at the end itself.
+  const Eigen::Vector2d target = PointAt(s_proj_ + options_.lookahead_m);
+  const Eigen::Vector2d d = target - p;
+  const double ld = std::max(d.norm(), 1e-6);
+  const double alpha = mapper::NormalizeAngle(std::atan2(d.y(), d.x()) - pose.theta);
+  const double remaining = std::max(0.0, (path_.back() - p).norm());
+  Twist cmd;
+  if (std::abs(alpha) > options_.turn_in_place_rad) {
+    cmd.w = std::copysign(std::min(robot_.max_turn_rate, 2.0 * std::abs(alpha)), alpha);
+    return cmd;
+  }
+  // Slow down in turns and so as to stop at the end (v^2 = 2 a d).
+  double v =
+      robot_.max_speed * (1.0 - 0.5 * std::abs(alpha) / std::max(options_.turn_in_place_rad, 1e-3));
+  v = std::min(v, std::sqrt(2.0 * 0.5 * robot_.max_accel * remaining) + 0.05);
+  const double curvature = 2.0 * std::sin(alpha) / ld;
+  double w = curvature * v;
+  if (std::abs(w) > robot_.max_turn_rate) {
+    v *= robot_.max_turn_rate / std::abs(w);
+    w = std::copysign(robot_.max_turn_rate, w);
+  }
+  cmd.v = v;
+  cmd.w = w;
+  return cmd;
+}
+
+}  // namespace rbpf::sim
