@@ -62,6 +62,10 @@ odometryCorrection:      # every incoming scan is matched once against a local m
   enabled: true
   window: 50             # scans per local map (two alternate, so matching sees the last 50-100)
   beamStride: 1          # match every beamStride-th usable beam
+  surfaceGap: 0.0        # > 0: the local maps also get the surface between neighbouring beams
+                         # whose endpoints are closer than surfaceGap x range (0.25 removes most
+                         # of the lag in long corridors seen lengthwise by a short-range laser;
+                         # see the README's simulator figures). 0: hits only
   minSigmaXy: 0.05       # floors of the motion prior's std for one scan's step [m] ...
   minSigmaTheta: 0.05    # ... and [rad]: real odometry slips far beyond the motion model
 

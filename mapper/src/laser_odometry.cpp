@@ -21,11 +21,34 @@ void LaserOdometry::Insert(const LaserScan& scan) {
   const Pose2 laser = pose_ * scan.robot_T_laser;
   std::vector<Eigen::Vector2d> ends;
   const double no_return = NoReturnRange(scan, options_.max_range_m);
+  // With surfaceGap > 0, also the surface between neighbouring beams whose endpoints are closer
+  // than surfaceGap times the range. Far beams along a wall seen at a grazing angle end metres
+  // apart, and the map's hits thin out with distance from where the robot was; matched against
+  // that gradient, a scan is drawn back toward the densely mapped area (a lag along corridors).
+  const double dense = options_.odometry_correction.surface_gap;
+  bool have_prev = false;
+  Eigen::Vector2d prev(0.0, 0.0);
+  double prev_r = 0.0;
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
-    if (r <= 0.0 || r >= no_return || r > options_.max_usable_range_m) continue;
+    if (r <= 0.0 || r >= no_return || r > options_.max_usable_range_m) {
+      have_prev = false;
+      continue;
+    }
     const double a = scan.angles_rad[i];
-    ends.push_back(laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
+    const Eigen::Vector2d e = laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    if (have_prev && dense > 0.0) {
+      const double gap = (e - prev).norm();
+      if (gap > options_.delta_m && gap < dense * std::min(r, prev_r)) {
+        const int n = static_cast<int>(gap / options_.delta_m);
+        for (int k = 1; k < n; ++k)
+          ends.push_back(prev + (e - prev) * (static_cast<double>(k) / n));
+      }
+    }
+    ends.push_back(e);
+    prev = e;
+    prev_r = r;
+    have_prev = true;
   }
   active_.IntegrateHits(ends);
   next_.IntegrateHits(ends);

@@ -57,6 +57,8 @@ void MapperOptions::Validate() const {
   Require(odometry_correction.min_sigma_theta_rad > 0.0, "odometryCorrection.minSigmaTheta",
           "must be > 0");
   Require(odometry_correction.beam_stride >= 1, "odometryCorrection.beamStride", "must be >= 1");
+  Require(odometry_correction.surface_gap >= 0.0 && odometry_correction.surface_gap <= 1.0,
+          "odometryCorrection.surfaceGap", "must be in [0, 1]");
   Require(odometry_correction.window >= 1, "odometryCorrection.window", "must be >= 1");
   Require(linear_update_m >= 0.0, "linearUpdate", "must be >= 0");
   Require(angular_update_rad >= 0.0, "angularUpdate", "must be >= 0");
@@ -110,10 +112,12 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
   o.proposal = {cfg.GetInt("proposal.samples"), cfg.GetDouble("proposal.xyRange"),
                 cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams"),
                 cfg.GetDouble("proposal.startSpread")};
-  o.odometry_correction = {
-      cfg.GetBool("odometryCorrection.enabled"), cfg.GetDouble("odometryCorrection.minSigmaXy"),
-      cfg.GetDouble("odometryCorrection.minSigmaTheta"), cfg.GetInt("odometryCorrection.window"),
-      cfg.GetInt("odometryCorrection.beamStride")};
+  o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
+                           cfg.GetDouble("odometryCorrection.minSigmaXy"),
+                           cfg.GetDouble("odometryCorrection.minSigmaTheta"),
+                           cfg.GetInt("odometryCorrection.window"),
+                           cfg.GetInt("odometryCorrection.beamStride"),
+                           cfg.GetDouble("odometryCorrection.surfaceGap")};
   o.linear_update_m = cfg.GetDouble("linearUpdate");
   o.angular_update_rad = cfg.GetDouble("angularUpdate");
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");

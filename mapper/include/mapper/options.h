@@ -61,6 +61,7 @@ struct MapperOptions {
     double min_sigma_theta_rad;  // odometryCorrection.minSigmaTheta
     int window;                  // odometryCorrection.window
     int beam_stride;             // odometryCorrection.beamStride
+    double surface_gap = 0.0;    // odometryCorrection.surfaceGap
   } odometry_correction;
   double linear_update_m;     // linearUpdate
   double angular_update_rad;  // angularUpdate
