@@ -26,6 +26,7 @@ include(cmake/Warnings.cmake)
 
 add_subdirectory(mapper)
 add_subdirectory(sim)
+add_subdirectory(exploration)
 add_subdirectory(apps)
 
 if(RBPF_BUILD_TESTS)

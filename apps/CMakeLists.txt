@@ -13,3 +13,6 @@ target_link_libraries(rbpf-sim PRIVATE rbpf_cli rbpf::sim rbpf_warnings)
 
 add_executable(rbpf-make-worlds rbpf_make_worlds.cpp)
 target_link_libraries(rbpf-make-worlds PRIVATE rbpf_cli rbpf::sim rbpf_warnings)
+
+add_executable(rbpf-explore rbpf_explore.cpp)
+target_link_libraries(rbpf-explore PRIVATE rbpf_cli rbpf::exploration rbpf_warnings)

@@ -81,8 +81,9 @@ Twist PathFollower::Step(const Pose2& pose, double now_s,
     return {};
   }
   if (free && options_.blocked_lookahead_m > 0.0) {
-    const double end = std::min(total, s_proj_ + options_.blocked_lookahead_m);
-    for (double s = s_proj_; s <= end; s += check_step_m_) {
+    // From a robot radius ahead: where the robot stands now is known to hold it.
+    const double end = std::min(total, s_proj_ + robot_.radius_m + options_.blocked_lookahead_m);
+    for (double s = s_proj_ + robot_.radius_m; s <= end; s += check_step_m_) {
       const Eigen::Vector2d q = PointAt(s);
       if (!free(q.x(), q.y())) {
         status_ = FollowStatus::kBlocked;

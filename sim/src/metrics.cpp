@@ -1,5 +1,7 @@
 #include "sim/metrics.h"
 
+#include "mapper/distance_transform.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -50,16 +52,7 @@ ReachableArea ComputeReachable(const World& world, const Pose2& start) {
   }
   // Grow by the radius: free cells whose centre is within radius + half a cell of a reachable
   // centre (squared EDT to the reachable set, in cells).
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  std::vector<float> f(n), cols(n), d2(n);
-  for (size_t i = 0; i < n; ++i) f[i] = out.centres[i] ? 0.0f : kInf;
-  std::vector<int> v;
-  std::vector<float> z, tmp;
-  for (int c = 0; c < w; ++c)
-    DistanceTransform1D(&f[static_cast<size_t>(c)], h, w, &cols[c], v, z, tmp);
-  for (int r = 0; r < h; ++r)
-    DistanceTransform1D(&cols[static_cast<size_t>(r) * w], w, 1, &d2[static_cast<size_t>(r) * w], v,
-                        z, tmp);
+  const std::vector<float> d2 = mapper::SquaredDistanceTransform(out.centres, w, h);
   const double reach = radius / world.resolution() + 0.5;
   const float reach2 = static_cast<float>(reach * reach);
   for (int r = 0; r < h; ++r)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mapper/distance_transform.h"
 #include "mapper/error.h"
 #include "mapper/yaml_config.h"
 
@@ -168,47 +169,6 @@ WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<s
   return o;
 }
 
-void DistanceTransform1D(const float* f, int n, int stride, float* d, std::vector<int>& v,
-                         std::vector<float>& z, std::vector<float>& tmp) {
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  v.resize(static_cast<size_t>(n));
-  z.resize(static_cast<size_t>(n) + 1);
-  tmp.resize(static_cast<size_t>(n));
-  for (int q = 0; q < n; ++q) tmp[q] = f[static_cast<size_t>(q) * stride];
-  // Lower envelope of the parabolas rooted at the sites (finite f); +inf entries never win.
-  int k = -1;
-  for (int q = 0; q < n; ++q) {
-    if (tmp[q] == kInf) continue;
-    if (k < 0) {
-      k = 0;
-      v[0] = q;
-      z[0] = -kInf;
-      z[1] = kInf;
-      continue;
-    }
-    auto intersect = [&](int p) {
-      return ((tmp[q] + static_cast<float>(q) * q) - (tmp[p] + static_cast<float>(p) * p)) /
-             (2.0f * static_cast<float>(q - p));
-    };
-    float s = intersect(v[k]);
-    while (s <= z[k]) s = intersect(v[--k]);  // z[0] = -inf stops it
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = kInf;
-  }
-  if (k < 0) {
-    for (int q = 0; q < n; ++q) d[static_cast<size_t>(q) * stride] = kInf;
-    return;
-  }
-  int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[j + 1] < static_cast<float>(q)) ++j;
-    const float dq = static_cast<float>(q - v[j]);
-    d[static_cast<size_t>(q) * stride] = dq * dq + tmp[v[j]];
-  }
-}
-
 World::World(WorldOptions options, TruthMap map)
     : options_(std::move(options)),
       map_(std::move(map)),
@@ -222,19 +182,8 @@ World::World(WorldOptions options, TruthMap map)
   }
   obstacle_ = map_obstacle_;
   // The distance transform over map obstacles only (landmarks are checked as exact discs).
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  const int w = map_.width, h = map_.height;
-  std::vector<float> f(n);
-  for (size_t i = 0; i < n; ++i) f[i] = map_obstacle_[i] ? 0.0f : kInf;
-  edt2_.assign(n, kInf);
-  std::vector<int> v;
-  std::vector<float> z, tmp;
-  std::vector<float> cols(n);
-  for (int c = 0; c < w; ++c)
-    DistanceTransform1D(&f[static_cast<size_t>(c)], h, w, &cols[c], v, z, tmp);
-  for (int r = 0; r < h; ++r)
-    DistanceTransform1D(&cols[static_cast<size_t>(r) * w], w, 1, &edt2_[static_cast<size_t>(r) * w],
-                        v, z, tmp);
+  const int w = map_.width;
+  edt2_ = mapper::SquaredDistanceTransform(map_obstacle_, map_.width, map_.height);
   // Landmark discs join the obstacle grid (used by flood fill and metrics): every cell whose
   // centre lies in the disc, and the cell of the centre itself (thin poles).
   for (const Landmark& l : options_.landmarks) {

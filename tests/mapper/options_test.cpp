@@ -10,7 +10,10 @@ namespace rbpf::mapper {
 namespace {
 
 std::string Message(const std::string& yaml, const std::vector<std::string>& sets = {}) {
-  const std::string path = ::testing::TempDir() + "/cfg.yaml";
+  // One file per test: ctest runs the tests of this file in parallel processes.
+  const std::string path = ::testing::TempDir() + "/" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           "_cfg.yaml";
   std::ofstream(path) << yaml;
   try {
     LoadMapperOptions(path, sets);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "mapper/distance_transform.h"
 #include "mapper/error.h"
 #include "sim_test_util.h"
 
@@ -81,11 +82,9 @@ TEST(World, DistanceTransformMatchesBruteForce) {
     f[r * w + c] = 0.0f;
     sites.emplace_back(c, r);
   }
-  std::vector<float> cols(w * h), d(w * h);
-  std::vector<int> v;
-  std::vector<float> z, tmp;
-  for (int c = 0; c < w; ++c) DistanceTransform1D(&f[c], h, w, &cols[c], v, z, tmp);
-  for (int r = 0; r < h; ++r) DistanceTransform1D(&cols[r * w], w, 1, &d[r * w], v, z, tmp);
+  std::vector<std::uint8_t> site(w * h);
+  for (int i = 0; i < w * h; ++i) site[i] = f[i] == 0.0f;
+  const std::vector<float> d = mapper::SquaredDistanceTransform(site, w, h);
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
       float best = std::numeric_limits<float>::infinity();

@@ -124,6 +124,14 @@ class OccupancyGrid {
     for (const auto& t : tiles_)
       if (t) f(t.get());
   }
+  // The same with the index of the tile's first cell: f(tile, cell_x0, cell_y0).
+  template <class F>
+  void ForEachTileAt(F&& f) const {
+    for (int ty = 0; ty < tiles_h_; ++ty)
+      for (int tx = 0; tx < tiles_w_; ++tx)
+        if (const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get())
+          f(t, (tx + tile_x0_) << kTileBits, (ty + tile_y0_) << kTileBits);
+  }
 
   // The traversal used for beams: all cells of the 8-connected digital line from a to b
   // (Bresenham), both ends included, in order from a.

@@ -136,9 +136,4 @@ class World {
 // robot disc clear of obstacles). Throws InputError.
 World LoadWorld(const std::string& world_path, const std::vector<std::string>& sets);
 
-// Exact 1-D squared Euclidean distance transform of `f` (0 at sites, +inf elsewhere),
-// Felzenszwalb & Huttenlocher, "Distance Transforms of Sampled Functions", ToC 2012, alg. 1.
-void DistanceTransform1D(const float* f, int n, int stride, float* d, std::vector<int>& v,
-                         std::vector<float>& z, std::vector<float>& tmp);
-
 }  // namespace rbpf::sim

@@ -1,0 +1,93 @@
+// rbpf-explore: a simulated robot explores a world on its own, mapping with the RBPF.
+#include <cstdio>
+#include <iostream>
+
+#include "cli.h"
+#include "exploration/explorer.h"
+#include "mapper/error.h"
+#include "mapper/options.h"
+#include "sim/world.h"
+
+namespace {
+
+using namespace rbpf;
+
+constexpr const char* kUsage =
+    "usage: rbpf-explore --world W.yaml [--config C.yaml] [--mapper-config M.yaml]\n"
+    "                    [--set KEY=VALUE]... [--strategy S] [--seed N] [--max-distance M]\n"
+    "                    [--max-time T] --out DIR\n"
+    "Explores the world from an empty map until no reachable frontier is left (complete), the\n"
+    "budget is spent, or the robot cannot move. Strategies: frontier, explore-lite.\n"
+    "--set explore.KEY=V sets a loop key (exploration/config/default.yaml), --set mapper.KEY=V a\n"
+    "mapper key (mapper/config/default.yaml), --set KEY=V a world key (sim/config/world_default.yaml).\n"
+    "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into DIR.\n";
+
+std::uint64_t ParseSeed(const std::string& s) {
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v < 0)
+    throw mapper::InputError("--seed " + s + ": must be a non-negative integer");
+  return static_cast<std::uint64_t>(v);
+}
+
+int Run(int argc, char** argv) {
+  const apps::Args args(argc, argv,
+                        {"--world", "--config", "--mapper-config", "--set", "--strategy", "--seed",
+                         "--max-distance", "--max-time", "--out"},
+                        {"--help", "-h"});
+  if (args.Has("--help") || args.Has("-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!args.Has("--world") || !args.Has("--out"))
+    throw mapper::InputError(std::string("usage: --world and --out are required\n") + kUsage);
+  std::vector<std::string> world_sets, mapper_sets, explore_sets;
+  for (const auto& s : args.GetAll("--set")) {
+    if (s.rfind("mapper.", 0) == 0) mapper_sets.push_back(s.substr(7));
+    else if (s.rfind("explore.", 0) == 0) explore_sets.push_back(s.substr(8));
+    else world_sets.push_back(s);
+  }
+  if (args.Has("--strategy")) explore_sets.push_back("strategy=" + args.Get("--strategy"));
+  if (args.Has("--max-distance")) explore_sets.push_back("maxDistance=" + args.Get("--max-distance"));
+  if (args.Has("--max-time")) explore_sets.push_back("maxTime=" + args.Get("--max-time"));
+  const exploration::ExplorerOptions options =
+      exploration::LoadExplorerOptions(args.Get("--config"), explore_sets);
+  const mapper::MapperOptions mapper = mapper::LoadMapperOptions(args.Get("--mapper-config"), mapper_sets);
+  const sim::World world = sim::LoadWorld(args.Get("--world"), world_sets);
+  const std::uint64_t seed = args.Has("--seed") ? ParseSeed(args.Get("--seed")) : world.options().seed;
+  const std::string out = args.Get("--out");
+  apps::MakeDirs(out);
+
+  exploration::ExplorationRun run(world, mapper, options, seed);
+  apps::Progress progress("rbpf-explore");
+  const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
+    char b[160];
+    std::snprintf(b, sizeof b, "coverage %3.0f%%, %.1f m, %.0f s, goal (%.1f, %.1f)", 100.0 * p.coverage,
+                  p.distance_m, p.time_s, p.goal.x, p.goal.y);
+    progress.Update(p.fraction, b);
+  });
+  progress.Finish();
+  run.Write(out, r);
+  std::printf("%s: %s, coverage %.3f, %.1f m, %.0f s, %ld decisions, %ld collisions\n",
+              r.strategy.c_str(), r.termination.c_str(), r.coverage, r.distance_m, r.time_s, r.decisions,
+              r.collisions);
+  std::printf("ATE %.3f m, map accuracy %.3f, map entropy %.0f bits, decision p50 %.1f ms, p95 %.1f ms, wall %.1f s\n",
+              r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
+              1e3 * r.decision_time_p95_s, r.wall_s);
+  std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png}\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const rbpf::mapper::InputError& e) {
+    std::fprintf(stderr, "rbpf-explore: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rbpf-explore: internal error: %s\n", e.what());
+    return 1;
+  }
+}

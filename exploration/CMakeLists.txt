@@ -1,0 +1,17 @@
+rbpf_embed_text(explorer_default_yaml_cpp config/default.yaml rbpf::exploration kDefaultExplorerYaml)
+
+add_library(rbpf_exploration
+  src/entropy.cpp
+  src/explorer.cpp
+  src/frontier.cpp
+  src/navigation.cpp
+  src/navigation_grid.cpp
+  src/ompl_path_planner.cpp
+  src/planner.cpp
+  src/strategy.cpp
+  ${explorer_default_yaml_cpp})
+add_library(rbpf::exploration ALIAS rbpf_exploration)
+target_include_directories(rbpf_exploration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rbpf_exploration
+  PUBLIC rbpf::mapper rbpf::sim Eigen3::Eigen
+  PRIVATE rbpf_warnings ompl::ompl)

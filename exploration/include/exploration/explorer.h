@@ -1,0 +1,97 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exploration/navigation.h"
+#include "exploration/planner.h"
+#include "mapper/options.h"
+#include "mapper/rbpf.h"
+#include "sim/metrics.h"
+#include "sim/simulator.h"
+#include "sim/world.h"
+
+namespace rbpf::exploration {
+
+// The loop's options (exploration/config/default.yaml documents every key).
+struct ExplorerOptions {
+  std::string strategy = "frontier";
+  double max_distance_m = 1000.0, max_time_s = 3600.0;
+  PlannerConfig planner;
+  double hysteresis = 1.0, ratio = 0.2;
+  double progress_timeout_s = 15.0;
+  ExploreLiteParams explore_lite;
+};
+
+const std::string& DefaultExplorerYaml();
+// Defaults + config file + "KEY=VALUE" overrides; InputError on unknown keys or bad values.
+ExplorerOptions LoadExplorerOptions(const std::string& config_path, const std::vector<std::string>& sets);
+// The strategy named in the options; InputError for an unknown name.
+std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& options);
+
+struct CoverageMilestone {
+  double coverage = 0.0;
+  double distance_m = -1.0, time_s = -1.0;  // -1: not reached
+};
+
+struct ExplorationResult {
+  std::string termination;  // complete | budget | stuck | no-reachable-goal
+  double coverage = 0.0, distance_m = 0.0, time_s = 0.0;
+  long decisions = 0, collisions = 0;
+  double ate_rmse_m = 0.0, map_accuracy = 0.0, map_entropy_bits = 0.0;
+  double decision_time_p50_s = 0.0, decision_time_p95_s = 0.0, wall_s = 0.0;
+  std::vector<CoverageMilestone> milestones;  // 0.90, 0.95, 0.99
+  std::uint64_t seed = 0;
+  std::string strategy;
+};
+
+struct ProgressInfo {
+  double coverage, distance_m, time_s, fraction;
+  Pose2 goal;
+  bool has_goal;
+};
+
+// One exploration run in the simulator: the robot starts with an empty map at the world's start
+// pose; every scan goes to the RBPF; the strategy picks goals on the best particle's map; the
+// follower drives the OMPL path on the estimated pose (best particle at the last update, chained
+// with odometry since); the goal is replaced when reached, when it fails (set aside), when its
+// frontier is gone, or when a clearly better goal appears (hysteresis); the run stops with an
+// explicit reason. Everything is driven by the seed: the same seed gives the same run.
+class ExplorationRun {
+ public:
+  ExplorationRun(const sim::World& world, const mapper::MapperOptions& mapper,
+                 const ExplorerOptions& options, std::uint64_t seed);
+  ~ExplorationRun();
+
+  ExplorationResult Run(const std::function<void(const ProgressInfo&)>& progress = nullptr);
+
+  // Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into dir.
+  void Write(const std::string& dir, const ExplorationResult& result) const;
+
+  const mapper::RbpfSlam& slam() const { return *slam_; }
+  const std::string& decisions_jsonl() const { return decisions_; }
+  const std::string& entropy_csv() const { return entropy_; }
+
+ private:
+  void LogDecision(const Decision& d, const std::string& reason, const Pose2& robot);
+  void RecordUpdate(const sim::SimScan& scan);
+
+  const sim::World& world_;
+  ExplorerOptions options_;
+  std::uint64_t seed_;
+  std::unique_ptr<sim::Simulator> sim_;
+  std::unique_ptr<mapper::RbpfSlam> slam_;
+  std::unique_ptr<ExplorationPlanner> planner_;
+  sim::ReachableArea reachable_;
+  mapper::CellBox region_;
+  std::string decisions_, entropy_;
+  std::vector<Pose2> truth_at_update_, true_path_;
+  std::vector<double> decision_times_;
+  long decisions_count_ = 0;
+  double last_coverage_ = 0.0;
+};
+
+}  // namespace rbpf::exploration

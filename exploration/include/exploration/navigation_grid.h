@@ -1,0 +1,83 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "mapper/occupancy_grid.h"
+#include "mapper/pose2.h"
+
+namespace rbpf::exploration {
+
+using mapper::Pose2;
+
+enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+// A dense copy of (part of) an estimated map, in three states: a cell is known when it was
+// observed and |p - 0.5| >= knownThreshold (sim/metrics.h uses the same rule); known cells are
+// free (p < 0.5) or occupied. Cell (c, r) covers origin + [c, c+1) x [r, r+1) * resolution.
+struct MapSnapshot {
+  int width = 0, height = 0;
+  double resolution = 0.05;
+  Eigen::Vector2d origin{0.0, 0.0};
+  std::vector<CellState> state;
+
+  bool Inside(int c, int r) const { return c >= 0 && r >= 0 && c < width && r < height; }
+  size_t Index(int c, int r) const {
+    return static_cast<size_t>(r) * static_cast<size_t>(width) + static_cast<size_t>(c);
+  }
+  CellState At(int c, int r) const { return Inside(c, r) ? state[Index(c, r)] : CellState::kUnknown; }
+  Eigen::Vector2i CellOf(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::floor((p.x() - origin.x()) / resolution)),
+            static_cast<int>(std::floor((p.y() - origin.y()) / resolution))};
+  }
+  Eigen::Vector2d Center(int c, int r) const {
+    return origin + Eigen::Vector2d((c + 0.5) * resolution, (r + 0.5) * resolution);
+  }
+};
+
+// The observed part of `grid` plus `margin` cells of unknown around it.
+MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin = 3,
+                       double known_threshold = 0.05);
+
+// Where the robot's centre may be: known free cells whose centre is at least radius + margin +
+// half a cell from every occupied cell centre (the map inflated by the robot radius and a safety
+// margin for pose error and path following). Unknown cells are not traversable: paths run
+// through known free space only.
+struct Costmap {
+  const MapSnapshot* map = nullptr;
+  double radius_m = 0.18, margin_m = 0.0;
+  std::vector<std::uint8_t> traversable;
+  std::vector<float> clearance_m;  // distance from the cell centre to the nearest occupied centre
+
+  bool Traversable(int c, int r) const {
+    return map->Inside(c, r) && traversable[map->Index(c, r)] != 0;
+  }
+};
+Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m = 0.0);
+
+// Exact shortest path lengths on the 8-connected grid of traversable cells (edge lengths res and
+// res * sqrt 2; a diagonal step needs both cells beside it traversable), from one source to all
+// cells at once: Dijkstra's algorithm.
+struct Wavefront {
+  const Costmap* costmap = nullptr;
+  Eigen::Vector2i source{0, 0};
+  std::vector<float> cost_m;  // +inf where unreachable
+  std::vector<std::int32_t> parent;
+
+  float Cost(int c, int r) const {
+    return costmap->map->Inside(c, r) ? cost_m[costmap->map->Index(c, r)]
+                                      : std::numeric_limits<float>::infinity();
+  }
+  // The grid path from the source to (c, r), cell centres; empty if unreachable.
+  std::vector<Eigen::Vector2d> PathTo(int c, int r) const;
+};
+
+// The traversable cell nearest (by Euclidean distance, within `max_cells`) to `cell`, or `cell`
+// itself if it is traversable; (-1, -1) if there is none.
+Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell, int max_cells);
+
+Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source);
+
+}  // namespace rbpf::exploration

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exploration/frontier.h"
+#include "exploration/navigation_grid.h"
+#include "exploration/path_planner.h"
+#include "exploration/strategy.h"
+#include "mapper/occupancy_grid.h"
+
+namespace rbpf::exploration {
+
+enum class DecisionStatus { kGoal, kComplete, kNoReachableGoal };
+const char* ToString(DecisionStatus s);
+
+// A candidate as ranked, and what became of it.
+struct RankedCandidate {
+  Candidate candidate;
+  std::string rejected;  // "" (usable), "set-aside: <why>", "no-exact-path"
+};
+
+// The answer to "where next?".
+struct Decision {
+  DecisionStatus status = DecisionStatus::kComplete;
+  std::vector<RankedCandidate> ranked;  // best score first
+  int chosen = -1;                      // index into ranked, -1 if none
+  std::vector<Eigen::Vector2d> path;    // OMPL path of the chosen one (robot -> goal)
+  size_t frontiers = 0, reachable_frontiers = 0;
+  double seconds = 0.0;                 // wall time of the decision
+  const Candidate* best() const { return chosen >= 0 ? &ranked[static_cast<size_t>(chosen)].candidate : nullptr; }
+};
+
+struct PlannerConfig {
+  double robot_radius_m = 0.18;
+  double safety_margin_m = 0.1;  // extra inflation for planning
+  FrontierOptions frontier;
+  PathPlannerOptions path;
+  int path_attempts = 5;      // candidates tried in rank order before giving up
+  double set_aside_window_m = 1.0;  // a set-aside goal returns when this window around it changes
+};
+
+// The decision layer a robot's own goal planner can call: given the filter's map and pose,
+// returns ranked candidates with their paths and a status. It keeps the goals set aside after
+// failures (no exact path, blocked, stuck); such a goal is skipped while the map within
+// set_aside_window_m of it is unchanged (the same count of known cells) and comes back when it
+// changes, so a goal is never banned forever.
+class ExplorationPlanner {
+ public:
+  ExplorationPlanner(const PlannerConfig& config, std::unique_ptr<Strategy> strategy);
+
+  // plan_path = false: rank only (suggest-only use, no OMPL).
+  Decision Decide(const mapper::OccupancyGrid& map, const Pose2& robot, bool plan_path = true);
+
+  // Sets a goal aside (after it failed), with the map of the last decision as its reference.
+  void SetAside(const Eigen::Vector2d& goal, const std::string& why);
+  size_t set_aside_count() const { return set_aside_.size(); }
+
+  const Strategy& strategy() const { return *strategy_; }
+  const PlannerConfig& config() const { return config_; }
+  // The last decision's map, costmap and frontiers (valid until the next Decide).
+  const MapSnapshot& snapshot() const { return snapshot_; }
+  const Costmap& costmap() const { return costmap_; }
+  const std::vector<Frontier>& frontiers() const { return frontiers_; }
+
+ private:
+  long KnownAround(const Eigen::Vector2d& p) const;
+  struct SetAsideGoal {
+    Eigen::Vector2d goal;
+    long known;
+    std::string why;
+  };
+
+  PlannerConfig config_;
+  std::unique_ptr<Strategy> strategy_;
+  MapSnapshot snapshot_;
+  Costmap costmap_;
+  std::vector<Frontier> frontiers_;
+  std::vector<SetAsideGoal> set_aside_;
+  std::uint32_t decisions_ = 0;
+};
+
+}  // namespace rbpf::exploration

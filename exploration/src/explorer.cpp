@@ -1,0 +1,355 @@
+#include "exploration/explorer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "exploration/entropy.h"
+#include "mapper/error.h"
+#include "mapper/map_io.h"
+#include "mapper/yaml_config.h"
+
+namespace rbpf::exploration {
+
+using mapper::InputError;
+
+extern const char* const kDefaultExplorerYaml;  // generated from config/default.yaml
+
+const std::string& DefaultExplorerYaml() {
+  static const std::string text(kDefaultExplorerYaml);
+  return text;
+}
+
+namespace {
+
+double Positive(const mapper::StrictConfig& cfg, const std::string& key) {
+  const double v = cfg.GetDouble(key);
+  if (!(v > 0.0)) throw InputError(cfg.Where(key) + " must be > 0");
+  return v;
+}
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string PoseJson(const Pose2& p) {
+  return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+ExplorerOptions LoadExplorerOptions(const std::string& config_path,
+                                    const std::vector<std::string>& sets) {
+  mapper::StrictConfig cfg(DefaultExplorerYaml(), "exploration/config/default.yaml");
+  if (!config_path.empty()) cfg.MergeFile(config_path);
+  for (const auto& s : sets) cfg.Set(s);
+  ExplorerOptions o;
+  o.strategy = cfg.GetString("strategy");
+  if (o.strategy != "frontier" && o.strategy != "explore-lite")
+    throw InputError(cfg.Where("strategy") + ": unknown strategy '" + o.strategy +
+                     "' (frontier, explore-lite)");
+  o.max_distance_m = Positive(cfg, "maxDistance");
+  o.max_time_s = Positive(cfg, "maxTime");
+  o.planner.frontier.min_size_m = cfg.GetDouble("frontier.minSize");
+  if (o.planner.frontier.min_size_m < 0.0) throw InputError(cfg.Where("frontier.minSize") + " must be >= 0");
+  o.planner.frontier.reach_extra_m = cfg.GetDouble("frontier.reachExtra");
+  if (o.planner.frontier.reach_extra_m < 0.0)
+    throw InputError(cfg.Where("frontier.reachExtra") + " must be >= 0");
+  const int iterations = cfg.GetInt("planner.maxIterations");
+  if (iterations < 1) throw InputError(cfg.Where("planner.maxIterations") + " must be >= 1");
+  o.planner.path.max_iterations = static_cast<unsigned>(iterations);
+  o.planner.path_attempts = cfg.GetInt("planner.attempts");
+  if (o.planner.path_attempts < 1) throw InputError(cfg.Where("planner.attempts") + " must be >= 1");
+  o.planner.set_aside_window_m = Positive(cfg, "planner.setAsideWindow");
+  o.planner.safety_margin_m = cfg.GetDouble("safetyMargin");
+  if (o.planner.safety_margin_m < 0.0) throw InputError(cfg.Where("safetyMargin") + " must be >= 0");
+  o.hysteresis = cfg.GetDouble("replan.hysteresis");
+  o.ratio = cfg.GetDouble("replan.ratio");
+  if (o.hysteresis < 0.0 || o.ratio < 0.0)
+    throw InputError(cfg.Where("replan.hysteresis") + " and replan.ratio must be >= 0");
+  o.progress_timeout_s = Positive(cfg, "progressTimeout");
+  o.explore_lite.potential_scale = cfg.GetDouble("exploreLite.potentialScale");
+  o.explore_lite.gain_scale = cfg.GetDouble("exploreLite.gainScale");
+  o.explore_lite.progress_timeout_s = Positive(cfg, "exploreLite.progressTimeout");
+  return o;
+}
+
+std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& o) {
+  if (o.strategy == "frontier") return MakeFrontierStrategy(o.progress_timeout_s);
+  if (o.strategy == "explore-lite") return MakeExploreLiteStrategy(o.explore_lite);
+  throw InputError("unknown strategy '" + o.strategy + "' (frontier, explore-lite)");
+}
+
+ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOptions& mapper,
+                               const ExplorerOptions& options, std::uint64_t seed)
+    : world_(world), options_(options), seed_(seed) {
+  mapper::MapperOptions m = mapper;
+  m.seed = seed;
+  sim_ = std::make_unique<sim::Simulator>(world, seed);
+  slam_ = std::make_unique<mapper::RbpfSlam>(m);
+  options_.planner.robot_radius_m = world.options().robot.radius_m;
+  options_.planner.path.seed = static_cast<std::uint32_t>(seed);
+  planner_ = std::make_unique<ExplorationPlanner>(options_.planner, MakeStrategy(options_));
+  reachable_ = sim::ComputeReachable(world, world.options().start);
+  // The region whose entropy is reported: the world's map, in the mapper's cells (the mapper's
+  // frame is the odometry frame, which starts at the start pose in world coordinates).
+  const double res = m.delta_m;
+  const Eigen::Vector2d lo = world.map().origin.translation();
+  const Eigen::Vector2d hi = lo + Eigen::Vector2d(world.width(), world.height()) * world.resolution();
+  region_.min = {static_cast<int>(std::floor(lo.x() / res)), static_cast<int>(std::floor(lo.y() / res))};
+  region_.max = {static_cast<int>(std::ceil(hi.x() / res)) - 1, static_cast<int>(std::ceil(hi.y() / res)) - 1};
+  entropy_ = "time_s,distance_m,map_entropy_bits,coverage,ate_m\n";
+}
+
+ExplorationRun::~ExplorationRun() = default;
+
+void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot) {
+  std::string s = "{\"decision\": " + std::to_string(decisions_count_) + ", \"time_s\": " +
+                  Num(sim_->time()) + ", \"previous_goal_ended\": \"" + reason +
+                  "\", \"status\": \"" + ToString(d.status) + "\", \"robot\": " + PoseJson(robot) +
+                  ", \"frontiers\": " + std::to_string(d.frontiers) +
+                  ", \"reachable_frontiers\": " + std::to_string(d.reachable_frontiers) +
+                  ", \"chosen\": " + std::to_string(d.chosen) + ", \"candidates\": [";
+  for (size_t i = 0; i < d.ranked.size(); ++i) {
+    const Candidate& c = d.ranked[i].candidate;
+    if (i) s += ", ";
+    s += "{\"type\": \"" + c.type + "\", \"target\": " + PoseJson(c.goal) + ", \"cost_m\": " +
+         Num(c.path_m) + ", \"score\": " + Num(c.score) + ", \"terms\": {";
+    for (size_t k = 0; k < c.terms.size(); ++k)
+      s += (k ? ", \"" : "\"") + c.terms[k].first + "\": " + Num(c.terms[k].second);
+    s += "}";
+    if (!d.ranked[i].rejected.empty()) s += ", \"rejected\": \"" + d.ranked[i].rejected + "\"";
+    s += "}";
+  }
+  double len = 0.0;
+  for (size_t i = 1; i < d.path.size(); ++i) len += (d.path[i] - d.path[i - 1]).norm();
+  s += "], \"path_length_m\": " + Num(len) + "}\n";
+  decisions_ += s;
+}
+
+void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
+  truth_at_update_.push_back(scan.truth);
+  const mapper::Particle& best = slam_->best();
+  std::vector<const mapper::OccupancyGrid*> grids;
+  std::vector<double> w;
+  double max_lw = -std::numeric_limits<double>::infinity();
+  for (const auto& p : slam_->particles()) max_lw = std::max(max_lw, p.log_weight);
+  double sum = 0.0;
+  for (const auto& p : slam_->particles()) {
+    grids.push_back(&p.map);
+    w.push_back(std::exp(p.log_weight - max_lw));
+    sum += w.back();
+  }
+  for (double& x : w) x /= sum;
+  const double h = WeightedMapEntropyBits(grids, w, region_);
+  last_coverage_ = sim::Coverage(world_, reachable_, best.map, Pose2{});
+  // ATE so far: the best particle's path against the truth at the updates.
+  std::vector<Pose2> est;
+  for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
+  const size_t k = std::min(est.size(), truth_at_update_.size());
+  const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
+  const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
+  const double ate = sim::EvaluateTrajectory(t, e).ate_rmse_m;
+  if (getenv("RBPF_DEBUG_HEADING"))
+    std::fprintf(stderr, "t %.1f truth %.2f %.2f %.3f est %.2f %.2f %.3f\n", sim_->time(), scan.truth.x,
+                 scan.truth.y, scan.truth.theta, best.pose.x, best.pose.y, best.pose.theta);
+  entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," + Num(h) + "," +
+              Num(last_coverage_) + "," + Num(ate) + "\n";
+}
+
+ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInfo&)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const sim::WorldOptions& wo = world_.options();
+  SimNavigation nav(wo.follower, wo.robot, 0.5 * world_.resolution(),
+                    planner_->strategy().progress_timeout_s());
+  ExplorationResult result;
+  result.seed = seed_;
+  result.strategy = options_.strategy;
+  result.milestones = {{0.90}, {0.95}, {0.99}};
+  Pose2 est_at_update, odom_at_update, est_now;
+  bool have_update = false, has_goal = false, need_decision = true, need_check = false;
+  bool collided = false;
+  Candidate current;
+  std::string end_reason = "start";
+  const double radius = wo.robot.radius_m;
+  // Free for the follower: not within the radius of an occupied cell of the current map.
+  const std::function<bool(double, double)> free = [&](double x, double y) {
+    const Costmap& cm = planner_->costmap();
+    if (!cm.map || cm.map->width == 0) return true;
+    const Eigen::Vector2i c = cm.map->CellOf({x, y});
+    if (!cm.map->Inside(c.x(), c.y())) return true;
+    return cm.clearance_m[cm.map->Index(c.x(), c.y())] >= radius;
+  };
+  auto send = [&](const Decision& d, const std::string& reason) {
+    LogDecision(d, reason, est_now);
+    ++decisions_count_;
+    current = *d.best();
+    nav.SendGoal(current.goal, d.path);
+    has_goal = true;
+  };
+  while (true) {
+    if (sim_->time() >= options_.max_time_s || sim_->robot().distance() >= options_.max_distance_m) {
+      result.termination = "budget";
+      break;
+    }
+    const sim::Twist cmd = has_goal ? nav.Step(est_now, sim_->time(), free, collided) : sim::Twist{};
+    if (has_goal && nav.status() != NavStatus::kActive) {
+      end_reason = ToString(nav.status());
+      // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
+      // cannot resolve from there is not chosen again until the map around it changes.
+      if (nav.status() != NavStatus::kPreemptedByUs)
+        planner_->SetAside(current.goal.translation(), end_reason);
+      has_goal = false;
+      need_decision = true;
+    }
+    const sim::StepOutput out = sim_->Step(cmd);
+    collided = out.collided;
+    if (out.scan) {
+      true_path_.push_back(out.scan->truth);
+      if (slam_->AddScan(out.scan->scan)) {
+        est_at_update = slam_->best().pose;
+        odom_at_update = out.scan->scan.odom;
+        have_update = true;
+        RecordUpdate(*out.scan);
+        need_check = true;
+        for (auto& m : result.milestones)
+          if (m.distance_m < 0.0 && last_coverage_ >= m.coverage) {
+            m.distance_m = sim_->robot().distance();
+            m.time_s = sim_->time();
+          }
+      }
+    }
+    if (have_update) est_now = est_at_update * mapper::Between(odom_at_update, sim_->odometry());
+    if (!have_update || (!need_decision && !need_check)) continue;
+
+    if (need_decision) {
+      const Decision d = planner_->Decide(slam_->best().map, est_now);
+      decision_times_.push_back(d.seconds);
+      need_decision = need_check = false;
+      if (d.status == DecisionStatus::kGoal) {
+        send(d, end_reason);
+      } else {
+        LogDecision(d, end_reason, est_now);
+        result.termination = ToString(d.status);
+        break;
+      }
+      continue;
+    }
+    // A check after a map update: is the goal's frontier still there, is there a clearly
+    // better goal?
+    need_check = false;
+    const Decision d = planner_->Decide(slam_->best().map, est_now, /*plan_path=*/false);
+    decision_times_.push_back(d.seconds);
+    const Candidate* kept = nullptr;
+    for (const auto& rc : d.ranked)
+      if (rc.rejected.empty() &&
+          (rc.candidate.goal.translation() - current.goal.translation()).norm() < 0.5) {
+        kept = &rc.candidate;
+        break;
+      }
+    const Candidate* best = d.best();
+    std::string why;
+    if (!kept) why = "goal-explored";
+    else if (best && (best->goal.translation() - kept->goal.translation()).norm() >= 0.5 &&
+             best->score > kept->score + options_.hysteresis + options_.ratio * std::abs(kept->score))
+      why = "preempted-by-us";
+    if (why.empty()) continue;
+    nav.Cancel();
+    has_goal = false;
+    end_reason = why;
+    need_decision = true;
+    if (progress) {
+      // fallthrough to the next iteration, which decides with a path
+    }
+  }
+  if (progress) {
+    progress({last_coverage_, sim_->robot().distance(), sim_->time(), 1.0, current.goal, has_goal});
+  }
+  // Final figures.
+  const mapper::Particle& best = slam_->best();
+  result.coverage = last_coverage_;
+  result.distance_m = sim_->robot().distance();
+  result.time_s = sim_->time();
+  result.decisions = decisions_count_;
+  result.collisions = sim_->robot().collisions();
+  std::vector<Pose2> est;
+  for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
+  const size_t k = std::min(est.size(), truth_at_update_.size());
+  result.ate_rmse_m = sim::EvaluateTrajectory(
+                          std::vector<Pose2>(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end()),
+                          std::vector<Pose2>(est.end() - static_cast<long>(k), est.end()))
+                          .ate_rmse_m;
+  result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
+  {
+    std::vector<const mapper::OccupancyGrid*> grids;
+    std::vector<double> w;
+    double max_lw = -std::numeric_limits<double>::infinity();
+    for (const auto& p : slam_->particles()) max_lw = std::max(max_lw, p.log_weight);
+    double sum = 0.0;
+    for (const auto& p : slam_->particles()) {
+      grids.push_back(&p.map);
+      w.push_back(std::exp(p.log_weight - max_lw));
+      sum += w.back();
+    }
+    for (double& x : w) x /= sum;
+    result.map_entropy_bits = WeightedMapEntropyBits(grids, w, region_);
+  }
+  result.decision_time_p50_s = Percentile(decision_times_, 0.5);
+  result.decision_time_p95_s = Percentile(decision_times_, 0.95);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return result;
+}
+
+void ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
+  std::string s = "{\"termination\": \"" + r.termination + "\", \"coverage\": " + Num(r.coverage) +
+                  ", \"distance_m\": " + Num(r.distance_m) + ", \"time_s\": " + Num(r.time_s) +
+                  ", \"decisions\": " + std::to_string(r.decisions) +
+                  ", \"collisions\": " + std::to_string(r.collisions) +
+                  ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) + ", \"map_accuracy\": " + Num(r.map_accuracy) +
+                  ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +
+                  ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
+                  ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +
+                  ", \"wall_s\": " + Num(r.wall_s) + ", \"strategy\": \"" + r.strategy +
+                  "\", \"seed\": " + std::to_string(r.seed);
+  for (const auto& m : r.milestones) {
+    const std::string pct = std::to_string(static_cast<int>(std::lround(m.coverage * 100)));
+    s += ", \"distance_to_" + pct + "_m\": " + (m.distance_m < 0 ? "null" : Num(m.distance_m)) +
+         ", \"time_to_" + pct + "_s\": " + (m.time_s < 0 ? "null" : Num(m.time_s));
+  }
+  s += "}\n";
+  mapper::WriteFileAtomic(dir + "/summary.json", s);
+  mapper::WriteFileAtomic(dir + "/entropy.csv", entropy_);
+  mapper::WriteFileAtomic(dir + "/decisions.jsonl", decisions_);
+  const mapper::Particle& best = slam_->best();
+  const mapper::GridImage image = mapper::RasterizeTrinary(best.map, 10);
+  mapper::WriteMapServer(image, dir, "map");
+  // final.png: the map, the true path (blue), the best particle's path (red), the particles'
+  // poses (orange), the remaining frontiers (magenta).
+  mapper::Canvas canvas = mapper::CanvasFrom(image);
+  canvas.Path(true_path_, {40, 90, 230});
+  std::vector<Pose2> est;
+  for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
+  canvas.Path(est, {220, 30, 30});
+  for (const auto& f : planner_->frontiers())
+    for (const auto& c : f.cells) {
+      const Eigen::Vector2d p = planner_->snapshot().Center(c.x(), c.y());
+      canvas.Plot(p.x(), p.y(), {230, 0, 230});
+    }
+  for (const auto& p : slam_->particles()) canvas.Dot(p.pose.x, p.pose.y, 1, {255, 140, 0});
+  canvas.WritePng(dir + "/final.png");
+}
+
+}  // namespace rbpf::exploration

@@ -1,0 +1,118 @@
+#include "exploration/navigation_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "mapper/distance_transform.h"
+
+namespace rbpf::exploration {
+
+MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin, double known_threshold) {
+  MapSnapshot s;
+  s.resolution = grid.resolution();
+  const mapper::CellBox box = grid.KnownBounds();
+  if (box.empty()) return s;
+  const Eigen::Array2i lo = box.min - margin, hi = box.max + margin;
+  s.width = hi.x() - lo.x() + 1;
+  s.height = hi.y() - lo.y() + 1;
+  s.origin = {lo.x() * s.resolution, lo.y() * s.resolution};
+  s.state.assign(static_cast<size_t>(s.width) * static_cast<size_t>(s.height), CellState::kUnknown);
+  const double known_lo =
+      std::log((0.5 + known_threshold) / (0.5 - known_threshold)) * mapper::kLogOddsScale;
+  for (int r = 0; r < s.height; ++r)
+    for (int c = 0; c < s.width; ++c) {
+      const mapper::GridCell& cell = grid.At(lo.x() + c, lo.y() + r);
+      if (!cell.known() || std::abs(cell.log_odds) < known_lo) continue;
+      s.state[s.Index(c, r)] = cell.log_odds > 0 ? CellState::kOccupied : CellState::kFree;
+    }
+  return s;
+}
+
+Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m) {
+  Costmap cm;
+  cm.map = &map;
+  cm.radius_m = radius_m;
+  cm.margin_m = margin_m;
+  const size_t n = map.state.size();
+  std::vector<std::uint8_t> occupied(n);
+  for (size_t i = 0; i < n; ++i) occupied[i] = map.state[i] == CellState::kOccupied;
+  const std::vector<float> d2 = mapper::SquaredDistanceTransform(occupied, map.width, map.height);
+  cm.traversable.assign(n, 0);
+  cm.clearance_m.resize(n);
+  const double need = radius_m + margin_m + 0.5 * map.resolution;
+  for (size_t i = 0; i < n; ++i) {
+    cm.clearance_m[i] = static_cast<float>(std::sqrt(static_cast<double>(d2[i])) * map.resolution);
+    cm.traversable[i] = map.state[i] == CellState::kFree && cm.clearance_m[i] >= need;
+  }
+  return cm;
+}
+
+Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell, int max_cells) {
+  if (costmap.Traversable(cell.x(), cell.y())) return cell;
+  Eigen::Vector2i best(-1, -1);
+  int best_d2 = max_cells * max_cells + 1;
+  for (int dr = -max_cells; dr <= max_cells; ++dr)
+    for (int dc = -max_cells; dc <= max_cells; ++dc) {
+      const int d2 = dc * dc + dr * dr;
+      if (d2 < best_d2 && costmap.Traversable(cell.x() + dc, cell.y() + dr)) {
+        best_d2 = d2;
+        best = {cell.x() + dc, cell.y() + dr};
+      }
+    }
+  return best;
+}
+
+Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source) {
+  const MapSnapshot& m = *costmap.map;
+  Wavefront wf;
+  wf.costmap = &costmap;
+  wf.source = source;
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  wf.cost_m.assign(m.state.size(), kInf);
+  wf.parent.assign(m.state.size(), -1);
+  if (!costmap.Traversable(source.x(), source.y())) return wf;
+  using Item = std::pair<float, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const std::int32_t s = static_cast<std::int32_t>(m.Index(source.x(), source.y()));
+  wf.cost_m[static_cast<size_t>(s)] = 0.0f;
+  open.emplace(0.0f, s);
+  const float straight = static_cast<float>(m.resolution);
+  const float diagonal = static_cast<float>(m.resolution * M_SQRT2);
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > wf.cost_m[static_cast<size_t>(i)]) continue;
+    const int c = i % m.width, r = i / m.width;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (dc == 0 && dr == 0) continue;
+        const int nc = c + dc, nr = r + dr;
+        if (!costmap.Traversable(nc, nr)) continue;
+        if (dc != 0 && dr != 0 &&
+            (!costmap.Traversable(c + dc, r) || !costmap.Traversable(c, r + dr)))
+          continue;  // no corner cutting
+        const float nd = d + (dc != 0 && dr != 0 ? diagonal : straight);
+        const size_t j = m.Index(nc, nr);
+        if (nd < wf.cost_m[j]) {
+          wf.cost_m[j] = nd;
+          wf.parent[j] = i;
+          open.emplace(nd, static_cast<std::int32_t>(j));
+        }
+      }
+  }
+  return wf;
+}
+
+std::vector<Eigen::Vector2d> Wavefront::PathTo(int c, int r) const {
+  std::vector<Eigen::Vector2d> path;
+  const MapSnapshot& m = *costmap->map;
+  if (!std::isfinite(Cost(c, r))) return path;
+  for (std::int32_t i = static_cast<std::int32_t>(m.Index(c, r)); i >= 0;
+       i = parent[static_cast<size_t>(i)])
+    path.push_back(m.Center(i % m.width, i / m.width));
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace rbpf::exploration

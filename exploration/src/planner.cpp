@@ -1,0 +1,96 @@
+#include "exploration/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace rbpf::exploration {
+
+const char* ToString(DecisionStatus s) {
+  switch (s) {
+    case DecisionStatus::kGoal:
+      return "goal";
+    case DecisionStatus::kComplete:
+      return "complete";
+    case DecisionStatus::kNoReachableGoal:
+      return "no-reachable-goal";
+  }
+  return "?";
+}
+
+ExplorationPlanner::ExplorationPlanner(const PlannerConfig& config, std::unique_ptr<Strategy> strategy)
+    : config_(config), strategy_(std::move(strategy)) {}
+
+long ExplorationPlanner::KnownAround(const Eigen::Vector2d& p) const {
+  const int half = static_cast<int>(std::ceil(0.5 * config_.set_aside_window_m / snapshot_.resolution));
+  const Eigen::Vector2i c = snapshot_.CellOf(p);
+  long known = 0;
+  for (int r = c.y() - half; r <= c.y() + half; ++r)
+    for (int q = c.x() - half; q <= c.x() + half; ++q)
+      known += snapshot_.At(q, r) != CellState::kUnknown;
+  return known;
+}
+
+void ExplorationPlanner::SetAside(const Eigen::Vector2d& goal, const std::string& why) {
+  set_aside_.push_back({goal, KnownAround(goal), why});
+}
+
+Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose2& robot,
+                                    bool plan_path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ++decisions_;
+  Decision d;
+  snapshot_ = SnapshotOf(map);
+  costmap_ = InflatedCostmap(snapshot_, config_.robot_radius_m, config_.safety_margin_m);
+  frontiers_.clear();
+  if (snapshot_.width > 0) {
+    const Eigen::Vector2d rp = robot.translation();
+    const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
+    const Wavefront wf = ComputeWavefront(costmap_, source);
+    frontiers_ = FindFrontiers(wf, rp, config_.frontier);
+    d.frontiers = frontiers_.size();
+    for (const auto& f : frontiers_) d.reachable_frontiers += f.reachable();
+    const DecisionInput input{&snapshot_, &costmap_, &wf, &frontiers_, robot};
+    std::vector<Candidate> candidates = strategy_->Candidates(input);
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    // Goals set aside come back when the map around them has changed.
+    set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
+                                    [&](const SetAsideGoal& g) { return KnownAround(g.goal) != g.known; }),
+                     set_aside_.end());
+    int attempts = 0;
+    for (auto& c : candidates) {
+      RankedCandidate rc{std::move(c), ""};
+      const Eigen::Vector2d goal = rc.candidate.goal.translation();
+      for (const auto& g : set_aside_)
+        if ((g.goal - goal).norm() < 0.5) rc.rejected = "set-aside: " + g.why;
+      if (rc.rejected.empty() && d.chosen < 0) {
+        if (!plan_path) {
+          d.chosen = static_cast<int>(d.ranked.size());
+        } else if (attempts < config_.path_attempts && source.x() >= 0) {
+          ++attempts;
+          PathPlannerOptions po = config_.path;
+          po.seed = config_.path.seed * 7919u + decisions_ * 104729u + static_cast<std::uint32_t>(attempts);
+          const Eigen::Vector2d start = snapshot_.Center(source.x(), source.y());
+          auto path = PlanPath(costmap_, start, goal, po);
+          if (path) {
+            if ((start - rp).norm() > 1e-9) path->insert(path->begin(), rp);
+            d.path = std::move(*path);
+            d.chosen = static_cast<int>(d.ranked.size());
+          } else {
+            rc.rejected = "no-exact-path";
+            set_aside_.push_back({goal, KnownAround(goal), "no-exact-path"});
+          }
+        }
+      }
+      d.ranked.push_back(std::move(rc));
+    }
+  }
+  if (d.chosen >= 0) d.status = DecisionStatus::kGoal;
+  else if (d.ranked.empty()) d.status = DecisionStatus::kComplete;
+  else d.status = DecisionStatus::kNoReachableGoal;
+  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return d;
+}
+
+}  // namespace rbpf::exploration
