@@ -19,7 +19,8 @@ constexpr const char* kUsage =
     "Explores the world from an empty map until no reachable frontier is left (complete), the\n"
     "budget is spent, or the robot cannot move. Strategies: frontier, explore-lite.\n"
     "--set explore.KEY=V sets a loop key (exploration/config/default.yaml), --set mapper.KEY=V a\n"
-    "mapper key (mapper/config/default.yaml), --set KEY=V a world key (sim/config/world_default.yaml).\n"
+    "mapper key (mapper/config/default.yaml), --set KEY=V a world key "
+    "(sim/config/world_default.yaml).\n"
     "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into DIR.\n";
 
 std::uint64_t ParseSeed(const std::string& s) {
@@ -43,18 +44,29 @@ int Run(int argc, char** argv) {
     throw mapper::InputError(std::string("usage: --world and --out are required\n") + kUsage);
   std::vector<std::string> world_sets, mapper_sets, explore_sets;
   for (const auto& s : args.GetAll("--set")) {
-    if (s.rfind("mapper.", 0) == 0) mapper_sets.push_back(s.substr(7));
-    else if (s.rfind("explore.", 0) == 0) explore_sets.push_back(s.substr(8));
-    else world_sets.push_back(s);
+    if (s.rfind("mapper.", 0) == 0)
+      mapper_sets.push_back(s.substr(7));
+    else if (s.rfind("explore.", 0) == 0)
+      explore_sets.push_back(s.substr(8));
+    else
+      world_sets.push_back(s);
   }
+  // Without --mapper-config, the mapper runs its defaults except the laser-corrected odometry:
+  // the simulator's odometry does not slip, and the laser odometry mis-tracks the turns in place
+  // that exploration makes at its first goals (README, "Exploration").
+  if (!args.Has("--mapper-config"))
+    mapper_sets.insert(mapper_sets.begin(), "odometryCorrection.enabled=false");
   if (args.Has("--strategy")) explore_sets.push_back("strategy=" + args.Get("--strategy"));
-  if (args.Has("--max-distance")) explore_sets.push_back("maxDistance=" + args.Get("--max-distance"));
+  if (args.Has("--max-distance"))
+    explore_sets.push_back("maxDistance=" + args.Get("--max-distance"));
   if (args.Has("--max-time")) explore_sets.push_back("maxTime=" + args.Get("--max-time"));
   const exploration::ExplorerOptions options =
       exploration::LoadExplorerOptions(args.Get("--config"), explore_sets);
-  const mapper::MapperOptions mapper = mapper::LoadMapperOptions(args.Get("--mapper-config"), mapper_sets);
+  const mapper::MapperOptions mapper =
+      mapper::LoadMapperOptions(args.Get("--mapper-config"), mapper_sets);
   const sim::World world = sim::LoadWorld(args.Get("--world"), world_sets);
-  const std::uint64_t seed = args.Has("--seed") ? ParseSeed(args.Get("--seed")) : world.options().seed;
+  const std::uint64_t seed =
+      args.Has("--seed") ? ParseSeed(args.Get("--seed")) : world.options().seed;
   const std::string out = args.Get("--out");
   apps::MakeDirs(out);
 
@@ -62,19 +74,22 @@ int Run(int argc, char** argv) {
   apps::Progress progress("rbpf-explore");
   const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
     char b[160];
-    std::snprintf(b, sizeof b, "coverage %3.0f%%, %.1f m, %.0f s, goal (%.1f, %.1f)", 100.0 * p.coverage,
-                  p.distance_m, p.time_s, p.goal.x, p.goal.y);
+    std::snprintf(b, sizeof b, "coverage %3.0f%%, %.1f m, %.0f s, goal (%.1f, %.1f)",
+                  100.0 * p.coverage, p.distance_m, p.time_s, p.goal.x, p.goal.y);
     progress.Update(p.fraction, b);
   });
   progress.Finish();
   run.Write(out, r);
   std::printf("%s: %s, coverage %.3f, %.1f m, %.0f s, %ld decisions, %ld collisions\n",
-              r.strategy.c_str(), r.termination.c_str(), r.coverage, r.distance_m, r.time_s, r.decisions,
-              r.collisions);
-  std::printf("ATE %.3f m, map accuracy %.3f, map entropy %.0f bits, decision p50 %.1f ms, p95 %.1f ms, wall %.1f s\n",
-              r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
-              1e3 * r.decision_time_p95_s, r.wall_s);
-  std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png}\n", out.c_str());
+              r.strategy.c_str(), r.termination.c_str(), r.coverage, r.distance_m, r.time_s,
+              r.decisions, r.collisions);
+  std::printf(
+      "ATE %.3f m, map accuracy %.3f, map entropy %.0f bits, decision p50 %.1f ms, p95 %.1f ms, "
+      "wall %.1f s\n",
+      r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
+      1e3 * r.decision_time_p95_s, r.wall_s);
+  std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png}\n",
+              out.c_str());
   return 0;
 }
 

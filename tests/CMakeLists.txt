@@ -32,6 +32,11 @@ target_compile_definitions(sim_tests PRIVATE
 target_link_libraries(sim_tests PRIVATE rbpf::sim rbpf::mapper rbpf_warnings GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
+add_executable(exploration_tests exploration/exploration_test.cpp)
+target_compile_definitions(exploration_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf_warnings GTest::gtest_main)
+gtest_discover_tests(exploration_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
 # The command-line tools: bad input is one clear line and exit code 2.
 function(rbpf_app_test name code pattern)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh ${code} "${pattern}" ${ARGN})
@@ -69,6 +74,13 @@ set_tests_properties(apps.slam_on_sim PROPERTIES DEPENDS apps.sim_tiny)
 set_tests_properties(apps.eval_truth PROPERTIES DEPENDS apps.slam_on_sim)
 rbpf_app_test(apps.eval_truth_missing 2 "nope.txt: cannot open file"
   $<TARGET_FILE:rbpf-eval> --truth ${bin}/nope.txt --trajectory ${bin}/nope2.txt)
+
+rbpf_app_test(apps.explore_bad_strategy 2 "unknown strategy 'magic'"
+  $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --strategy magic --out ${bin}/ex0)
+rbpf_app_test(apps.explore_bad_world_key 2 "unknown key 'laser.colour'"
+  $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set laser.colour=1 --out ${bin}/ex1)
+rbpf_app_test(apps.explore_tiny 0 "frontier: complete, coverage 0.9[0-9]+"
+  $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set mapper.particles=10 --out ${bin}/ex_tiny)
 
 if(RBPF_BUILD_BENCHMARKS)
   add_executable(mapper_bench bench/mapper_bench.cpp)

@@ -64,7 +64,14 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   o.max_distance_m = Positive(cfg, "maxDistance");
   o.max_time_s = Positive(cfg, "maxTime");
   o.planner.frontier.min_size_m = cfg.GetDouble("frontier.minSize");
-  if (o.planner.frontier.min_size_m < 0.0) throw InputError(cfg.Where("frontier.minSize") + " must be >= 0");
+  if (o.planner.frontier.min_size_m < 0.0)
+    throw InputError(cfg.Where("frontier.minSize") + " must be >= 0");
+  o.planner.frontier.cluster_gap_m = cfg.GetDouble("frontier.clusterGap");
+  if (o.planner.frontier.cluster_gap_m < 0.0)
+    throw InputError(cfg.Where("frontier.clusterGap") + " must be >= 0");
+  o.planner.frontier.min_unknown_area_m2 = cfg.GetDouble("frontier.minUnknownArea");
+  if (o.planner.frontier.min_unknown_area_m2 < 0.0)
+    throw InputError(cfg.Where("frontier.minUnknownArea") + " must be >= 0");
   o.planner.frontier.reach_extra_m = cfg.GetDouble("frontier.reachExtra");
   if (o.planner.frontier.reach_extra_m < 0.0)
     throw InputError(cfg.Where("frontier.reachExtra") + " must be >= 0");
@@ -72,10 +79,12 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   if (iterations < 1) throw InputError(cfg.Where("planner.maxIterations") + " must be >= 1");
   o.planner.path.max_iterations = static_cast<unsigned>(iterations);
   o.planner.path_attempts = cfg.GetInt("planner.attempts");
-  if (o.planner.path_attempts < 1) throw InputError(cfg.Where("planner.attempts") + " must be >= 1");
+  if (o.planner.path_attempts < 1)
+    throw InputError(cfg.Where("planner.attempts") + " must be >= 1");
   o.planner.set_aside_window_m = Positive(cfg, "planner.setAsideWindow");
   o.planner.safety_margin_m = cfg.GetDouble("safetyMargin");
-  if (o.planner.safety_margin_m < 0.0) throw InputError(cfg.Where("safetyMargin") + " must be >= 0");
+  if (o.planner.safety_margin_m < 0.0)
+    throw InputError(cfg.Where("safetyMargin") + " must be >= 0");
   o.hysteresis = cfg.GetDouble("replan.hysteresis");
   o.ratio = cfg.GetDouble("replan.ratio");
   if (o.hysteresis < 0.0 || o.ratio < 0.0)
@@ -108,17 +117,20 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
   // frame is the odometry frame, which starts at the start pose in world coordinates).
   const double res = m.delta_m;
   const Eigen::Vector2d lo = world.map().origin.translation();
-  const Eigen::Vector2d hi = lo + Eigen::Vector2d(world.width(), world.height()) * world.resolution();
-  region_.min = {static_cast<int>(std::floor(lo.x() / res)), static_cast<int>(std::floor(lo.y() / res))};
-  region_.max = {static_cast<int>(std::ceil(hi.x() / res)) - 1, static_cast<int>(std::ceil(hi.y() / res)) - 1};
+  const Eigen::Vector2d hi =
+      lo + Eigen::Vector2d(world.width(), world.height()) * world.resolution();
+  region_.min = {static_cast<int>(std::floor(lo.x() / res)),
+                 static_cast<int>(std::floor(lo.y() / res))};
+  region_.max = {static_cast<int>(std::ceil(hi.x() / res)) - 1,
+                 static_cast<int>(std::ceil(hi.y() / res)) - 1};
   entropy_ = "time_s,distance_m,map_entropy_bits,coverage,ate_m\n";
 }
 
 ExplorationRun::~ExplorationRun() = default;
 
 void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot) {
-  std::string s = "{\"decision\": " + std::to_string(decisions_count_) + ", \"time_s\": " +
-                  Num(sim_->time()) + ", \"previous_goal_ended\": \"" + reason +
+  std::string s = "{\"decision\": " + std::to_string(decisions_count_) +
+                  ", \"time_s\": " + Num(sim_->time()) + ", \"previous_goal_ended\": \"" + reason +
                   "\", \"status\": \"" + ToString(d.status) + "\", \"robot\": " + PoseJson(robot) +
                   ", \"frontiers\": " + std::to_string(d.frontiers) +
                   ", \"reachable_frontiers\": " + std::to_string(d.reachable_frontiers) +
@@ -126,8 +138,8 @@ void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, c
   for (size_t i = 0; i < d.ranked.size(); ++i) {
     const Candidate& c = d.ranked[i].candidate;
     if (i) s += ", ";
-    s += "{\"type\": \"" + c.type + "\", \"target\": " + PoseJson(c.goal) + ", \"cost_m\": " +
-         Num(c.path_m) + ", \"score\": " + Num(c.score) + ", \"terms\": {";
+    s += "{\"type\": \"" + c.type + "\", \"target\": " + PoseJson(c.goal) +
+         ", \"cost_m\": " + Num(c.path_m) + ", \"score\": " + Num(c.score) + ", \"terms\": {";
     for (size_t k = 0; k < c.terms.size(); ++k)
       s += (k ? ", \"" : "\"") + c.terms[k].first + "\": " + Num(c.terms[k].second);
     s += "}";
@@ -163,9 +175,6 @@ void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
   const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
   const double ate = sim::EvaluateTrajectory(t, e).ate_rmse_m;
-  if (getenv("RBPF_DEBUG_HEADING"))
-    std::fprintf(stderr, "t %.1f truth %.2f %.2f %.3f est %.2f %.2f %.3f\n", sim_->time(), scan.truth.x,
-                 scan.truth.y, scan.truth.theta, best.pose.x, best.pose.y, best.pose.theta);
   entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," + Num(h) + "," +
               Num(last_coverage_) + "," + Num(ate) + "\n";
 }
@@ -201,11 +210,13 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     has_goal = true;
   };
   while (true) {
-    if (sim_->time() >= options_.max_time_s || sim_->robot().distance() >= options_.max_distance_m) {
+    if (sim_->time() >= options_.max_time_s ||
+        sim_->robot().distance() >= options_.max_distance_m) {
       result.termination = "budget";
       break;
     }
-    const sim::Twist cmd = has_goal ? nav.Step(est_now, sim_->time(), free, collided) : sim::Twist{};
+    const sim::Twist cmd =
+        has_goal ? nav.Step(est_now, sim_->time(), free, collided) : sim::Twist{};
     if (has_goal && nav.status() != NavStatus::kActive) {
       end_reason = ToString(nav.status());
       // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
@@ -253,27 +264,34 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     need_check = false;
     const Decision d = planner_->Decide(slam_->best().map, est_now, /*plan_path=*/false);
     decision_times_.push_back(d.seconds);
+    // The current goal is kept while a frontier it serves remains: a ranked candidate whose
+    // frontier has a cell within reach of the goal.
     const Candidate* kept = nullptr;
-    for (const auto& rc : d.ranked)
-      if (rc.rejected.empty() &&
-          (rc.candidate.goal.translation() - current.goal.translation()).norm() < 0.5) {
-        kept = &rc.candidate;
-        break;
-      }
+    const double keep_reach = 1.0;
+    for (const auto& rc : d.ranked) {
+      if (!rc.rejected.empty()) continue;
+      const Frontier& f = planner_->frontiers()[static_cast<size_t>(rc.candidate.frontier)];
+      for (const auto& cell : f.cells)
+        if ((planner_->snapshot().Center(cell.x(), cell.y()) - current.goal.translation()).norm() <
+            keep_reach) {
+          kept = &rc.candidate;
+          break;
+        }
+      if (kept) break;
+    }
     const Candidate* best = d.best();
     std::string why;
-    if (!kept) why = "goal-explored";
-    else if (best && (best->goal.translation() - kept->goal.translation()).norm() >= 0.5 &&
-             best->score > kept->score + options_.hysteresis + options_.ratio * std::abs(kept->score))
+    if (!kept)
+      why = "goal-explored";
+    else if (best && best != kept &&
+             best->score >
+                 kept->score + options_.hysteresis + options_.ratio * std::abs(kept->score))
       why = "preempted-by-us";
     if (why.empty()) continue;
     nav.Cancel();
     has_goal = false;
     end_reason = why;
     need_decision = true;
-    if (progress) {
-      // fallthrough to the next iteration, which decides with a path
-    }
   }
   if (progress) {
     progress({last_coverage_, sim_->robot().distance(), sim_->time(), 1.0, current.goal, has_goal});
@@ -288,10 +306,11 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   std::vector<Pose2> est;
   for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
   const size_t k = std::min(est.size(), truth_at_update_.size());
-  result.ate_rmse_m = sim::EvaluateTrajectory(
-                          std::vector<Pose2>(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end()),
-                          std::vector<Pose2>(est.end() - static_cast<long>(k), est.end()))
-                          .ate_rmse_m;
+  result.ate_rmse_m =
+      sim::EvaluateTrajectory(
+          std::vector<Pose2>(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end()),
+          std::vector<Pose2>(est.end() - static_cast<long>(k), est.end()))
+          .ate_rmse_m;
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
   {
     std::vector<const mapper::OccupancyGrid*> grids;
@@ -318,7 +337,8 @@ void ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
                   ", \"distance_m\": " + Num(r.distance_m) + ", \"time_s\": " + Num(r.time_s) +
                   ", \"decisions\": " + std::to_string(r.decisions) +
                   ", \"collisions\": " + std::to_string(r.collisions) +
-                  ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) + ", \"map_accuracy\": " + Num(r.map_accuracy) +
+                  ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) +
+                  ", \"map_accuracy\": " + Num(r.map_accuracy) +
                   ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +
                   ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
                   ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +

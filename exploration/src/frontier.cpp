@@ -1,5 +1,6 @@
 #include "exploration/frontier.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -21,17 +22,64 @@ std::vector<Eigen::Vector2i> FrontierCells(const MapSnapshot& map) {
   return out;
 }
 
+namespace {
+// Marks the unknown cells that belong to a 4-connected unknown region of at least min_cells.
+std::vector<std::uint8_t> LargeUnknown(const MapSnapshot& m, long min_cells) {
+  std::vector<std::uint8_t> large(m.state.size(), 0);
+  std::vector<std::int32_t> label(m.state.size(), -1);
+  std::vector<Eigen::Vector2i> region;
+  for (int r = 0; r < m.height; ++r)
+    for (int c = 0; c < m.width; ++c) {
+      if (m.At(c, r) != CellState::kUnknown || label[m.Index(c, r)] >= 0) continue;
+      region.clear();
+      std::deque<Eigen::Vector2i> queue{{c, r}};
+      label[m.Index(c, r)] = 1;
+      while (!queue.empty()) {
+        const Eigen::Vector2i q = queue.front();
+        queue.pop_front();
+        region.push_back(q);
+        static const int kD[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+        for (const auto& d : kD) {
+          const int nc = q.x() + d[0], nr = q.y() + d[1];
+          if (!m.Inside(nc, nr) || m.At(nc, nr) != CellState::kUnknown ||
+              label[m.Index(nc, nr)] >= 0)
+            continue;
+          label[m.Index(nc, nr)] = 1;
+          queue.emplace_back(nc, nr);
+        }
+      }
+      if (static_cast<long>(region.size()) >= min_cells)
+        for (const auto& q : region) large[m.Index(q.x(), q.y())] = 1;
+    }
+  return large;
+}
+}  // namespace
+
 std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& robot,
-                                    const FrontierOptions& options) {
+                                    const FrontierOptions& options,
+                                    const std::vector<Eigen::Vector2d>& excluded) {
   const Costmap& cm = *wf.costmap;
   const MapSnapshot& m = *cm.map;
+  const std::vector<std::uint8_t> large = LargeUnknown(
+      m, static_cast<long>(std::ceil(options.min_unknown_area_m2 / (m.resolution * m.resolution))));
+  auto is_frontier = [&](int c, int r) {
+    if (m.At(c, r) != CellState::kFree) return false;
+    static const int kD[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& d : kD) {
+      const int nc = c + d[0], nr = r + d[1];
+      if (!m.Inside(nc, nr)) return true;  // beyond the snapshot: unknown and unbounded
+      if (m.At(nc, nr) == CellState::kUnknown && large[m.Index(nc, nr)]) return true;
+    }
+    return false;
+  };
   std::vector<std::uint8_t> seen(m.state.size(), 0);
   std::vector<Frontier> out;
   const double reach = cm.radius_m + cm.margin_m + options.reach_extra_m;
   const int reach_cells = static_cast<int>(std::ceil(reach / m.resolution));
+  const int gap = std::max(1, static_cast<int>(std::lround(options.cluster_gap_m / m.resolution)));
   for (int r = 0; r < m.height; ++r)
     for (int c = 0; c < m.width; ++c) {
-      if (seen[m.Index(c, r)] || !IsFrontierCell(m, c, r)) continue;
+      if (seen[m.Index(c, r)] || !is_frontier(c, r)) continue;
       Frontier f;
       std::deque<Eigen::Vector2i> queue{{c, r}};
       seen[m.Index(c, r)] = 1;
@@ -39,10 +87,10 @@ std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& 
         const Eigen::Vector2i q = queue.front();
         queue.pop_front();
         f.cells.push_back(q);
-        for (int dr = -1; dr <= 1; ++dr)
-          for (int dc = -1; dc <= 1; ++dc) {
+        for (int dr = -gap; dr <= gap; ++dr)
+          for (int dc = -gap; dc <= gap; ++dc) {
             const int nc = q.x() + dc, nr = q.y() + dr;
-            if (!m.Inside(nc, nr) || seen[m.Index(nc, nr)] || !IsFrontierCell(m, nc, nr)) continue;
+            if (!m.Inside(nc, nr) || seen[m.Index(nc, nr)] || !is_frontier(nc, nr)) continue;
             seen[m.Index(nc, nr)] = 1;
             queue.emplace_back(nc, nr);
           }
@@ -57,7 +105,8 @@ std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& 
         f.min_distance_m = std::min(f.min_distance_m, (p - robot).norm());
         static const int kD[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
         for (const auto& d : kD)
-          if (m.At(q.x() + d[0], q.y() + d[1]) == CellState::kUnknown) dir += Eigen::Vector2d(d[0], d[1]);
+          if (m.At(q.x() + d[0], q.y() + d[1]) == CellState::kUnknown)
+            dir += Eigen::Vector2d(d[0], d[1]);
       }
       f.centroid = sum / static_cast<double>(f.cells.size());
       f.heading = std::atan2(dir.y(), dir.x());
@@ -69,7 +118,11 @@ std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& 
             if ((dc * dc + dr * dr) * m.resolution * m.resolution > reach * reach) continue;
             const int gc = q.x() + dc, gr = q.y() + dr;
             const float cost = wf.Cost(gc, gr);
-            if (!std::isfinite(cost)) continue;
+            if (!std::isfinite(cost) || !cm.Traversable(gc, gr)) continue;  // goals on safe cells
+            const Eigen::Vector2d gp = m.Center(gc, gr);
+            bool skip = false;
+            for (const auto& x : excluded) skip = skip || (gp - x).squaredNorm() < 0.25;
+            if (skip) continue;
             if (cost < f.nearest_cost_m) {
               f.nearest_cost_m = cost;
               f.nearest_goal = {gc, gr};

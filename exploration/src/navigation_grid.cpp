@@ -38,24 +38,42 @@ Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m
   std::vector<std::uint8_t> occupied(n);
   for (size_t i = 0; i < n; ++i) occupied[i] = map.state[i] == CellState::kOccupied;
   const std::vector<float> d2 = mapper::SquaredDistanceTransform(occupied, map.width, map.height);
-  cm.traversable.assign(n, 0);
+  cm.level.assign(n, 0);
   cm.clearance_m.resize(n);
-  const double need = radius_m + margin_m + 0.5 * map.resolution;
+  const double safe = radius_m + margin_m + 0.5 * map.resolution;
+  const double tight = radius_m + 0.5 * margin_m + 0.5 * map.resolution;
   for (size_t i = 0; i < n; ++i) {
     cm.clearance_m[i] = static_cast<float>(std::sqrt(static_cast<double>(d2[i])) * map.resolution);
-    cm.traversable[i] = map.state[i] == CellState::kFree && cm.clearance_m[i] >= need;
+    if (map.state[i] != CellState::kFree) continue;
+    cm.level[i] = cm.clearance_m[i] >= safe ? 2 : (cm.clearance_m[i] >= tight ? 1 : 0);
   }
   return cm;
 }
 
-Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell, int max_cells) {
+Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell,
+                                   int max_cells) {
   if (costmap.Traversable(cell.x(), cell.y())) return cell;
+  // A safe cell within twice the distance is preferred over a tight one (a tight pocket may be
+  // cut off from the rest of the map).
+  const int far = 2 * max_cells;
+  Eigen::Vector2i safe(-1, -1);
+  int safe_d2 = far * far + 1;
+  for (int dr = -far; dr <= far; ++dr)
+    for (int dc = -far; dc <= far; ++dc) {
+      const int d2 = dc * dc + dr * dr;
+      if (d2 < safe_d2 && costmap.Traversable(cell.x() + dc, cell.y() + dr)) {
+        safe_d2 = d2;
+        safe = {cell.x() + dc, cell.y() + dr};
+      }
+    }
+  if (safe.x() >= 0) return safe;
+  if (costmap.Passable(cell.x(), cell.y())) return cell;
   Eigen::Vector2i best(-1, -1);
   int best_d2 = max_cells * max_cells + 1;
   for (int dr = -max_cells; dr <= max_cells; ++dr)
     for (int dc = -max_cells; dc <= max_cells; ++dc) {
       const int d2 = dc * dc + dr * dr;
-      if (d2 < best_d2 && costmap.Traversable(cell.x() + dc, cell.y() + dr)) {
+      if (d2 < best_d2 && costmap.Passable(cell.x() + dc, cell.y() + dr)) {
         best_d2 = d2;
         best = {cell.x() + dc, cell.y() + dr};
       }
@@ -71,7 +89,7 @@ Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source
   constexpr float kInf = std::numeric_limits<float>::infinity();
   wf.cost_m.assign(m.state.size(), kInf);
   wf.parent.assign(m.state.size(), -1);
-  if (!costmap.Traversable(source.x(), source.y())) return wf;
+  if (!costmap.Passable(source.x(), source.y())) return wf;
   using Item = std::pair<float, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   const std::int32_t s = static_cast<std::int32_t>(m.Index(source.x(), source.y()));
@@ -79,6 +97,7 @@ Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source
   open.emplace(0.0f, s);
   const float straight = static_cast<float>(m.resolution);
   const float diagonal = static_cast<float>(m.resolution * M_SQRT2);
+  const float penalty = static_cast<float>(costmap.tight_penalty);
   while (!open.empty()) {
     const auto [d, i] = open.top();
     open.pop();
@@ -88,11 +107,11 @@ Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source
       for (int dc = -1; dc <= 1; ++dc) {
         if (dc == 0 && dr == 0) continue;
         const int nc = c + dc, nr = r + dr;
-        if (!costmap.Traversable(nc, nr)) continue;
-        if (dc != 0 && dr != 0 &&
-            (!costmap.Traversable(c + dc, r) || !costmap.Traversable(c, r + dr)))
+        if (!costmap.Passable(nc, nr)) continue;
+        if (dc != 0 && dr != 0 && (!costmap.Passable(c + dc, r) || !costmap.Passable(c, r + dr)))
           continue;  // no corner cutting
-        const float nd = d + (dc != 0 && dr != 0 ? diagonal : straight);
+        const float step = dc != 0 && dr != 0 ? diagonal : straight;
+        const float nd = d + (costmap.Traversable(nc, nr) ? step : penalty * step);
         const size_t j = m.Index(nc, nr);
         if (nd < wf.cost_m[j]) {
           wf.cost_m[j] = nd;

@@ -19,7 +19,8 @@ namespace {
 // A uniform sampler whose RNG is seeded by us, not by OMPL's process-global seed sequence.
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
-  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed)
+      : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
   }
 };
@@ -37,30 +38,33 @@ struct QuietOmpl {
 
 }  // namespace
 
-bool SegmentFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+bool SegmentFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 bool tight_ok) {
   const MapSnapshot& m = *costmap.map;
   const double len = (b - a).norm();
   const int steps = 1 + static_cast<int>(std::ceil(len / (0.5 * m.resolution)));
   for (int s = 0; s <= steps; ++s) {
     const Eigen::Vector2i c = m.CellOf(a + (b - a) * (static_cast<double>(s) / steps));
-    if (!costmap.Traversable(c.x(), c.y())) return false;
+    if (tight_ok ? !costmap.Passable(c.x(), c.y()) : !costmap.Traversable(c.x(), c.y()))
+      return false;
   }
   return true;
 }
 
-std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
+namespace {
+
+std::optional<std::vector<Eigen::Vector2d>> PlanOnce(const Costmap& costmap,
                                                      const Eigen::Vector2d& start,
                                                      const Eigen::Vector2d& goal,
-                                                     const PathPlannerOptions& options) {
-  static const QuietOmpl quiet;
+                                                     const PathPlannerOptions& options,
+                                                     bool tight_ok) {
   const MapSnapshot& m = *costmap.map;
-  if (m.width == 0) return std::nullopt;
   auto valid_at = [&](double x, double y) {
     const Eigen::Vector2i c = m.CellOf({x, y});
-    return costmap.Traversable(c.x(), c.y());
+    return tight_ok ? costmap.Passable(c.x(), c.y()) : costmap.Traversable(c.x(), c.y());
   };
   if (!valid_at(start.x(), start.y()) || !valid_at(goal.x(), goal.y())) return std::nullopt;
-  if (SegmentFree(costmap, start, goal)) return std::vector<Eigen::Vector2d>{start, goal};
+  if (SegmentFree(costmap, start, goal, tight_ok)) return std::vector<Eigen::Vector2d>{start, goal};
 
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
@@ -80,7 +84,7 @@ std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
   });
   // Motions are checked every half cell.
   setup.getSpaceInformation()->setStateValidityCheckingResolution(0.5 * m.resolution /
-                                                                   space->getMaximumExtent());
+                                                                  space->getMaximumExtent());
   setup.setPlanner(std::make_shared<SeededRRTConnect>(setup.getSpaceInformation(), seed));
   ob::ScopedState<> s(space), g(space);
   s[0] = start.x();
@@ -92,7 +96,10 @@ std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
   const ob::PlannerStatus status = setup.solve(ob::PlannerTerminationCondition(iterations));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
 
-  const og::PathGeometric& solution = setup.getSolutionPath();
+  og::PathGeometric& solution = setup.getSolutionPath();
+  // Dense states (every ~2 cells) so that the shortcut below can cut the tree's detours.
+  solution.interpolate(static_cast<unsigned>(std::ceil(solution.length() / (2.0 * m.resolution))) +
+                       2);
   std::vector<Eigen::Vector2d> raw;
   for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
     const auto* v = solution.getState(i)->as<ob::RealVectorStateSpace::StateType>();
@@ -104,11 +111,23 @@ std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
   std::size_t i = 0;
   while (i + 1 < raw.size()) {
     std::size_t j = raw.size() - 1;
-    while (j > i + 1 && !SegmentFree(costmap, raw[i], raw[j])) --j;
+    while (j > i + 1 && !SegmentFree(costmap, raw[i], raw[j], tight_ok)) --j;
     path.push_back(raw[j]);
     i = j;
   }
   return path;
+}
+
+}  // namespace
+
+std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
+                                                     const Eigen::Vector2d& start,
+                                                     const Eigen::Vector2d& goal,
+                                                     const PathPlannerOptions& options) {
+  static const QuietOmpl quiet;
+  if (costmap.map->width == 0) return std::nullopt;
+  if (auto path = PlanOnce(costmap, start, goal, options, /*tight_ok=*/false)) return path;
+  return PlanOnce(costmap, start, goal, options, /*tight_ok=*/true);
 }
 
 }  // namespace rbpf::exploration

@@ -6,6 +6,12 @@
 
 namespace rbpf::exploration {
 
+namespace {
+// A set-aside goal returns when at least this many cells around it changed from unknown to
+// known (or back): a single new cell is noise, not a new view.
+constexpr long kChangedCells = 20;
+}  // namespace
+
 const char* ToString(DecisionStatus s) {
   switch (s) {
     case DecisionStatus::kGoal:
@@ -18,11 +24,13 @@ const char* ToString(DecisionStatus s) {
   return "?";
 }
 
-ExplorationPlanner::ExplorationPlanner(const PlannerConfig& config, std::unique_ptr<Strategy> strategy)
+ExplorationPlanner::ExplorationPlanner(const PlannerConfig& config,
+                                       std::unique_ptr<Strategy> strategy)
     : config_(config), strategy_(std::move(strategy)) {}
 
 long ExplorationPlanner::KnownAround(const Eigen::Vector2d& p) const {
-  const int half = static_cast<int>(std::ceil(0.5 * config_.set_aside_window_m / snapshot_.resolution));
+  const int half =
+      static_cast<int>(std::ceil(0.5 * config_.set_aside_window_m / snapshot_.resolution));
   const Eigen::Vector2i c = snapshot_.CellOf(p);
   long known = 0;
   for (int r = c.y() - half; r <= c.y() + half; ++r)
@@ -47,17 +55,23 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     const Eigen::Vector2d rp = robot.translation();
     const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
     const Wavefront wf = ComputeWavefront(costmap_, source);
-    frontiers_ = FindFrontiers(wf, rp, config_.frontier);
+    // Goals set aside come back when the map around them has changed.
+    set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
+                                    [&](const SetAsideGoal& g) {
+                                      return std::abs(KnownAround(g.goal) - g.known) >=
+                                             kChangedCells;
+                                    }),
+                     set_aside_.end());
+    std::vector<Eigen::Vector2d> excluded;
+    for (const auto& g : set_aside_) excluded.push_back(g.goal);
+    // A frontier whose goal was set aside is served from another goal cell when it has one.
+    frontiers_ = FindFrontiers(wf, rp, config_.frontier, excluded);
     d.frontiers = frontiers_.size();
     for (const auto& f : frontiers_) d.reachable_frontiers += f.reachable();
     const DecisionInput input{&snapshot_, &costmap_, &wf, &frontiers_, robot};
     std::vector<Candidate> candidates = strategy_->Candidates(input);
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-    // Goals set aside come back when the map around them has changed.
-    set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
-                                    [&](const SetAsideGoal& g) { return KnownAround(g.goal) != g.known; }),
-                     set_aside_.end());
     int attempts = 0;
     for (auto& c : candidates) {
       RankedCandidate rc{std::move(c), ""};
@@ -70,7 +84,8 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
         } else if (attempts < config_.path_attempts && source.x() >= 0) {
           ++attempts;
           PathPlannerOptions po = config_.path;
-          po.seed = config_.path.seed * 7919u + decisions_ * 104729u + static_cast<std::uint32_t>(attempts);
+          po.seed = config_.path.seed * 7919u + decisions_ * 104729u +
+                    static_cast<std::uint32_t>(attempts);
           const Eigen::Vector2d start = snapshot_.Center(source.x(), source.y());
           auto path = PlanPath(costmap_, start, goal, po);
           if (path) {
@@ -86,9 +101,12 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
       d.ranked.push_back(std::move(rc));
     }
   }
-  if (d.chosen >= 0) d.status = DecisionStatus::kGoal;
-  else if (d.ranked.empty()) d.status = DecisionStatus::kComplete;
-  else d.status = DecisionStatus::kNoReachableGoal;
+  if (d.chosen >= 0)
+    d.status = DecisionStatus::kGoal;
+  else if (d.ranked.empty())
+    d.status = DecisionStatus::kComplete;
+  else
+    d.status = DecisionStatus::kNoReachableGoal;
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return d;
 }

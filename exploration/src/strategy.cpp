@@ -6,7 +6,8 @@ namespace rbpf::exploration {
 
 namespace {
 
-Candidate FromFrontier(const DecisionInput& in, int index, const Eigen::Vector2i& cell, double cost) {
+Candidate FromFrontier(const DecisionInput& in, int index, const Eigen::Vector2i& cell,
+                       double cost) {
   const Frontier& f = (*in.frontiers)[static_cast<size_t>(index)];
   Candidate c;
   c.frontier = index;

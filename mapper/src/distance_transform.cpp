@@ -55,8 +55,8 @@ std::vector<float> SquaredDistanceTransform(const std::vector<std::uint8_t>& sit
   std::vector<int> v;
   std::vector<float> z, tmp;
   for (int c = 0; c < width; ++c)
-    DistanceTransform1D(&f[static_cast<std::size_t>(c)], height, width, &cols[static_cast<std::size_t>(c)], v,
-                        z, tmp);
+    DistanceTransform1D(&f[static_cast<std::size_t>(c)], height, width,
+                        &cols[static_cast<std::size_t>(c)], v, z, tmp);
   for (int r = 0; r < height; ++r)
     DistanceTransform1D(&cols[static_cast<std::size_t>(r) * width], width, 1,
                         &out[static_cast<std::size_t>(r) * width], v, z, tmp);

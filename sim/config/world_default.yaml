@@ -22,7 +22,8 @@ laser:                   # a 2-D laser at the robot centre (+ offsetX along the 
   fov: 180.0             # field of view [deg]; 360 = all around, beams*step = 360
   maxRange: 8.0          # [m]; no return reads exactly maxRange, as real logs encode it
   noise: 0.01            # Gaussian range noise sigma [m]
-  dropProbability: 0.005 # probability that a beam reads "no return" anyway
+  dropProbability: 0.0   # probability that a beam reads "no return" anyway (dark or specular
+                         # surfaces; the mapper then clears free space through the wall)
   rate: 5.0              # scans per second
   offsetX: 0.0           # laser position ahead of the robot centre [m] (PARAM robot_frontlaser_offset)
 

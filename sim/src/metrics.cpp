@@ -1,11 +1,11 @@
 #include "sim/metrics.h"
 
-#include "mapper/distance_transform.h"
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
+
+#include "mapper/distance_transform.h"
 
 namespace rbpf::sim {
 

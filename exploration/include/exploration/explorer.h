@@ -21,14 +21,15 @@ struct ExplorerOptions {
   std::string strategy = "frontier";
   double max_distance_m = 1000.0, max_time_s = 3600.0;
   PlannerConfig planner;
-  double hysteresis = 1.0, ratio = 0.2;
+  double hysteresis = 2.0, ratio = 0.5;
   double progress_timeout_s = 15.0;
   ExploreLiteParams explore_lite;
 };
 
 const std::string& DefaultExplorerYaml();
 // Defaults + config file + "KEY=VALUE" overrides; InputError on unknown keys or bad values.
-ExplorerOptions LoadExplorerOptions(const std::string& config_path, const std::vector<std::string>& sets);
+ExplorerOptions LoadExplorerOptions(const std::string& config_path,
+                                    const std::vector<std::string>& sets);
 // The strategy named in the options; InputError for an unknown name.
 std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& options);
 

@@ -14,7 +14,14 @@ using mapper::Pose2;
 // What became of a goal. "Preempted by us" is kept apart from "aborted: unreachable": a goal we
 // replaced with a better one did not fail and must not be set aside (conflating the two is how
 // explore_lite over-blacklists).
-enum class NavStatus { kIdle, kActive, kSucceeded, kAbortedUnreachable, kAbortedStuck, kPreemptedByUs };
+enum class NavStatus {
+  kIdle,
+  kActive,
+  kSucceeded,
+  kAbortedUnreachable,
+  kAbortedStuck,
+  kPreemptedByUs
+};
 const char* ToString(NavStatus s);
 
 // The small navigation interface the exploration loop drives; a ROS or other stack implements

@@ -27,7 +27,9 @@ struct MapSnapshot {
   size_t Index(int c, int r) const {
     return static_cast<size_t>(r) * static_cast<size_t>(width) + static_cast<size_t>(c);
   }
-  CellState At(int c, int r) const { return Inside(c, r) ? state[Index(c, r)] : CellState::kUnknown; }
+  CellState At(int c, int r) const {
+    return Inside(c, r) ? state[Index(c, r)] : CellState::kUnknown;
+  }
   Eigen::Vector2i CellOf(const Eigen::Vector2d& p) const {
     return {static_cast<int>(std::floor((p.x() - origin.x()) / resolution)),
             static_cast<int>(std::floor((p.y() - origin.y()) / resolution))};
@@ -41,25 +43,33 @@ struct MapSnapshot {
 MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin = 3,
                        double known_threshold = 0.05);
 
-// Where the robot's centre may be: known free cells whose centre is at least radius + margin +
-// half a cell from every occupied cell centre (the map inflated by the robot radius and a safety
-// margin for pose error and path following). Unknown cells are not traversable: paths run
-// through known free space only.
+// Where the robot's centre may be, in two tiers: a cell is safe when it is known free and its
+// centre is at least radius + margin + half a cell from every occupied cell centre (the map
+// inflated by the robot radius and a safety margin for pose error and path following), tight
+// when it clears only radius + margin/2 + half a cell. Paths prefer safe cells (tight ones cost
+// tight_penalty times their length), so the robot still gets out of, and through, places where
+// only the robot itself fits. Unknown cells are never traversable: paths run through known free
+// space only.
 struct Costmap {
   const MapSnapshot* map = nullptr;
   double radius_m = 0.18, margin_m = 0.0;
-  std::vector<std::uint8_t> traversable;
-  std::vector<float> clearance_m;  // distance from the cell centre to the nearest occupied centre
+  double tight_penalty = 4.0;
+  std::vector<std::uint8_t> level;  // 0 blocked, 1 tight, 2 safe
+  std::vector<float> clearance_m;   // distance from the cell centre to the nearest occupied centre
 
-  bool Traversable(int c, int r) const {
-    return map->Inside(c, r) && traversable[map->Index(c, r)] != 0;
+  bool Traversable(int c, int r) const {  // safe
+    return map->Inside(c, r) && level[map->Index(c, r)] == 2;
+  }
+  bool Passable(int c, int r) const {  // safe or tight
+    return map->Inside(c, r) && level[map->Index(c, r)] != 0;
   }
 };
 Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m = 0.0);
 
-// Exact shortest path lengths on the 8-connected grid of traversable cells (edge lengths res and
-// res * sqrt 2; a diagonal step needs both cells beside it traversable), from one source to all
-// cells at once: Dijkstra's algorithm.
+// Exact shortest path costs on the 8-connected grid of passable cells (edge lengths res and
+// res * sqrt 2, times tight_penalty when entering a tight cell; a diagonal step needs both cells
+// beside it passable), from one source to all cells at once: Dijkstra's algorithm. On a costmap
+// without tight cells the costs are exact path lengths.
 struct Wavefront {
   const Costmap* costmap = nullptr;
   Eigen::Vector2i source{0, 0};
@@ -74,9 +84,10 @@ struct Wavefront {
   std::vector<Eigen::Vector2d> PathTo(int c, int r) const;
 };
 
-// The traversable cell nearest (by Euclidean distance, within `max_cells`) to `cell`, or `cell`
-// itself if it is traversable; (-1, -1) if there is none.
-Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell, int max_cells);
+// Where to start a wavefront near `cell`: `cell` if it is safe, else the nearest safe cell
+// within 2 max_cells, else the nearest passable cell within max_cells; (-1, -1) if none.
+Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell,
+                                   int max_cells);
 
 Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source);
 

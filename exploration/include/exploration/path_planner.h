@@ -15,9 +15,11 @@ struct PathPlannerOptions {
 };
 
 // Plans the path the robot drives with OMPL (RRT-Connect, Kuffner & LaValle, ICRA 2000) in the
-// plane, valid where the costmap is traversable, motions checked every half cell. Only exact
+// plane, valid on safe cells (then, if that fails, on tight cells too), motions checked every
+// half cell. Only exact
 // solutions are accepted (OMPL also reports approximate ones as success). The solution is
-// shortened by taking, from each vertex, the farthest later vertex in straight-line sight
+// interpolated every two cells and shortened by taking, from each state, the farthest later
+// state in straight-line sight
 // (checked at half-cell resolution). Seeded per call (the planner's and the sampler's RNG), so
 // a plan depends only on its inputs, never on what was planned before in the process.
 // Returns the polyline from `start` to `goal`, or nullopt.
@@ -26,7 +28,9 @@ std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
                                                      const Eigen::Vector2d& goal,
                                                      const PathPlannerOptions& options);
 
-// Whether the straight segment a-b stays on traversable cells, sampled every half cell.
-bool SegmentFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+// Whether the straight segment a-b stays on safe (or, with tight_ok, passable) cells, sampled
+// every half cell.
+bool SegmentFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 bool tight_ok = false);
 
 }  // namespace rbpf::exploration

@@ -29,8 +29,10 @@ struct Decision {
   int chosen = -1;                      // index into ranked, -1 if none
   std::vector<Eigen::Vector2d> path;    // OMPL path of the chosen one (robot -> goal)
   size_t frontiers = 0, reachable_frontiers = 0;
-  double seconds = 0.0;                 // wall time of the decision
-  const Candidate* best() const { return chosen >= 0 ? &ranked[static_cast<size_t>(chosen)].candidate : nullptr; }
+  double seconds = 0.0;  // wall time of the decision
+  const Candidate* best() const {
+    return chosen >= 0 ? &ranked[static_cast<size_t>(chosen)].candidate : nullptr;
+  }
 };
 
 struct PlannerConfig {
@@ -38,15 +40,15 @@ struct PlannerConfig {
   double safety_margin_m = 0.1;  // extra inflation for planning
   FrontierOptions frontier;
   PathPlannerOptions path;
-  int path_attempts = 5;      // candidates tried in rank order before giving up
+  int path_attempts = 30;           // candidates tried in rank order before giving up
   double set_aside_window_m = 1.0;  // a set-aside goal returns when this window around it changes
 };
 
 // The decision layer a robot's own goal planner can call: given the filter's map and pose,
 // returns ranked candidates with their paths and a status. It keeps the goals set aside after
 // failures (no exact path, blocked, stuck); such a goal is skipped while the map within
-// set_aside_window_m of it is unchanged (the same count of known cells) and comes back when it
-// changes, so a goal is never banned forever.
+// set_aside_window_m of it is unchanged (its count of known cells changed by fewer than 20) and
+// comes back when it changes, so a goal is never banned forever.
 class ExplorationPlanner {
  public:
   ExplorationPlanner(const PlannerConfig& config, std::unique_ptr<Strategy> strategy);

@@ -13,11 +13,11 @@ namespace rbpf::exploration {
 // One candidate action: where to go, what it costs, and the terms of the strategy's score.
 struct Candidate {
   std::string type = "frontier";
-  int frontier = -1;                 // index into the decision's frontiers
+  int frontier = -1;  // index into the decision's frontiers
   Eigen::Vector2i goal_cell{-1, -1};
-  Pose2 goal;                        // goal pose (heading: into the unknown)
-  double path_m = 0.0;               // exact path length from the robot (wavefront)
-  double score = 0.0;                // larger is better
+  Pose2 goal;           // goal pose (heading: into the unknown)
+  double path_m = 0.0;  // exact path length from the robot (wavefront)
+  double score = 0.0;   // larger is better
   std::vector<std::pair<std::string, double>> terms;
 };
 

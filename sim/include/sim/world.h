@@ -21,7 +21,7 @@ struct LaserOptions {
   double fov_rad = M_PI;
   double max_range_m = 8.0;
   double noise_m = 0.01;
-  double drop_probability = 0.005;
+  double drop_probability = 0.0;
   double rate_hz = 5.0;
   double offset_x_m = 0.0;
   // Beam directions in the laser frame (counter-clockwise, beam 0 on the right), and the
