@@ -13,7 +13,7 @@ frontier:
   clusterGap: 0.15       # frontier cells this close (Chebyshev) form one cluster [m]
   minUnknownArea: 0.25   # unknown regions smaller than this are holes, not frontiers [m^2]
 
-safetyMargin: 0.1        # planning inflates the map by the robot radius plus this [m]
+safetyMargin: 0.15       # planning inflates the map by the robot radius plus this [m]
 
 planner:                 # OMPL RRT-Connect for the path actually driven (then shortcut)
   maxIterations: 20000   # per attempt; only exact solutions are accepted

@@ -37,7 +37,7 @@ struct Decision {
 
 struct PlannerConfig {
   double robot_radius_m = 0.18;
-  double safety_margin_m = 0.1;  // extra inflation for planning
+  double safety_margin_m = 0.15;  // extra inflation for planning
   FrontierOptions frontier;
   PathPlannerOptions path;
   int path_attempts = 30;           // candidates tried in rank order before giving up
