@@ -107,4 +107,16 @@ void MakeDirs(const std::string& dir) {
     throw InputError(dir + ": cannot create output directory" + (ec ? ": " + ec.message() : ""));
 }
 
+int RunMain(const char* name, int (*run)(int, char**), int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const mapper::InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", name, e.what());
+    return 1;
+  }
+}
+
 }  // namespace rbpf::apps

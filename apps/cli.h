@@ -72,6 +72,10 @@ class BoundedQueue {
   bool closed_ = false;
 };
 
+// Runs a tool's main body: bad input (mapper::InputError) is one line "NAME: message" on stderr
+// and exit code 2; any other exception "NAME: internal error: ..." and exit code 1.
+int RunMain(const char* name, int (*run)(int, char**), int argc, char** argv);
+
 // Peak resident set size of this process in MB.
 double PeakRssMb();
 // CPU time (user + system, all threads) of this process so far, in seconds.

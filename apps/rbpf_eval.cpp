@@ -71,14 +71,4 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const rbpf::mapper::InputError& e) {
-    std::fprintf(stderr, "rbpf-eval: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rbpf-eval: internal error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return rbpf::apps::RunMain("rbpf-eval", Run, argc, argv); }

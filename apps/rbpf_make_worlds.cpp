@@ -419,11 +419,4 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const rbpf::mapper::InputError& e) {
-    std::fprintf(stderr, "rbpf-make-worlds: %s\n", e.what());
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return rbpf::apps::RunMain("rbpf-make-worlds", Run, argc, argv); }

@@ -190,14 +190,4 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const rbpf::mapper::InputError& e) {
-    std::fprintf(stderr, "rbpf-slam: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rbpf-slam: internal error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return rbpf::apps::RunMain("rbpf-slam", Run, argc, argv); }

@@ -40,6 +40,22 @@ std::string PoseJson(const Pose2& p) {
   return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";
 }
 
+// Sum_i w_i H(m_i) over the filter's particles, weights normalized from their log weights.
+double FilterMapEntropyBits(const mapper::RbpfSlam& slam, const mapper::CellBox& region) {
+  std::vector<const mapper::OccupancyGrid*> grids;
+  std::vector<double> w;
+  double max_lw = -std::numeric_limits<double>::infinity();
+  for (const auto& p : slam.particles()) max_lw = std::max(max_lw, p.log_weight);
+  double sum = 0.0;
+  for (const auto& p : slam.particles()) {
+    grids.push_back(&p.map);
+    w.push_back(std::exp(p.log_weight - max_lw));
+    sum += w.back();
+  }
+  for (double& x : w) x /= sum;
+  return WeightedMapEntropyBits(grids, w, region);
+}
+
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -155,18 +171,7 @@ void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, c
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
   const mapper::Particle& best = slam_->best();
-  std::vector<const mapper::OccupancyGrid*> grids;
-  std::vector<double> w;
-  double max_lw = -std::numeric_limits<double>::infinity();
-  for (const auto& p : slam_->particles()) max_lw = std::max(max_lw, p.log_weight);
-  double sum = 0.0;
-  for (const auto& p : slam_->particles()) {
-    grids.push_back(&p.map);
-    w.push_back(std::exp(p.log_weight - max_lw));
-    sum += w.back();
-  }
-  for (double& x : w) x /= sum;
-  const double h = WeightedMapEntropyBits(grids, w, region_);
+  const double h = FilterMapEntropyBits(*slam_, region_);
   last_coverage_ = sim::Coverage(world_, reachable_, best.map, Pose2{});
   // ATE so far: the best particle's path against the truth at the updates.
   std::vector<Pose2> est;
@@ -312,20 +317,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
           std::vector<Pose2>(est.end() - static_cast<long>(k), est.end()))
           .ate_rmse_m;
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
-  {
-    std::vector<const mapper::OccupancyGrid*> grids;
-    std::vector<double> w;
-    double max_lw = -std::numeric_limits<double>::infinity();
-    for (const auto& p : slam_->particles()) max_lw = std::max(max_lw, p.log_weight);
-    double sum = 0.0;
-    for (const auto& p : slam_->particles()) {
-      grids.push_back(&p.map);
-      w.push_back(std::exp(p.log_weight - max_lw));
-      sum += w.back();
-    }
-    for (double& x : w) x /= sum;
-    result.map_entropy_bits = WeightedMapEntropyBits(grids, w, region_);
-  }
+  result.map_entropy_bits = FilterMapEntropyBits(*slam_, region_);
   result.decision_time_p50_s = Percentile(decision_times_, 0.5);
   result.decision_time_p95_s = Percentile(decision_times_, 0.95);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -52,33 +52,26 @@ Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m
 
 Eigen::Vector2i NearestTraversable(const Costmap& costmap, const Eigen::Vector2i& cell,
                                    int max_cells) {
-  if (costmap.Traversable(cell.x(), cell.y())) return cell;
+  // The nearest cell within `radius` cells that satisfies `ok`, or (-1, -1).
+  auto nearest = [&](int radius, auto ok) {
+    Eigen::Vector2i best(-1, -1);
+    int best_d2 = radius * radius + 1;
+    for (int dr = -radius; dr <= radius; ++dr)
+      for (int dc = -radius; dc <= radius; ++dc) {
+        const int d2 = dc * dc + dr * dr;
+        if (d2 < best_d2 && ok(cell.x() + dc, cell.y() + dr)) {
+          best_d2 = d2;
+          best = {cell.x() + dc, cell.y() + dr};
+        }
+      }
+    return best;
+  };
   // A safe cell within twice the distance is preferred over a tight one (a tight pocket may be
   // cut off from the rest of the map).
-  const int far = 2 * max_cells;
-  Eigen::Vector2i safe(-1, -1);
-  int safe_d2 = far * far + 1;
-  for (int dr = -far; dr <= far; ++dr)
-    for (int dc = -far; dc <= far; ++dc) {
-      const int d2 = dc * dc + dr * dr;
-      if (d2 < safe_d2 && costmap.Traversable(cell.x() + dc, cell.y() + dr)) {
-        safe_d2 = d2;
-        safe = {cell.x() + dc, cell.y() + dr};
-      }
-    }
+  const Eigen::Vector2i safe =
+      nearest(2 * max_cells, [&](int c, int r) { return costmap.Traversable(c, r); });
   if (safe.x() >= 0) return safe;
-  if (costmap.Passable(cell.x(), cell.y())) return cell;
-  Eigen::Vector2i best(-1, -1);
-  int best_d2 = max_cells * max_cells + 1;
-  for (int dr = -max_cells; dr <= max_cells; ++dr)
-    for (int dc = -max_cells; dc <= max_cells; ++dc) {
-      const int d2 = dc * dc + dr * dr;
-      if (d2 < best_d2 && costmap.Passable(cell.x() + dc, cell.y() + dr)) {
-        best_d2 = d2;
-        best = {cell.x() + dc, cell.y() + dr};
-      }
-    }
-  return best;
+  return nearest(max_cells, [&](int c, int r) { return costmap.Passable(c, r); });
 }
 
 Wavefront ComputeWavefront(const Costmap& costmap, const Eigen::Vector2i& source) {
