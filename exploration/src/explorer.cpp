@@ -241,6 +241,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         have_update = true;
         RecordUpdate(*out.scan);
         need_check = true;
+        if (progress) {
+          const double f = std::max(sim_->time() / options_.max_time_s,
+                                    sim_->robot().distance() / options_.max_distance_m);
+          progress({last_coverage_, sim_->robot().distance(), sim_->time(),
+                    std::min(1.0, std::max(f, last_coverage_)), current.goal, has_goal});
+        }
         for (auto& m : result.milestones)
           if (m.distance_m < 0.0 && last_coverage_ >= m.coverage) {
             m.distance_m = sim_->robot().distance();
