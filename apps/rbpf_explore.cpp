@@ -21,7 +21,8 @@ constexpr const char* kUsage =
     "--set explore.KEY=V sets a loop key (exploration/config/default.yaml), --set mapper.KEY=V a\n"
     "mapper key (mapper/config/default.yaml), --set KEY=V a world key "
     "(sim/config/world_default.yaml).\n"
-    "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into DIR.\n";
+    "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png and\n"
+    "entropy.png (with gnuplot) into DIR.\n";
 
 std::uint64_t ParseSeed(const std::string& s) {
   char* end = nullptr;
@@ -79,7 +80,7 @@ int Run(int argc, char** argv) {
     progress.Update(p.fraction, b);
   });
   progress.Finish();
-  run.Write(out, r);
+  const bool plotted = run.Write(out, r);
   std::printf("%s: %s, coverage %.3f, %.1f m, %.0f s, %ld decisions, %ld collisions\n",
               r.strategy.c_str(), r.termination.c_str(), r.coverage, r.distance_m, r.time_s,
               r.decisions, r.collisions);
@@ -88,8 +89,10 @@ int Run(int argc, char** argv) {
       "wall %.1f s\n",
       r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
       1e3 * r.decision_time_p95_s, r.wall_s);
-  std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png}\n",
-              out.c_str());
+  std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png%s}\n",
+              out.c_str(), plotted ? ",entropy.png" : "");
+  if (!plotted)
+    std::printf("(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");
   return 0;
 }
 

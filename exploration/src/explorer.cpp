@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "exploration/entropy.h"
 #include "mapper/error.h"
@@ -330,7 +331,39 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   return result;
 }
 
-void ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
+namespace {
+
+// entropy.png from entropy.csv with gnuplot (Debian's gnuplot-nox): map entropy and coverage
+// against the distance travelled. Written to a temporary name and renamed.
+bool PlotEntropy(const std::string& dir, const std::string& title) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return false;
+  const std::string tmp = dir + "/.entropy.png.tmp";
+  const std::string script =
+      "set terminal pngcairo size 900,500 font ',10'\n"
+      "set output '" + tmp + "'\n"
+      "set datafile separator ','\n"
+      "set key top center horizontal\n"
+      "set title '" + title + "'\n"
+      "set xlabel 'distance travelled [m]'\n"
+      "set ylabel 'map entropy [kbit]'\n"
+      "set y2label 'coverage'\n"
+      "set y2range [0:1]\n"
+      "set ytics nomirror\n"
+      "set y2tics 0.1\n"
+      "set grid\n"
+      "plot '" + dir + "/entropy.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'map entropy', "
+      "'' every ::1 using 2:4 axes x1y2 with lines lw 2 title 'coverage'\n";
+  FILE* gp = popen("gnuplot 2> /dev/null", "w");
+  if (!gp) return false;
+  std::fputs(script.c_str(), gp);
+  const bool ok = pclose(gp) == 0;
+  if (!ok) return false;
+  return std::rename(tmp.c_str(), (dir + "/entropy.png").c_str()) == 0;
+}
+
+}  // namespace
+
+bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
   std::string s = "{\"termination\": \"" + r.termination + "\", \"coverage\": " + Num(r.coverage) +
                   ", \"distance_m\": " + Num(r.distance_m) + ", \"time_s\": " + Num(r.time_s) +
                   ", \"decisions\": " + std::to_string(r.decisions) +
@@ -368,6 +401,7 @@ void ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
     }
   for (const auto& p : slam_->particles()) canvas.Dot(p.pose.x, p.pose.y, 1, {255, 140, 0});
   canvas.WritePng(dir + "/final.png");
+  return PlotEntropy(dir, r.strategy + ", seed " + std::to_string(r.seed) + ": " + r.termination);
 }
 
 }  // namespace rbpf::exploration

@@ -69,8 +69,9 @@ class ExplorationRun {
 
   ExplorationResult Run(const std::function<void(const ProgressInfo&)>& progress = nullptr);
 
-  // Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into dir.
-  void Write(const std::string& dir, const ExplorationResult& result) const;
+  // Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into dir,
+  // and entropy.png when gnuplot is installed (returns false when it is not).
+  bool Write(const std::string& dir, const ExplorationResult& result) const;
 
   const mapper::RbpfSlam& slam() const { return *slam_; }
   const std::string& decisions_jsonl() const { return decisions_; }
