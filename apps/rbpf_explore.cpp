@@ -15,14 +15,15 @@ using namespace rbpf;
 constexpr const char* kUsage =
     "usage: rbpf-explore --world W.yaml [--config C.yaml] [--mapper-config M.yaml]\n"
     "                    [--set KEY=VALUE]... [--strategy S] [--seed N] [--max-distance M]\n"
-    "                    [--max-time T] --out DIR\n"
+    "                    [--max-time T] [--frames] --out DIR\n"
     "Explores the world from an empty map until no reachable frontier is left (complete), the\n"
     "budget is spent, or the robot cannot move. Strategies: frontier, explore-lite.\n"
     "--set explore.KEY=V sets a loop key (exploration/config/default.yaml), --set mapper.KEY=V a\n"
     "mapper key (mapper/config/default.yaml), --set KEY=V a world key "
     "(sim/config/world_default.yaml).\n"
     "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png and\n"
-    "entropy.png (with gnuplot) into DIR.\n";
+    "entropy.png (with gnuplot) into DIR; with --frames, DIR/frames/decision_NNNN.png per "
+    "decision.\n";
 
 std::uint64_t ParseSeed(const std::string& s) {
   char* end = nullptr;
@@ -36,7 +37,7 @@ int Run(int argc, char** argv) {
   const apps::Args args(argc, argv,
                         {"--world", "--config", "--mapper-config", "--set", "--strategy", "--seed",
                          "--max-distance", "--max-time", "--out"},
-                        {"--help", "-h"});
+                        {"--frames", "--help", "-h"});
   if (args.Has("--help") || args.Has("-h")) {
     std::cout << kUsage;
     return 0;
@@ -72,6 +73,10 @@ int Run(int argc, char** argv) {
   apps::MakeDirs(out);
 
   exploration::ExplorationRun run(world, mapper, options, seed);
+  if (args.Has("--frames")) {
+    apps::MakeDirs(out + "/frames");
+    run.SetFramesDir(out + "/frames");
+  }
   apps::Progress progress("rbpf-explore");
   const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
     char b[160];
@@ -92,7 +97,8 @@ int Run(int argc, char** argv) {
   std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png%s}\n",
               out.c_str(), plotted ? ",entropy.png" : "");
   if (!plotted)
-    std::printf("(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");
+    std::printf(
+        "(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");
   return 0;
 }
 

@@ -145,7 +145,37 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
 
 ExplorationRun::~ExplorationRun() = default;
 
+void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot) const {
+  const MapSnapshot& m = planner_->snapshot();
+  if (m.width == 0) return;
+  mapper::Canvas c(m.width, m.height, m.origin.x(), m.origin.y(), m.resolution);
+  for (int row = 0; row < m.height; ++row)
+    for (int q = 0; q < m.width; ++q) {
+      const CellState st = m.At(q, row);
+      const std::uint8_t g = st == CellState::kUnknown ? 180 : st == CellState::kOccupied ? 0 : 255;
+      c.SetPixel(q, m.height - 1 - row, {g, g, g});
+    }
+  for (const auto& f : planner_->frontiers())
+    for (const auto& cell : f.cells) {
+      const Eigen::Vector2d p = m.Center(cell.x(), cell.y());
+      c.Plot(p.x(), p.y(), {230, 0, 230});
+    }
+  for (const auto& rc : d.ranked) {
+    const Pose2& g = rc.candidate.goal;
+    c.Dot(g.x, g.y, 2, rc.rejected.empty() ? mapper::Rgb{120, 120, 120} : mapper::Rgb{220, 30, 30});
+  }
+  std::vector<Pose2> path;
+  for (const auto& p : d.path) path.push_back({p.x(), p.y(), 0.0});
+  c.Path(path, {30, 80, 230});
+  if (const Candidate* b = d.best()) c.Dot(b->goal.x, b->goal.y, 3, {30, 80, 230});
+  c.Dot(robot.x, robot.y, 3, {0, 170, 0});
+  char name[32];
+  std::snprintf(name, sizeof name, "/decision_%04ld.png", decisions_count_);
+  c.WritePng(frames_dir_ + name);
+}
+
 void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot) {
+  if (!frames_dir_.empty()) WriteFrame(d, robot);
   std::string s = "{\"decision\": " + std::to_string(decisions_count_) +
                   ", \"time_s\": " + Num(sim_->time()) + ", \"previous_goal_ended\": \"" + reason +
                   "\", \"status\": \"" + ToString(d.status) + "\", \"robot\": " + PoseJson(robot) +
@@ -340,10 +370,14 @@ bool PlotEntropy(const std::string& dir, const std::string& title) {
   const std::string tmp = dir + "/.entropy.png.tmp";
   const std::string script =
       "set terminal pngcairo size 900,500 font ',10'\n"
-      "set output '" + tmp + "'\n"
+      "set output '" +
+      tmp +
+      "'\n"
       "set datafile separator ','\n"
       "set key top center horizontal\n"
-      "set title '" + title + "'\n"
+      "set title '" +
+      title +
+      "'\n"
       "set xlabel 'distance travelled [m]'\n"
       "set ylabel 'map entropy [kbit]'\n"
       "set y2label 'coverage'\n"
@@ -351,7 +385,9 @@ bool PlotEntropy(const std::string& dir, const std::string& title) {
       "set ytics nomirror\n"
       "set y2tics 0.1\n"
       "set grid\n"
-      "plot '" + dir + "/entropy.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'map entropy', "
+      "plot '" +
+      dir +
+      "/entropy.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'map entropy', "
       "'' every ::1 using 2:4 axes x1y2 with lines lw 2 title 'coverage'\n";
   FILE* gp = popen("gnuplot 2> /dev/null", "w");
   if (!gp) return false;

@@ -67,6 +67,10 @@ class ExplorationRun {
                  const ExplorerOptions& options, std::uint64_t seed);
   ~ExplorationRun();
 
+  // With a frames directory, one PNG per decision is written there: the map as the planner saw
+  // it, every candidate (grey, set-aside ones red), the chosen goal and its path (blue).
+  void SetFramesDir(const std::string& dir) { frames_dir_ = dir; }
+
   ExplorationResult Run(const std::function<void(const ProgressInfo&)>& progress = nullptr);
 
   // Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into dir,
@@ -79,6 +83,7 @@ class ExplorationRun {
 
  private:
   void LogDecision(const Decision& d, const std::string& reason, const Pose2& robot);
+  void WriteFrame(const Decision& d, const Pose2& robot) const;
   void RecordUpdate(const sim::SimScan& scan);
 
   const sim::World& world_;
@@ -93,6 +98,7 @@ class ExplorationRun {
   std::vector<Pose2> truth_at_update_, true_path_;
   std::vector<double> decision_times_;
   long decisions_count_ = 0;
+  std::string frames_dir_;
   double last_coverage_ = 0.0;
 };
 
