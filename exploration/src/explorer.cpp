@@ -230,8 +230,11 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   Candidate current;
   std::string end_reason = "start";
   const double radius = wo.robot.radius_m;
-  // Free for the follower: not within the radius of an occupied cell of the current map.
+  // Free for the follower: not within the radius of an occupied cell of the current map, or on
+  // the way out of the tight spot the goal was sent from (the path's first 0.6 m).
+  Eigen::Vector2d goal_start(0.0, 0.0);
   const std::function<bool(double, double)> free = [&](double x, double y) {
+    if ((Eigen::Vector2d(x, y) - goal_start).norm() < 0.6) return true;
     const Costmap& cm = planner_->costmap();
     if (!cm.map || cm.map->width == 0) return true;
     const Eigen::Vector2i c = cm.map->CellOf({x, y});
@@ -244,6 +247,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     current = *d.best();
     nav.SendGoal(current.goal, d.path);
     has_goal = true;
+    collided = false;  // a contact before this goal is not this goal's failure
+    goal_start = est_now.translation();
   };
   while (true) {
     if (sim_->time() >= options_.max_time_s ||

@@ -122,7 +122,10 @@ std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& 
             const Eigen::Vector2d gp = m.Center(gc, gr);
             bool skip = false;
             for (const auto& x : excluded) skip = skip || (gp - x).squaredNorm() < 0.25;
-            if (skip) continue;
+            if (skip) {
+              f.goals_set_aside = true;
+              continue;
+            }
             if (cost < f.nearest_cost_m) {
               f.nearest_cost_m = cost;
               f.nearest_goal = {gc, gr};
@@ -134,6 +137,7 @@ std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& 
               f.centroid_cost_m = cost;
             }
           }
+      if (f.reachable()) f.goals_set_aside = false;
       out.push_back(std::move(f));
     }
   return out;

@@ -101,9 +101,13 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
       d.ranked.push_back(std::move(rc));
     }
   }
+  // Complete only when no frontier is left that a goal could serve: frontiers whose goals are
+  // all set aside mean "no reachable goal now", not "explored".
+  bool set_aside_only = false;
+  for (const auto& f : frontiers_) set_aside_only = set_aside_only || f.goals_set_aside;
   if (d.chosen >= 0)
     d.status = DecisionStatus::kGoal;
-  else if (d.ranked.empty())
+  else if (d.ranked.empty() && !set_aside_only)
     d.status = DecisionStatus::kComplete;
   else
     d.status = DecisionStatus::kNoReachableGoal;

@@ -24,6 +24,7 @@ struct Frontier {
   Eigen::Vector2i nearest_goal{-1, -1}, centroid_goal{-1, -1};
   double nearest_cost_m = std::numeric_limits<double>::infinity();
   double centroid_cost_m = std::numeric_limits<double>::infinity();
+  bool goals_set_aside = false;  // it had goal cells, but all of them were excluded
   bool reachable() const { return nearest_goal.x() >= 0; }
 };
 
