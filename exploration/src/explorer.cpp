@@ -30,6 +30,12 @@ double Positive(const mapper::StrictConfig& cfg, const std::string& key) {
   return v;
 }
 
+double NonNegative(const mapper::StrictConfig& cfg, const std::string& key) {
+  const double v = cfg.GetDouble(key);
+  if (v < 0.0) throw InputError(cfg.Where(key) + " must be >= 0");
+  return v;
+}
+
 std::string Num(double v) {
   if (!std::isfinite(v)) return "null";
   char b[40];
@@ -80,18 +86,10 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                      "' (frontier, explore-lite)");
   o.max_distance_m = Positive(cfg, "maxDistance");
   o.max_time_s = Positive(cfg, "maxTime");
-  o.planner.frontier.min_size_m = cfg.GetDouble("frontier.minSize");
-  if (o.planner.frontier.min_size_m < 0.0)
-    throw InputError(cfg.Where("frontier.minSize") + " must be >= 0");
-  o.planner.frontier.cluster_gap_m = cfg.GetDouble("frontier.clusterGap");
-  if (o.planner.frontier.cluster_gap_m < 0.0)
-    throw InputError(cfg.Where("frontier.clusterGap") + " must be >= 0");
-  o.planner.frontier.min_unknown_area_m2 = cfg.GetDouble("frontier.minUnknownArea");
-  if (o.planner.frontier.min_unknown_area_m2 < 0.0)
-    throw InputError(cfg.Where("frontier.minUnknownArea") + " must be >= 0");
-  o.planner.frontier.reach_extra_m = cfg.GetDouble("frontier.reachExtra");
-  if (o.planner.frontier.reach_extra_m < 0.0)
-    throw InputError(cfg.Where("frontier.reachExtra") + " must be >= 0");
+  o.planner.frontier.min_size_m = NonNegative(cfg, "frontier.minSize");
+  o.planner.frontier.cluster_gap_m = NonNegative(cfg, "frontier.clusterGap");
+  o.planner.frontier.min_unknown_area_m2 = NonNegative(cfg, "frontier.minUnknownArea");
+  o.planner.frontier.reach_extra_m = NonNegative(cfg, "frontier.reachExtra");
   const int iterations = cfg.GetInt("planner.maxIterations");
   if (iterations < 1) throw InputError(cfg.Where("planner.maxIterations") + " must be >= 1");
   o.planner.path.max_iterations = static_cast<unsigned>(iterations);
@@ -99,9 +97,7 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   if (o.planner.path_attempts < 1)
     throw InputError(cfg.Where("planner.attempts") + " must be >= 1");
   o.planner.set_aside_window_m = Positive(cfg, "planner.setAsideWindow");
-  o.planner.safety_margin_m = cfg.GetDouble("safetyMargin");
-  if (o.planner.safety_margin_m < 0.0)
-    throw InputError(cfg.Where("safetyMargin") + " must be >= 0");
+  o.planner.safety_margin_m = NonNegative(cfg, "safetyMargin");
   o.hysteresis = cfg.GetDouble("replan.hysteresis");
   o.ratio = cfg.GetDouble("replan.ratio");
   if (o.hysteresis < 0.0 || o.ratio < 0.0)
@@ -199,18 +195,26 @@ void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, c
   decisions_ += s;
 }
 
+std::vector<Pose2> ExplorationRun::BestPath() const {
+  std::vector<Pose2> path;
+  for (const auto* n : mapper::PathTo(slam_->best().node.get())) path.push_back(n->pose());
+  return path;
+}
+
+double ExplorationRun::BestPathAte() const {
+  const std::vector<Pose2> est = BestPath();
+  const size_t k = std::min(est.size(), truth_at_update_.size());
+  const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
+  const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
+  return sim::EvaluateTrajectory(t, e).ate_rmse_m;
+}
+
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
   const mapper::Particle& best = slam_->best();
   const double h = FilterMapEntropyBits(*slam_, region_);
   last_coverage_ = sim::Coverage(world_, reachable_, best.map, Pose2{});
-  // ATE so far: the best particle's path against the truth at the updates.
-  std::vector<Pose2> est;
-  for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
-  const size_t k = std::min(est.size(), truth_at_update_.size());
-  const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
-  const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
-  const double ate = sim::EvaluateTrajectory(t, e).ate_rmse_m;
+  const double ate = BestPathAte();
   entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," + Num(h) + "," +
               Num(last_coverage_) + "," + Num(ate) + "\n";
 }
@@ -350,14 +354,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.time_s = sim_->time();
   result.decisions = decisions_count_;
   result.collisions = sim_->robot().collisions();
-  std::vector<Pose2> est;
-  for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
-  const size_t k = std::min(est.size(), truth_at_update_.size());
-  result.ate_rmse_m =
-      sim::EvaluateTrajectory(
-          std::vector<Pose2>(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end()),
-          std::vector<Pose2>(est.end() - static_cast<long>(k), est.end()))
-          .ate_rmse_m;
+  result.ate_rmse_m = BestPathAte();
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
   result.map_entropy_bits = FilterMapEntropyBits(*slam_, region_);
   result.decision_time_p50_s = Percentile(decision_times_, 0.5);
@@ -432,9 +429,7 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   // poses (orange), the remaining frontiers (magenta).
   mapper::Canvas canvas = mapper::CanvasFrom(image);
   canvas.Path(true_path_, {40, 90, 230});
-  std::vector<Pose2> est;
-  for (const auto* n : mapper::PathTo(best.node.get())) est.push_back(n->pose());
-  canvas.Path(est, {220, 30, 30});
+  canvas.Path(BestPath(), {220, 30, 30});
   for (const auto& f : planner_->frontiers())
     for (const auto& c : f.cells) {
       const Eigen::Vector2d p = planner_->snapshot().Center(c.x(), c.y());

@@ -7,10 +7,18 @@
 namespace rbpf::exploration {
 
 namespace {
-bool IsFrontierCell(const MapSnapshot& m, int c, int r) {
+// A free cell with an unknown 4-neighbour. With `large`, only unknown cells marked in it count
+// (beyond the snapshot counts always: unknown and unbounded).
+bool IsFrontierCell(const MapSnapshot& m, int c, int r,
+                    const std::vector<std::uint8_t>* large = nullptr) {
   if (m.At(c, r) != CellState::kFree) return false;
-  return m.At(c + 1, r) == CellState::kUnknown || m.At(c - 1, r) == CellState::kUnknown ||
-         m.At(c, r + 1) == CellState::kUnknown || m.At(c, r - 1) == CellState::kUnknown;
+  static const int kD[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (const auto& d : kD) {
+    const int nc = c + d[0], nr = r + d[1];
+    if (!m.Inside(nc, nr)) return true;
+    if (m.At(nc, nr) == CellState::kUnknown && (!large || (*large)[m.Index(nc, nr)])) return true;
+  }
+  return false;
 }
 }  // namespace
 
@@ -62,16 +70,7 @@ std::vector<Frontier> FindFrontiers(const Wavefront& wf, const Eigen::Vector2d& 
   const MapSnapshot& m = *cm.map;
   const std::vector<std::uint8_t> large = LargeUnknown(
       m, static_cast<long>(std::ceil(options.min_unknown_area_m2 / (m.resolution * m.resolution))));
-  auto is_frontier = [&](int c, int r) {
-    if (m.At(c, r) != CellState::kFree) return false;
-    static const int kD[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    for (const auto& d : kD) {
-      const int nc = c + d[0], nr = r + d[1];
-      if (!m.Inside(nc, nr)) return true;  // beyond the snapshot: unknown and unbounded
-      if (m.At(nc, nr) == CellState::kUnknown && large[m.Index(nc, nr)]) return true;
-    }
-    return false;
-  };
+  auto is_frontier = [&](int c, int r) { return IsFrontierCell(m, c, r, &large); };
   std::vector<std::uint8_t> seen(m.state.size(), 0);
   std::vector<Frontier> out;
   const double reach = cm.radius_m + cm.margin_m + options.reach_extra_m;

@@ -85,6 +85,8 @@ class ExplorationRun {
   void LogDecision(const Decision& d, const std::string& reason, const Pose2& robot);
   void WriteFrame(const Decision& d, const Pose2& robot) const;
   void RecordUpdate(const sim::SimScan& scan);
+  std::vector<Pose2> BestPath() const;  // the best particle's path, one pose per update
+  double BestPathAte() const;           // its ATE against the truth at the updates
 
   const sim::World& world_;
   ExplorerOptions options_;
