@@ -53,11 +53,6 @@ int Run(int argc, char** argv) {
     else
       world_sets.push_back(s);
   }
-  // Without --mapper-config, the mapper runs its defaults except the laser-corrected odometry:
-  // the simulator's odometry does not slip, and the laser odometry mis-tracks the turns in place
-  // that exploration makes at its first goals (README, "Exploration").
-  if (!args.Has("--mapper-config"))
-    mapper_sets.insert(mapper_sets.begin(), "odometryCorrection.enabled=false");
   if (args.Has("--strategy")) explore_sets.push_back("strategy=" + args.Get("--strategy"));
   if (args.Has("--max-distance"))
     explore_sets.push_back("maxDistance=" + args.Get("--max-distance"));
@@ -65,7 +60,7 @@ int Run(int argc, char** argv) {
   const exploration::ExplorerOptions options =
       exploration::LoadExplorerOptions(args.Get("--config"), explore_sets);
   const mapper::MapperOptions mapper =
-      mapper::LoadMapperOptions(args.Get("--mapper-config"), mapper_sets);
+      exploration::LoadExplorationMapperOptions(args.Get("--mapper-config"), mapper_sets);
   const sim::World world = sim::LoadWorld(args.Get("--world"), world_sets);
   const std::uint64_t seed =
       args.Has("--seed") ? ParseSeed(args.Get("--seed")) : world.options().seed;

@@ -1,4 +1,5 @@
 rbpf_embed_text(explorer_default_yaml_cpp config/default.yaml rbpf::exploration kDefaultExplorerYaml)
+rbpf_embed_text(explorer_mapper_yaml_cpp config/mapper.yaml rbpf::exploration kExplorationMapperYaml)
 
 add_library(rbpf_exploration
   src/entropy.cpp
@@ -9,7 +10,8 @@ add_library(rbpf_exploration
   src/ompl_path_planner.cpp
   src/planner.cpp
   src/strategy.cpp
-  ${explorer_default_yaml_cpp})
+  ${explorer_default_yaml_cpp}
+  ${explorer_mapper_yaml_cpp})
 add_library(rbpf::exploration ALIAS rbpf_exploration)
 target_include_directories(rbpf_exploration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_exploration

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "exploration/entropy.h"
 #include "mapper/error.h"
@@ -17,9 +18,17 @@ using mapper::InputError;
 
 extern const char* const kDefaultExplorerYaml;  // generated from config/default.yaml
 
+extern const char* const kExplorationMapperYaml;  // generated from config/mapper.yaml
+
 const std::string& DefaultExplorerYaml() {
   static const std::string text(kDefaultExplorerYaml);
   return text;
+}
+
+mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_path,
+                                                   const std::vector<std::string>& sets) {
+  return mapper::LoadMapperOptions({kExplorationMapperYaml, "exploration/config/mapper.yaml"},
+                                   config_path, sets);
 }
 
 namespace {
@@ -235,10 +244,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   std::string end_reason = "start";
   const double radius = wo.robot.radius_m;
   // Free for the follower: not within the radius of an occupied cell of the current map, or on
-  // the way out of the tight spot the goal was sent from (the path's first 0.6 m).
+  // the way out of the tight spot the goal was sent from: the path's first 0.6 m, or its first
+  // leg (to where the wavefront started, up to 1 m away) and 0.2 m more.
   Eigen::Vector2d goal_start(0.0, 0.0);
+  double exempt_m = 0.6;
   const std::function<bool(double, double)> free = [&](double x, double y) {
-    if ((Eigen::Vector2d(x, y) - goal_start).norm() < 0.6) return true;
+    if ((Eigen::Vector2d(x, y) - goal_start).norm() < exempt_m) return true;
     const Costmap& cm = planner_->costmap();
     if (!cm.map || cm.map->width == 0) return true;
     const Eigen::Vector2i c = cm.map->CellOf({x, y});
@@ -253,27 +264,59 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     has_goal = true;
     collided = false;  // a contact before this goal is not this goal's failure
     goal_start = est_now.translation();
+    exempt_m = d.path.size() > 1 ? std::max(0.6, (d.path[1] - d.path[0]).norm() + 0.2) : 0.6;
   };
+  ContactRecovery recovery(radius, wo.robot.max_turn_rate);
+  std::optional<mapper::LaserScan> last_scan;
+  const mapper::LaserScan* fresh_scan = nullptr;
+  Eigen::Vector2d contact_goal(1e9, 1e9);
+  int failed_escapes = 0;
   while (true) {
     if (sim_->time() >= options_.max_time_s ||
         sim_->robot().distance() >= options_.max_distance_m) {
       result.termination = "budget";
       break;
     }
-    const sim::Twist cmd =
-        has_goal ? nav.Step(est_now, sim_->time(), free, collided) : sim::Twist{};
+    sim::Twist cmd;
+    if (recovery.active()) {
+      cmd = recovery.Step(sim_->odometry(), fresh_scan, collided);
+      if (!recovery.active()) {
+        ++escapes_;
+        failed_escapes = recovery.succeeded() ? 0 : failed_escapes + 1;
+        if (failed_escapes >= 5) {
+          result.termination = "stuck";
+          break;
+        }
+        need_decision = true;
+      }
+    } else if (has_goal) {
+      cmd = nav.Step(est_now, sim_->time(), free, collided);
+    }
     if (has_goal && nav.status() != NavStatus::kActive) {
       end_reason = ToString(nav.status());
+      // A contact ends the goal and starts an escape planned on the scan. It is not the goal's
+      // failure the first time (the pose estimate is off near walls); a second contact on the
+      // way to the same goal sets it aside.
+      bool set_aside = nav.status() != NavStatus::kPreemptedByUs;
+      if (collided && nav.status() == NavStatus::kAbortedUnreachable) {
+        end_reason = "contact";
+        const bool again = (current.goal.translation() - contact_goal).norm() < 0.3;
+        contact_goal = again ? Eigen::Vector2d(1e9, 1e9) : current.goal.translation();
+        set_aside = again;
+        if (last_scan) recovery.Start(*last_scan, sim_->odometry());
+      }
       // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
       // cannot resolve from there is not chosen again until the map around it changes.
-      if (nav.status() != NavStatus::kPreemptedByUs)
-        planner_->SetAside(current.goal.translation(), end_reason);
+      if (set_aside) planner_->SetAside(current.goal.translation(), end_reason);
       has_goal = false;
-      need_decision = true;
+      need_decision = !recovery.active();
     }
     const sim::StepOutput out = sim_->Step(cmd);
     collided = out.collided;
+    fresh_scan = nullptr;
     if (out.scan) {
+      last_scan = out.scan->scan;
+      fresh_scan = &*last_scan;
       true_path_.push_back(out.scan->truth);
       if (slam_->AddScan(out.scan->scan)) {
         est_at_update = slam_->best().pose;
@@ -295,6 +338,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       }
     }
     if (have_update) est_now = est_at_update * mapper::Between(odom_at_update, sim_->odometry());
+    if (recovery.active()) continue;
     if (!have_update || (!need_decision && !need_check)) continue;
 
     if (need_decision) {
@@ -354,6 +398,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.time_s = sim_->time();
   result.decisions = decisions_count_;
   result.collisions = sim_->robot().collisions();
+  result.escapes = escapes_;
   result.ate_rmse_m = BestPathAte();
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
   result.map_entropy_bits = FilterMapEntropyBits(*slam_, region_);
@@ -406,6 +451,7 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
                   ", \"distance_m\": " + Num(r.distance_m) + ", \"time_s\": " + Num(r.time_s) +
                   ", \"decisions\": " + std::to_string(r.decisions) +
                   ", \"collisions\": " + std::to_string(r.collisions) +
+                  ", \"escapes\": " + std::to_string(r.escapes) +
                   ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) +
                   ", \"map_accuracy\": " + Num(r.map_accuracy) +
                   ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +

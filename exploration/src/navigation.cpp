@@ -77,4 +77,94 @@ sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
   return cmd;
 }
 
+ContactRecovery::ContactRecovery(double radius_m, double max_turn_rate, double drive_m)
+    : radius_m_(radius_m), max_turn_rate_(max_turn_rate), drive_m_(drive_m) {}
+
+double ContactRecovery::Clearance(const std::vector<Eigen::Vector2d>& points, double phi,
+                                  double radius, double max_m) {
+  const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
+  const double r = radius + 0.03;
+  double d = max_m;
+  for (const Eigen::Vector2d& p : points) {
+    const double along = p.dot(u);
+    if (along <= 0.0) continue;  // behind the direction of travel: the disc moves away from it
+    const double lateral = std::abs(u.x() * p.y() - u.y() * p.x());
+    if (lateral >= r) continue;
+    // The disc centre at distance t along u touches p when |p - t u| = r.
+    const double t = along - std::sqrt(r * r - lateral * lateral);
+    d = std::min(d, std::max(0.0, t));
+  }
+  return d;
+}
+
+void ContactRecovery::Start(const mapper::LaserScan& scan, const Pose2& odom) {
+  looks_ = 0;
+  succeeded_ = false;
+  Plan(scan, odom);
+}
+
+void ContactRecovery::Plan(const mapper::LaserScan& scan, const Pose2& odom) {
+  std::vector<Eigen::Vector2d> points;
+  double lo = 0.0, hi = 0.0;
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double a = scan.angles_rad[i], r = scan.ranges_m[i];
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+    if (r <= 0.0 || (scan.max_range_m > 0.0 && r >= scan.max_range_m)) continue;
+    points.push_back(scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
+  }
+  // Directions well inside the field of view, so that the swept corridor is seen.
+  const double margin = 0.25;
+  double best_phi = 0.0, best = -1.0;
+  for (double phi = lo + margin; phi <= hi - margin + 1e-9; phi += 0.0873) {  // 5 degrees
+    const double c = Clearance(points, phi, radius_m_, drive_m_ + 0.1);
+    const double value = std::min(c, drive_m_) - 0.05 * std::abs(phi);  // prefer less turning
+    if (value > best) best = value, best_phi = phi;
+  }
+  const double clear = best >= 0.0 ? Clearance(points, best_phi, radius_m_, drive_m_ + 0.1) : 0.0;
+  if (clear >= 0.15) {
+    phase_ = Phase::kTurning;
+    target_heading_ = mapper::NormalizeAngle(odom.theta + best_phi);
+    drive_len_ = std::min(drive_m_, clear - 0.05);
+  } else if (looks_ < 4) {
+    ++looks_;
+    phase_ = Phase::kLooking;
+    target_heading_ = mapper::NormalizeAngle(odom.theta + 0.5 * M_PI);
+  } else {
+    phase_ = Phase::kIdle;  // nothing clear in any direction: give up
+  }
+}
+
+sim::Twist ContactRecovery::Step(const Pose2& odom, const mapper::LaserScan* scan, bool collided) {
+  switch (phase_) {
+    case Phase::kIdle:
+      return {};
+    case Phase::kTurning:
+    case Phase::kLooking: {
+      const double err = mapper::NormalizeAngle(target_heading_ - odom.theta);
+      if (std::abs(err) > 0.05)
+        return {0.0, std::copysign(std::min(max_turn_rate_, 2.0 * std::abs(err) + 0.1), err)};
+      if (phase_ == Phase::kTurning) {
+        phase_ = Phase::kDriving;
+        drive_start_ = odom;
+        return {};
+      }
+      // Looked elsewhere: plan again from a scan taken at the new heading.
+      if (scan) Plan(*scan, odom);
+      return {};
+    }
+    case Phase::kDriving: {
+      const double done = (odom.translation() - drive_start_.translation()).norm();
+      if (collided || done >= drive_len_) {
+        phase_ = Phase::kIdle;
+        succeeded_ = !collided;
+        return {};
+      }
+      const double heading_err = mapper::NormalizeAngle(target_heading_ - odom.theta);
+      return {0.15, 1.0 * heading_err};
+    }
+  }
+  return {};
+}
+
 }  // namespace rbpf::exploration

@@ -36,6 +36,9 @@ lsigma: 0.075            # beam log-likelihood: -d^2 / lsigma; -0.5 when no hit 
 ogain: 3.0               # observation log-likelihood is divided by ogain (smooths the weights)
 lskip: 0                 # use every (lskip+1)-th beam
 minimumScore: 0.0        # a match scoring below this falls back to the motion model
+unknownScore: 0.0        # score of an endpoint in a never-observed cell, as a fraction of a hit's
+                         # (its likelihood moves from the no-hit value toward a hit's alike);
+                         # 0 = GMapping
 
 # --- Motion model (odometry; see mapper/src/motion_model.cpp for the exact formulas) ---
 srr: 0.1                 # translation std per metre of translation
@@ -51,6 +54,8 @@ proposal:
   minBeams: 20           # fewer valid beams at the mode than this: fall back to the motion model
   startSpread: 0.3       # each particle's search starts from a draw of the motion model with its
                          # std scaled by this (0: all start at the prediction)
+  modePrior: 0.0         # the mode search climbs log-likelihood / ogain + modePrior x log motion
+                         # prior; 0 = GMapping's search on the scan score alone
 
 # --- Laser-corrected odometry (Haehnel, Burgard, Fox, Thrun, IROS 2003) ---
 odometryCorrection:      # every incoming scan is matched once against a local map of the recent

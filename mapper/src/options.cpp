@@ -53,6 +53,8 @@ void MapperOptions::Validate() const {
   Require(proposal.min_beams >= 0, "proposal.minBeams", "must be >= 0");
   Require(proposal.start_spread >= 0.0 && proposal.start_spread <= 10.0, "proposal.startSpread",
           "must be in [0, 10]");
+  Require(unknown_score >= 0.0 && unknown_score <= 1.0, "unknownScore", "must be in [0, 1]");
+  Require(proposal.mode_prior >= 0.0, "proposal.modePrior", "must be >= 0");
   Require(odometry_correction.min_sigma_xy_m > 0.0, "odometryCorrection.minSigmaXy", "must be > 0");
   Require(odometry_correction.min_sigma_theta_rad > 0.0, "odometryCorrection.minSigmaTheta",
           "must be > 0");
@@ -69,7 +71,13 @@ void MapperOptions::Validate() const {
 
 MapperOptions LoadMapperOptions(const std::string& config_path,
                                 const std::vector<std::string>& sets) {
+  return LoadMapperOptions(MapperProfile{}, config_path, sets);
+}
+
+MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string& config_path,
+                                const std::vector<std::string>& sets) {
   StrictConfig cfg(DefaultMapperConfigYaml(), "mapper/config/default.yaml");
+  if (!profile.yaml.empty()) cfg.MergeText(profile.yaml, profile.name);
   if (!config_path.empty()) cfg.MergeFile(config_path);
   for (const auto& s : sets) cfg.Set(s);
 
@@ -105,13 +113,14 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
   o.ogain = cfg.GetDouble("ogain");
   o.lskip = cfg.GetInt("lskip");
   o.minimum_score = cfg.GetDouble("minimumScore");
+  o.unknown_score = cfg.GetDouble("unknownScore");
   o.srr = cfg.GetDouble("srr");
   o.srt = cfg.GetDouble("srt");
   o.str = cfg.GetDouble("str");
   o.stt = cfg.GetDouble("stt");
-  o.proposal = {cfg.GetInt("proposal.samples"), cfg.GetDouble("proposal.xyRange"),
-                cfg.GetDouble("proposal.thetaRange"), cfg.GetInt("proposal.minBeams"),
-                cfg.GetDouble("proposal.startSpread")};
+  o.proposal = {cfg.GetInt("proposal.samples"),        cfg.GetDouble("proposal.xyRange"),
+                cfg.GetDouble("proposal.thetaRange"),  cfg.GetInt("proposal.minBeams"),
+                cfg.GetDouble("proposal.startSpread"), cfg.GetDouble("proposal.modePrior")};
   o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
                            cfg.GetDouble("odometryCorrection.minSigmaXy"),
                            cfg.GetDouble("odometryCorrection.minSigmaTheta"),

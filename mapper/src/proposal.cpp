@@ -70,12 +70,22 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
                                     const Pose2& odom_increment, const Pose2& predicted,
                                     const std::vector<Eigen::Vector2f>& points,
                                     std::mt19937_64& rng) const {
-  // The scan-match mode, by hill climbing from the prediction (GMapping's optimize()). A mode of
-  // the full target τ (likelihood × motion prior) was tried and is worse on the benchmark logs:
-  // GMapping's likelihood is calibrated for weights and too flat to locate a mode against a
-  // biased odometry prior.
+  // The scan-match mode, by hill climbing from the prediction: GMapping's optimize() on the scan
+  // score (modePrior 0, the default), or the log of the tempered target τ with the motion prior
+  // weighted by modePrior. The latter holds the odometry where the scan is degenerate (a corridor
+  // seen lengthwise) and cuts the simulated runs' ATE 2.5-10x; on the real logs, whose odometry
+  // is biased, it loses FR079's loops (README, "Exploration"), hence off by default.
   MatchScore at_mode;
-  const Pose2 mode = matcher_.Optimize(map, predicted, points, &at_mode);
+  Pose2 mode;
+  if (options_.proposal.mode_prior > 0.0) {
+    mode = matcher_.Climb(predicted, [&](const Pose2& x) {
+      return matcher_.Evaluate(map, x, points).log_likelihood / options_.ogain +
+             options_.proposal.mode_prior * motion_.LogDensity(prev, odom_increment, x);
+    });
+    at_mode = matcher_.Evaluate(map, mode, points);
+  } else {
+    mode = matcher_.Optimize(map, predicted, points, &at_mode);
+  }
   if (at_mode.valid_beams < options_.proposal.min_beams || at_mode.score <= options_.minimum_score)
     return Fallback(map, prev, odom_increment, points, rng);
 

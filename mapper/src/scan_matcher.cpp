@@ -13,11 +13,17 @@ namespace {
 constexpr float kNullLikelihood = -0.5f;  // GMapping's nullLikelihood
 }
 
-ScanMatcher::ScanMatcher(const MapperOptions& options) : options_(options) {
+ScanMatcher::ScanMatcher(const MapperOptions& options)
+    : options_(options),
+      unknown_score_(static_cast<float>(options.unknown_score)),
+      unknown_ll_(static_cast<float>((1.0 - options.unknown_score) * kNullLikelihood)) {
   const double r2 = options.delta_m * options.delta_m;
   for (int byte = 0; byte < 256; ++byte) {  // indexed by GridCell::field (known bit ignored)
     const int code = byte & 0x7f;
-    if (code == GridCell::kFar) {
+    if (code == GridCell::kFar && !(byte & GridCell::kKnownBit)) {
+      score_lut_[static_cast<size_t>(byte)] = unknown_score_;
+      ll_lut_[static_cast<size_t>(byte)] = unknown_ll_;
+    } else if (code == GridCell::kFar) {
       score_lut_[static_cast<size_t>(byte)] = 0.0f;
       ll_lut_[static_cast<size_t>(byte)] = kNullLikelihood;
     } else {
@@ -83,8 +89,9 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
     if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
       // All four corners in one tile: one lookup.
       const Tile* t = grid.TileAt(i, j);
-      if (!t) {  // nothing mapped here: the beam scores 0 and the null likelihood
-        if (kWithLikelihood) ll += kNullLikelihood;
+      if (!t) {  // nothing mapped here
+        score += unknown_score_;
+        if (kWithLikelihood) ll += unknown_ll_;
         continue;
       }
       const GridCell* cell =

@@ -74,6 +74,37 @@ TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
   }
 }
 
+// A corridor seen by an 8 m laser is degenerate along its axis: the scan cannot tell where
+// along it the robot is. With proposal.modePrior the mode search weighs the odometry and returns
+// to the prediction along the axis; GMapping's search (modePrior 0) stays wherever it started.
+TEST(ImprovedProposal, ModePriorHoldsTheOdometryAlongADegenerateCorridor) {
+  const std::vector<testing::Segment> corridor = {{-30, -1, 30, -1}, {-30, 1, 30, 1}};
+  MapperOptions o = LoadMapperOptions("", {"lsigma=0.02"});
+  OccupancyGrid map(GridParamsFrom(o));
+  std::vector<Pose2> poses;
+  for (double x = -6.0; x <= 6.0; x += 1.0) poses.push_back({x, 0.0, 0.0});
+  testing::MapFromTruth(map, corridor, poses, 8.0);
+  const Pose2 prev{-1.0, 0.0, 0.0}, truth{0.0, 0.0, 0.0};
+  const Pose2 u = Between(prev, truth);  // exact odometry
+  LaserScan scan = testing::MakeScan(corridor, truth, truth, 0.0, 8.0);
+  scan.max_range_m = 8.0;
+  const Pose2 start{0.12, 0.04, 0.01};  // the search starts off along the axis and across it
+  double along[2];
+  for (int with_prior = 0; with_prior < 2; ++with_prior) {
+    o.proposal.mode_prior = with_prior;
+    const ScanMatcher matcher(o);
+    const MotionModel motion(o.srr, o.srt, o.str, o.stt);
+    const ImprovedProposal proposal(o, matcher, motion);
+    std::mt19937_64 rng(3);
+    const ProposalDraw d = proposal.Draw(map, prev, u, start, matcher.MatchPoints(scan), rng);
+    ASSERT_FALSE(d.fallback);
+    EXPECT_NEAR(d.mode.y, truth.y, 0.03);  // across the corridor the walls decide (a cell: 0.05)
+    along[with_prior] = d.mode.x;
+  }
+  EXPECT_GT(std::abs(along[0] - truth.x), 0.08);  // no prior: stays near the start
+  EXPECT_LT(std::abs(along[1] - truth.x), 0.04);  // the prior: back at the odometry
+}
+
 TEST(ImprovedProposal, FallsBackOnAnEmptyMap) {
   const MapperOptions o = LoadMapperOptions("", {});
   const OccupancyGrid empty(GridParamsFrom(o));

@@ -45,9 +45,14 @@ TEST(ScanMatcher, RecoversPerturbedPose) {
 }
 
 // The fast evaluation (field + lookup tables) against an oracle that searches the occupied
-// cells around each corner directly and calls exp().
-TEST(ScanMatcher, FastLikelihoodMatchesBruteForce) {
-  const MapperOptions o = Defaults();
+// cells around each corner directly and calls exp(); with GMapping's zero score for endpoints
+// in never-observed cells and with unknownScore 0.5 (poses shifted so that endpoints fall behind
+// the walls, where nothing was observed).
+class FastLikelihood : public ::testing::TestWithParam<double> {};
+
+TEST_P(FastLikelihood, MatchesBruteForce) {
+  MapperOptions o = Defaults();
+  o.unknown_score = GetParam();
   const OccupancyGrid g = MapOfRoom(o);
   const ScanMatcher m(o);
   const auto room = testing::TestRoom();
@@ -63,7 +68,10 @@ TEST(ScanMatcher, FastLikelihoodMatchesBruteForce) {
   const Pose2 truth{0.3, -0.8, 0.9};
   const LaserScan s = testing::MakeScan(room, truth, truth, 0.0);
   const auto pts = m.MatchPoints(s);
-  for (const Pose2& p : {truth, Pose2{0.33, -0.78, 0.92}, Pose2{0.25, -0.9, 0.85}}) {
+  const double u = o.unknown_score;
+  int unknown_corners = 0;
+  for (const Pose2& p :
+       {truth, Pose2{0.33, -0.78, 0.92}, Pose2{0.25, -0.9, 0.85}, Pose2{0.45, -0.6, 0.9}}) {
     double score = 0, ll = 0;
     int valid = 0;
     for (const auto& q : pts) {
@@ -77,8 +85,10 @@ TEST(ScanMatcher, FastLikelihoodMatchesBruteForce) {
         const double wgt = ((c & 1) ? fx : 1 - fx) * ((c >> 1) ? fy : 1 - fy);
         const int d2 = dist2(ci, cj);
         const double dm2 = d2 * o.delta_m * o.delta_m;
-        score += wgt * (d2 < 0 ? 0.0 : std::exp(-dm2 / o.sigma));
-        ll += wgt * (d2 < 0 ? -0.5 : std::max(-0.5, -dm2 / o.lsigma));
+        const bool unknown = d2 < 0 && !g.At(ci, cj).known();
+        unknown_corners += unknown;
+        score += wgt * (unknown ? u : d2 < 0 ? 0.0 : std::exp(-dm2 / o.sigma));
+        ll += wgt * (unknown ? (1.0 - u) * -0.5 : d2 < 0 ? -0.5 : std::max(-0.5, -dm2 / o.lsigma));
         any |= d2 >= 0;
       }
       valid += any;
@@ -88,7 +98,10 @@ TEST(ScanMatcher, FastLikelihoodMatchesBruteForce) {
     EXPECT_NEAR(fast.log_likelihood, ll, 1e-3 * std::abs(ll) + 1e-3);
     EXPECT_EQ(fast.valid_beams, valid);
   }
+  EXPECT_GT(unknown_corners, 0);  // the shifted poses put endpoints where nothing was observed
 }
+
+INSTANTIATE_TEST_SUITE_P(UnknownScore, FastLikelihood, ::testing::Values(0.0, 0.5));
 
 TEST(ScanMatcher, MatchPointsSkipsLongAndNoReturnBeams) {
   MapperOptions o = Defaults();

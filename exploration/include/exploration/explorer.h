@@ -27,6 +27,11 @@ struct ExplorerOptions {
 };
 
 const std::string& DefaultExplorerYaml();
+
+// The mapper's options for exploration: mapper/config/default.yaml, then the exploration profile
+// exploration/config/mapper.yaml, then `config_path` (if not empty), then `sets`.
+mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_path,
+                                                   const std::vector<std::string>& sets);
 // Defaults + config file + "KEY=VALUE" overrides; InputError on unknown keys or bad values.
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                                     const std::vector<std::string>& sets);
@@ -42,6 +47,7 @@ struct ExplorationResult {
   std::string termination;  // complete | budget | stuck | no-reachable-goal
   double coverage = 0.0, distance_m = 0.0, time_s = 0.0;
   long decisions = 0, collisions = 0;
+  long escapes = 0;  // contact recoveries (ContactRecovery) run
   double ate_rmse_m = 0.0, map_accuracy = 0.0, map_entropy_bits = 0.0;
   double decision_time_p50_s = 0.0, decision_time_p95_s = 0.0, wall_s = 0.0;
   std::vector<CoverageMilestone> milestones;  // 0.90, 0.95, 0.99
@@ -100,6 +106,7 @@ class ExplorationRun {
   std::vector<Pose2> truth_at_update_, true_path_;
   std::vector<double> decision_times_;
   long decisions_count_ = 0;
+  long escapes_ = 0;
   std::string frames_dir_;
   double last_coverage_ = 0.0;
 };

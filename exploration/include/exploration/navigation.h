@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "mapper/laser_scan.h"
 #include "mapper/pose2.h"
 #include "sim/follower.h"
 
@@ -59,6 +60,43 @@ class SimNavigation : public Navigation {
   bool turning_ = false;
   double goal_heading_ = 0.0, turn_start_s_ = 0.0;
   double now_s_ = 0.0;
+};
+
+// The escape from a contact, planned on the latest scan rather than on the map: after a bump
+// the estimated pose is off by at least the gap that was not there, so the map cannot be
+// trusted this close to a wall, while the scan shows the obstacles where they truly are (as
+// nav2's "back up" and "spin" recoveries use the sensors, not the costmap). A disc robot turns in
+// place without touching anything, so the escape turns to face the beam direction that the scan
+// shows clear for the longest straight drive, then drives that far (at most `drive_m`, slowly).
+// With no clear direction in view it turns a quarter turn to look elsewhere, up to four times.
+class ContactRecovery {
+ public:
+  ContactRecovery(double radius_m, double max_turn_rate, double drive_m = 0.3);
+
+  // Starts an escape from the latest scan (robot frame) at odometry pose `odom`.
+  void Start(const mapper::LaserScan& scan, const Pose2& odom);
+  bool active() const { return phase_ != Phase::kIdle; }
+  // True when the last escape ended with the robot clear of the contact.
+  bool succeeded() const { return succeeded_; }
+  // One control step on the odometry pose; `scan` is a scan taken since the last step (or
+  // null), `collided` whether the last motion was stopped by an obstacle.
+  sim::Twist Step(const Pose2& odom, const mapper::LaserScan* scan, bool collided);
+
+  // The straight drive [m] along robot-frame heading `phi` that the scan's endpoints leave free
+  // for a disc of `radius` (+ a margin), capped at `max_m`. Exposed for tests.
+  static double Clearance(const std::vector<Eigen::Vector2d>& points, double phi, double radius,
+                          double max_m);
+
+ private:
+  enum class Phase { kIdle, kTurning, kDriving, kLooking };
+  void Plan(const mapper::LaserScan& scan, const Pose2& odom);
+
+  double radius_m_, max_turn_rate_, drive_m_;
+  Phase phase_ = Phase::kIdle;
+  bool succeeded_ = false;
+  int looks_ = 0;
+  double target_heading_ = 0.0, drive_len_ = 0.0;
+  Pose2 drive_start_;
 };
 
 }  // namespace rbpf::exploration

@@ -29,6 +29,7 @@ struct ProposalOptions {
   double theta_range_rad;
   int min_beams;        // degenerate-match threshold on valid beams at the mode
   double start_spread;  // scale of the motion-model spread of each particle's search start
+  double mode_prior;    // weight of the motion prior in the mode search (0: GMapping's, none)
 };
 
 // Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field
@@ -53,6 +54,7 @@ struct MapperOptions {
   double ogain;                          // ogain
   int lskip;                             // lskip
   double minimum_score;                  // minimumScore
+  double unknown_score;                  // unknownScore
   double srr, srt, str, stt;             // motion model, see motion_model.h
   ProposalOptions proposal;              // proposal.*
   struct OdometryCorrection {
@@ -79,6 +81,15 @@ const std::string& DefaultMapperConfigYaml();
 // Defaults, then `config_path` (if not empty), then each "key=value" of `sets`. Validated.
 // Throws InputError on unknown keys, wrong types and out-of-range values.
 MapperOptions LoadMapperOptions(const std::string& config_path,
+                                const std::vector<std::string>& sets);
+
+// A profile over the defaults: its YAML text (named `profile_name` in messages) is merged after
+// the defaults and before `config_path` and `sets`, and may only set keys the defaults have.
+struct MapperProfile {
+  std::string yaml;
+  std::string name;
+};
+MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string& config_path,
                                 const std::vector<std::string>& sets);
 
 }  // namespace rbpf::mapper

@@ -54,6 +54,7 @@ class ScanMatcher {
                           const std::vector<Eigen::Vector2f>& points) const;
 
   MapperOptions options_;
+  float unknown_score_ = 0.0f, unknown_ll_ = 0.0f;
   std::array<float, 256> score_lut_{};
   std::array<float, 256> ll_lut_{};
 };
