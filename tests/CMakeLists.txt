@@ -32,7 +32,8 @@ target_compile_definitions(sim_tests PRIVATE
 target_link_libraries(sim_tests PRIVATE rbpf::sim rbpf::mapper rbpf_warnings GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
-add_executable(exploration_tests exploration/exploration_test.cpp exploration/navigation_test.cpp)
+add_executable(exploration_tests exploration/exploration_test.cpp exploration/navigation_test.cpp
+  exploration/entropy_test.cpp)
 target_include_directories(exploration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(exploration_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf_warnings GTest::gtest_main)

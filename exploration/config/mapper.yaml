@@ -1,7 +1,7 @@
 # rbpf-explore's mapper profile: the mapper keys exploration runs with, over the mapper's
 # defaults (mapper/config/default.yaml, tuned for the real logs). Compiled into the library.
 # --mapper-config M.yaml overrides any of these (and any other mapper key), --set mapper.KEY=V
-# one key. Measured with scripts/sim-bench.sh --profile (README, "Exploration"): on the office
+# one key. Measured with scripts/sim-bench.sh (README, "Simulator"): on the office
 # and corridor-loop routes these settings cut rbpf-slam's ATE 2.5-10x against the defaults;
 # on FR079 they lose the loops (the real odometry is biased), hence not the mapper's defaults.
 

@@ -1,7 +1,10 @@
 #include "exploration/entropy.h"
 
+#include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace rbpf::exploration {
@@ -73,6 +76,109 @@ double WeightedMapEntropyBits(const std::vector<const mapper::OccupancyGrid*>& g
     sum += weights[k] * (cells - info);
   }
   return sum;
+}
+
+double MapEntropyBitsPerM2(double bits, const mapper::CellBox& region, double resolution_m) {
+  const double area = RegionCells(region) * resolution_m * resolution_m;
+  return area > 0.0 ? bits / area : 0.0;
+}
+
+Eigen::Matrix3d PoseCovariance(const std::vector<mapper::Pose2>& poses,
+                               const std::vector<double>& weights, const PoseEntropyFloor& floor) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double s = 0.0, c = 0.0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    mean.x() += weights[i] * poses[i].x;
+    mean.y() += weights[i] * poses[i].y;
+    s += weights[i] * std::sin(poses[i].theta);
+    c += weights[i] * std::cos(poses[i].theta);
+  }
+  mean.z() = std::atan2(s, c);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d d(poses[i].x - mean.x(), poses[i].y - mean.y(),
+                            mapper::NormalizeAngle(poses[i].theta - mean.z()));
+    cov += weights[i] * d * d.transpose();
+  }
+  cov.diagonal() +=
+      Eigen::Vector3d(floor.sigma_xy_m * floor.sigma_xy_m, floor.sigma_xy_m * floor.sigma_xy_m,
+                      floor.sigma_theta_rad * floor.sigma_theta_rad);
+  return cov;
+}
+
+double GaussianEntropyBits(const Eigen::Matrix3d& cov) {
+  const double two_pi_e = 2.0 * M_PI * std::exp(1.0);
+  return 0.5 * (3.0 * std::log2(two_pi_e) + std::log2(cov.determinant()));
+}
+
+double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& leaves,
+                             const std::vector<double>& weights, const PoseEntropyFloor& floor) {
+  int steps = 0;
+  for (const auto* leaf : leaves)
+    if (leaf) steps = std::max(steps, leaf->step() + 1);
+  if (steps == 0) return 0.0;
+  // First pass: weighted means per step (theta through sin/cos). Second: covariances.
+  std::vector<double> sw(static_cast<size_t>(steps), 0.0), sx(sw), sy(sw), ss(sw), sc(sw);
+  for (size_t i = 0; i < leaves.size(); ++i)
+    for (const mapper::TrajectoryNode* n = leaves[i]; n; n = n->parent().get()) {
+      const size_t t = static_cast<size_t>(n->step());
+      const double w = weights[i];
+      sw[t] += w;
+      sx[t] += w * n->pose().x;
+      sy[t] += w * n->pose().y;
+      ss[t] += w * std::sin(n->pose().theta);
+      sc[t] += w * std::cos(n->pose().theta);
+    }
+  std::vector<Eigen::Matrix3d> cov(static_cast<size_t>(steps), Eigen::Matrix3d::Zero());
+  for (size_t i = 0; i < leaves.size(); ++i)
+    for (const mapper::TrajectoryNode* n = leaves[i]; n; n = n->parent().get()) {
+      const size_t t = static_cast<size_t>(n->step());
+      if (sw[t] <= 0.0) continue;
+      const Eigen::Vector3d d(n->pose().x - sx[t] / sw[t], n->pose().y - sy[t] / sw[t],
+                              mapper::NormalizeAngle(n->pose().theta - std::atan2(ss[t], sc[t])));
+      cov[t] += (weights[i] / sw[t]) * d * d.transpose();
+    }
+  const Eigen::Vector3d f(floor.sigma_xy_m * floor.sigma_xy_m, floor.sigma_xy_m * floor.sigma_xy_m,
+                          floor.sigma_theta_rad * floor.sigma_theta_rad);
+  double sum = 0.0;
+  int counted = 0;
+  for (size_t t = 0; t < cov.size(); ++t) {
+    if (sw[t] <= 0.0) continue;
+    cov[t].diagonal() += f;
+    sum += GaussianEntropyBits(cov[t]);
+    ++counted;
+  }
+  return counted ? sum / counted : 0.0;
+}
+
+std::vector<ParticleView> ViewOf(const mapper::RbpfSlam& slam) {
+  std::vector<ParticleView> v;
+  double max_lw = -std::numeric_limits<double>::infinity();
+  for (const auto& p : slam.particles()) max_lw = std::max(max_lw, p.log_weight);
+  double sum = 0.0;
+  for (const auto& p : slam.particles()) {
+    v.push_back({&p.map, std::exp(p.log_weight - max_lw), p.pose, p.node.get()});
+    sum += v.back().weight;
+  }
+  for (auto& p : v) p.weight /= sum;
+  return v;
+}
+
+FilterUncertainty UncertaintyOf(const std::vector<ParticleView>& particles,
+                                const mapper::CellBox& region, const PoseEntropyFloor& floor) {
+  std::vector<const mapper::OccupancyGrid*> grids;
+  std::vector<const mapper::TrajectoryNode*> leaves;
+  std::vector<double> w;
+  for (const auto& p : particles) {
+    grids.push_back(p.map);
+    leaves.push_back(p.node);
+    w.push_back(p.weight);
+  }
+  FilterUncertainty u;
+  u.map_bits = WeightedMapEntropyBits(grids, w, region);
+  u.trajectory_bits = TrajectoryEntropyBits(leaves, w, floor);
+  u.joint_bits = u.map_bits + u.trajectory_bits;
+  return u;
 }
 
 }  // namespace rbpf::exploration

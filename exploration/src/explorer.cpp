@@ -56,22 +56,6 @@ std::string PoseJson(const Pose2& p) {
   return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";
 }
 
-// Sum_i w_i H(m_i) over the filter's particles, weights normalized from their log weights.
-double FilterMapEntropyBits(const mapper::RbpfSlam& slam, const mapper::CellBox& region) {
-  std::vector<const mapper::OccupancyGrid*> grids;
-  std::vector<double> w;
-  double max_lw = -std::numeric_limits<double>::infinity();
-  for (const auto& p : slam.particles()) max_lw = std::max(max_lw, p.log_weight);
-  double sum = 0.0;
-  for (const auto& p : slam.particles()) {
-    grids.push_back(&p.map);
-    w.push_back(std::exp(p.log_weight - max_lw));
-    sum += w.back();
-  }
-  for (double& x : w) x /= sum;
-  return WeightedMapEntropyBits(grids, w, region);
-}
-
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -145,7 +129,9 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
                  static_cast<int>(std::floor(lo.y() / res))};
   region_.max = {static_cast<int>(std::ceil(hi.x() / res)) - 1,
                  static_cast<int>(std::ceil(hi.y() / res)) - 1};
-  entropy_ = "time_s,distance_m,map_entropy_bits,coverage,ate_m\n";
+  entropy_ =
+      "time_s,distance_m,map_entropy_bits,coverage,ate_m,trajectory_entropy_bits,"
+      "joint_entropy_bits\n";
 }
 
 ExplorationRun::~ExplorationRun() = default;
@@ -221,11 +207,13 @@ double ExplorationRun::BestPathAte() const {
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
   const mapper::Particle& best = slam_->best();
-  const double h = FilterMapEntropyBits(*slam_, region_);
+  last_uncertainty_ = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
   last_coverage_ = sim::Coverage(world_, reachable_, best.map, Pose2{});
   const double ate = BestPathAte();
-  entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," + Num(h) + "," +
-              Num(last_coverage_) + "," + Num(ate) + "\n";
+  entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," +
+              Num(last_uncertainty_.map_bits) + "," + Num(last_coverage_) + "," + Num(ate) + "," +
+              Num(last_uncertainty_.trajectory_bits) + "," + Num(last_uncertainty_.joint_bits) +
+              "\n";
 }
 
 ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInfo&)>& progress) {
@@ -401,7 +389,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.escapes = escapes_;
   result.ate_rmse_m = BestPathAte();
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
-  result.map_entropy_bits = FilterMapEntropyBits(*slam_, region_);
+  const FilterUncertainty u = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
+  result.map_entropy_bits = u.map_bits;
+  result.map_entropy_bits_per_m2 =
+      MapEntropyBitsPerM2(u.map_bits, region_, slam_->options().delta_m);
+  result.trajectory_entropy_bits = u.trajectory_bits;
+  result.joint_entropy_bits = u.joint_bits;
   result.decision_time_p50_s = Percentile(decision_times_, 0.5);
   result.decision_time_p95_s = Percentile(decision_times_, 0.95);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -455,6 +448,9 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
                   ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) +
                   ", \"map_accuracy\": " + Num(r.map_accuracy) +
                   ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +
+                  ", \"map_entropy_bits_per_m2\": " + Num(r.map_entropy_bits_per_m2) +
+                  ", \"trajectory_entropy_bits\": " + Num(r.trajectory_entropy_bits) +
+                  ", \"joint_entropy_bits\": " + Num(r.joint_entropy_bits) +
                   ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
                   ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +
                   ", \"wall_s\": " + Num(r.wall_s) + ", \"strategy\": \"" + r.strategy +

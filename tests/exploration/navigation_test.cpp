@@ -1,12 +1,13 @@
+#include "exploration/navigation.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "exploration/explorer.h"
-#include "exploration/navigation.h"
-#include "sim/simulator.h"
 #include "sim/sim_test_util.h"
+#include "sim/simulator.h"
 
 namespace rbpf::exploration {
 namespace {

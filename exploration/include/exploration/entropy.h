@@ -1,8 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "mapper/occupancy_grid.h"
+#include "mapper/rbpf.h"
+#include "mapper/trajectory_tree.h"
 
 namespace rbpf::exploration {
 
@@ -19,5 +22,53 @@ double MapEntropyBits(const mapper::OccupancyGrid& grid, const mapper::CellBox& 
 // evaluated once.
 double WeightedMapEntropyBits(const std::vector<const mapper::OccupancyGrid*>& grids,
                               const std::vector<double>& weights, const mapper::CellBox& region);
+
+// Map entropy per square metre of `region` (bits / m^2).
+double MapEntropyBitsPerM2(double bits, const mapper::CellBox& region, double resolution_m);
+
+// The floor added to the diagonal of a pose cloud's covariance, so that a cloud collapsed onto
+// one pose (all particles descended from one ancestor) has a finite entropy.
+struct PoseEntropyFloor {
+  double sigma_xy_m = 0.01;
+  double sigma_theta_rad = 0.005;
+};
+
+// Weighted Gaussian fit over (x, y, theta) of a pose cloud (weights summing to 1); theta with
+// circular statistics: its mean is atan2(sum w sin, sum w cos), its deviations wrapped to
+// (-pi, pi]. The floor's variances are added to the diagonal.
+Eigen::Matrix3d PoseCovariance(const std::vector<mapper::Pose2>& poses,
+                               const std::vector<double>& weights, const PoseEntropyFloor& floor);
+
+// Differential entropy of a 3-D Gaussian, 0.5 log2((2 pi e)^3 det cov), in bits (negative for a
+// cloud tighter than about 0.24 m / rad per axis).
+double GaussianEntropyBits(const Eigen::Matrix3d& cov);
+
+// Trajectory entropy of the filter (Stachniss, Grisetti, Burgard, RSS 2005, Sec. IV, eq. 8: the
+// entropy of the path posterior approximated by the average over the path of the entropy of the
+// pose posterior at each step): for every filter step t, the Gaussian fit of the particles' poses
+// at step t (each particle's path through the shared trajectory tree, weighted by the particle's
+// current weight), averaged over the steps. From the poses, not the weights: GMapping's published
+// "entropy" is that of the weights, which is not pose uncertainty. `leaves`: each particle's
+// newest node. Cost: one walk of each particle's path, O(particles x steps).
+double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& leaves,
+                             const std::vector<double>& weights, const PoseEntropyFloor& floor);
+
+// What exploration sees of the filter: per particle its map, normalized weight, newest pose and
+// newest trajectory node (its whole path through the shared tree).
+struct ParticleView {
+  const mapper::OccupancyGrid* map = nullptr;
+  double weight = 0.0;
+  mapper::Pose2 pose;
+  const mapper::TrajectoryNode* node = nullptr;
+};
+std::vector<ParticleView> ViewOf(const mapper::RbpfSlam& slam);
+
+// The filter's uncertainty as in Stachniss et al. RSS 2005, eq. 9: trajectory entropy plus the
+// weighted map entropies, H(x_{1:t}) + sum_i w_i H(m_i), all in bits.
+struct FilterUncertainty {
+  double map_bits = 0.0, trajectory_bits = 0.0, joint_bits = 0.0;
+};
+FilterUncertainty UncertaintyOf(const std::vector<ParticleView>& particles,
+                                const mapper::CellBox& region, const PoseEntropyFloor& floor);
 
 }  // namespace rbpf::exploration

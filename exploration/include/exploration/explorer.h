@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "exploration/entropy.h"
 #include "exploration/navigation.h"
 #include "exploration/planner.h"
 #include "mapper/options.h"
@@ -49,6 +50,7 @@ struct ExplorationResult {
   long decisions = 0, collisions = 0;
   long escapes = 0;  // contact recoveries (ContactRecovery) run
   double ate_rmse_m = 0.0, map_accuracy = 0.0, map_entropy_bits = 0.0;
+  double map_entropy_bits_per_m2 = 0.0, trajectory_entropy_bits = 0.0, joint_entropy_bits = 0.0;
   double decision_time_p50_s = 0.0, decision_time_p95_s = 0.0, wall_s = 0.0;
   std::vector<CoverageMilestone> milestones;  // 0.90, 0.95, 0.99
   std::uint64_t seed = 0;
@@ -107,6 +109,7 @@ class ExplorationRun {
   std::vector<double> decision_times_;
   long decisions_count_ = 0;
   long escapes_ = 0;
+  FilterUncertainty last_uncertainty_;
   std::string frames_dir_;
   double last_coverage_ = 0.0;
 };
