@@ -5,6 +5,7 @@ add_library(rbpf_exploration
   src/entropy.cpp
   src/explorer.cpp
   src/frontier.cpp
+  src/information_gain.cpp
   src/navigation.cpp
   src/navigation_grid.cpp
   src/ompl_path_planner.cpp
@@ -16,4 +17,4 @@ add_library(rbpf::exploration ALIAS rbpf_exploration)
 target_include_directories(rbpf_exploration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_exploration
   PUBLIC rbpf::mapper rbpf::sim Eigen3::Eigen
-  PRIVATE rbpf_warnings ompl::ompl)
+  PRIVATE rbpf_warnings ompl::ompl OpenMP::OpenMP_CXX)

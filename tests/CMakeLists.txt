@@ -33,7 +33,7 @@ target_link_libraries(sim_tests PRIVATE rbpf::sim rbpf::mapper rbpf_warnings GTe
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 add_executable(exploration_tests exploration/exploration_test.cpp exploration/navigation_test.cpp
-  exploration/entropy_test.cpp)
+  exploration/entropy_test.cpp exploration/information_gain_test.cpp)
 target_include_directories(exploration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(exploration_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf_warnings GTest::gtest_main)
@@ -90,4 +90,7 @@ if(RBPF_BUILD_BENCHMARKS)
   add_executable(sim_bench bench/sim_bench.cpp)
   target_compile_definitions(sim_bench PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(sim_bench PRIVATE rbpf::sim benchmark::benchmark_main)
+  add_executable(exploration_bench bench/exploration_bench.cpp)
+  target_compile_definitions(exploration_bench PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(exploration_bench PRIVATE rbpf::exploration benchmark::benchmark_main)
 endif()

@@ -3,7 +3,9 @@
 # --set explore.KEY=VALUE sets one of these (--set mapper.KEY=VALUE a mapper key, and
 # --set KEY=VALUE a world key).
 
-strategy: frontier       # frontier (Yamauchi 1997: nearest by path length) | explore-lite
+strategy: frontier       # frontier (Yamauchi 1997: nearest by path length) | explore-lite |
+                         # ig-map (expected map information gain, Stachniss et al. 2005) |
+                         # ig (map + trajectory gain, with loop-closing and revisiting actions)
 maxDistance: 1000.0      # budget: distance driven [m]
 maxTime: 3600.0          # budget: simulated time [s]
 
@@ -30,3 +32,21 @@ exploreLite:             # explore_lite's parameters and defaults
   potentialScale: 0.001
   gainScale: 1.0
   progressTimeout: 30.0
+
+ig:                      # information-gain planner (Stachniss, Grisetti, Burgard, RSS 2005)
+  alpha: 50.0            # utility = expected gain [bits] - alpha * path length [m]
+  beams: 61              # simulated beams per scan, evenly picked from the laser's
+  pathStep: 1.0          # one simulated scan per this much path [m] (the mapper's linearUpdate)
+  turnStep: 0.5          # ... and per this much turn at the goal [rad] (its angularUpdate)
+  unknownFreePath: 3.0   # mean distance a simulated beam runs through unknown cells [m]
+  particleMass: 0.9      # particles evaluated, heaviest first, until this weight is covered,
+  maxParticles: 10       # but at most this many (weights renormalized over them)
+  maxCandidates: 64      # actions evaluated per decision, shortest path first
+  budget: 0.0            # > 0: past this wall time [s] a decision answers with the best so far
+                         # (cheaper tier first); 0: no limit, and runs are reproducible
+  trajectorySteps: 200   # ig: filter steps the trajectory entropy is evaluated on (evenly spaced)
+  loopMin: 10.0          # ig: a loop-closing place lies at least this far back along the
+  loopRatio: 0.5         # trajectory [m], and at most this fraction of that through the map
+  maxLoopActions: 8      # ig: loop-closing actions per decision (cheapest first)
+  maxRevisitActions: 4   # ig: place-revisiting actions per decision (cheapest first)
+  revisitSpacing: 5.0    # ig: candidate places along the trajectory this far apart [m]

@@ -2,7 +2,7 @@
 # defaults (mapper/config/default.yaml, tuned for the real logs). Compiled into the library.
 # --mapper-config M.yaml overrides any of these (and any other mapper key), --set mapper.KEY=V
 # one key. Measured with scripts/sim-bench.sh (README, "Simulator"): on the office
-# and corridor-loop routes these settings cut rbpf-slam's ATE 2.5-10x against the defaults;
+# and corridor-loop routes these settings cut rbpf-slam's ATE 1.3-6.5x against the defaults;
 # on FR079 they lose the loops (the real odometry is biased), hence not the mapper's defaults.
 
 odometryCorrection:

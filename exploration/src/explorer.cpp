@@ -56,6 +56,40 @@ std::string PoseJson(const Pose2& p) {
   return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";
 }
 
+std::vector<double> Ranks(const std::vector<double>& v) {
+  std::vector<size_t> order(v.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> rank(v.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (size_t k = i; k <= j; ++k) rank[order[k]] = 0.5 * static_cast<double>(i + j);  // ties
+    i = j + 1;
+  }
+  return rank;
+}
+
+}  // namespace
+
+double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs) {
+  if (pairs.size() < 3) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> a, b;
+  for (const auto& [x, y] : pairs) a.push_back(x), b.push_back(y);
+  const std::vector<double> ra = Ranks(a), rb = Ranks(b);
+  const double n = static_cast<double>(pairs.size()), mean = 0.5 * (n - 1.0);
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (size_t i = 0; i < ra.size(); ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb)
+                                : std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -74,9 +108,10 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   for (const auto& s : sets) cfg.Set(s);
   ExplorerOptions o;
   o.strategy = cfg.GetString("strategy");
-  if (o.strategy != "frontier" && o.strategy != "explore-lite")
+  if (o.strategy != "frontier" && o.strategy != "explore-lite" && o.strategy != "ig-map" &&
+      o.strategy != "ig")
     throw InputError(cfg.Where("strategy") + ": unknown strategy '" + o.strategy +
-                     "' (frontier, explore-lite)");
+                     "' (frontier, explore-lite, ig-map, ig)");
   o.max_distance_m = Positive(cfg, "maxDistance");
   o.max_time_s = Positive(cfg, "maxTime");
   o.planner.frontier.min_size_m = NonNegative(cfg, "frontier.minSize");
@@ -99,13 +134,38 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   o.explore_lite.potential_scale = cfg.GetDouble("exploreLite.potentialScale");
   o.explore_lite.gain_scale = cfg.GetDouble("exploreLite.gainScale");
   o.explore_lite.progress_timeout_s = Positive(cfg, "exploreLite.progressTimeout");
+  InformationGainOptions& ig = o.ig;
+  ig.alpha = NonNegative(cfg, "ig.alpha");
+  ig.beams = cfg.GetInt("ig.beams");
+  if (ig.beams < 1) throw InputError(cfg.Where("ig.beams") + " must be >= 1");
+  ig.path_step_m = Positive(cfg, "ig.pathStep");
+  ig.turn_step_rad = Positive(cfg, "ig.turnStep");
+  ig.unknown_free_path_m = Positive(cfg, "ig.unknownFreePath");
+  ig.particle_mass = Positive(cfg, "ig.particleMass");
+  if (ig.particle_mass > 1.0) throw InputError(cfg.Where("ig.particleMass") + " must be <= 1");
+  ig.max_particles = cfg.GetInt("ig.maxParticles");
+  if (ig.max_particles < 1) throw InputError(cfg.Where("ig.maxParticles") + " must be >= 1");
+  ig.max_candidates = cfg.GetInt("ig.maxCandidates");
+  if (ig.max_candidates < 1) throw InputError(cfg.Where("ig.maxCandidates") + " must be >= 1");
+  ig.budget_s = NonNegative(cfg, "ig.budget");
+  ig.trajectory_steps = cfg.GetInt("ig.trajectorySteps");
+  if (ig.trajectory_steps < 1) throw InputError(cfg.Where("ig.trajectorySteps") + " must be >= 1");
+  ig.loop_min_m = NonNegative(cfg, "ig.loopMin");
+  ig.loop_ratio = Positive(cfg, "ig.loopRatio");
+  ig.max_loop_actions = cfg.GetInt("ig.maxLoopActions");
+  ig.max_revisit_actions = cfg.GetInt("ig.maxRevisitActions");
+  if (ig.max_loop_actions < 0 || ig.max_revisit_actions < 0)
+    throw InputError(cfg.Where("ig.maxLoopActions") + " and ig.maxRevisitActions must be >= 0");
+  ig.revisit_spacing_m = Positive(cfg, "ig.revisitSpacing");
   return o;
 }
 
 std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& o) {
   if (o.strategy == "frontier") return MakeFrontierStrategy(o.progress_timeout_s);
   if (o.strategy == "explore-lite") return MakeExploreLiteStrategy(o.explore_lite);
-  throw InputError("unknown strategy '" + o.strategy + "' (frontier, explore-lite)");
+  if (o.strategy == "ig-map") return MakeInformationGainMapStrategy(o.ig, o.progress_timeout_s);
+  if (o.strategy == "ig") return MakeInformationGainStrategy(o.ig, o.progress_timeout_s);
+  throw InputError("unknown strategy '" + o.strategy + "' (frontier, explore-lite, ig-map, ig)");
 }
 
 ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOptions& mapper,
@@ -231,7 +291,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   Candidate current;
   std::string end_reason = "start";
   const double radius = wo.robot.radius_m;
-  // Free for the follower: not within the radius of an occupied cell of the current map, or on
+  // Free for the follower: a passable cell of the current costmap (clear of walls by the radius,
+  // half the safety margin and half a cell, as the paths are), or on
   // the way out of the tight spot the goal was sent from: the path's first 0.6 m, or its first
   // leg (to where the wavefront started, up to 1 m away) and 0.2 m more.
   Eigen::Vector2d goal_start(0.0, 0.0);
@@ -242,10 +303,31 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     if (!cm.map || cm.map->width == 0) return true;
     const Eigen::Vector2i c = cm.map->CellOf({x, y});
     if (!cm.map->Inside(c.x(), c.y())) return true;
+    return cm.Passable(c.x(), c.y());
+  };
+  // The arc a command would drive must not touch a mapped wall (clearance >= radius), on the way
+  // out of a tight spot too.
+  const std::function<bool(double, double)> arc_free = [&](double x, double y) {
+    const Costmap& cm = planner_->costmap();
+    if (!cm.map || cm.map->width == 0) return true;
+    const Eigen::Vector2i c = cm.map->CellOf({x, y});
+    if (!cm.map->Inside(c.x(), c.y())) return true;
     return cm.clearance_m[cm.map->Index(c.x(), c.y())] >= radius;
   };
+  // Predicted map gain of each executed goal against the drop of the weighted map entropy
+  // while it was pursued (from its decision to the next).
+  double predicted = std::numeric_limits<double>::quiet_NaN(), entropy_at_send = 0.0;
+  auto close_goal = [&]() {
+    if (!std::isnan(predicted))
+      gains_.push_back({predicted, entropy_at_send - last_uncertainty_.map_bits});
+    predicted = std::numeric_limits<double>::quiet_NaN();
+  };
   auto send = [&](const Decision& d, const std::string& reason) {
+    close_goal();
     LogDecision(d, reason, est_now);
+    for (const auto& [name, value] : d.best()->terms)
+      if (name == "map_gain_bits") predicted = value;
+    entropy_at_send = last_uncertainty_.map_bits;
     ++decisions_count_;
     current = *d.best();
     nav.SendGoal(current.goal, d.path);
@@ -258,7 +340,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   std::optional<mapper::LaserScan> last_scan;
   const mapper::LaserScan* fresh_scan = nullptr;
   Eigen::Vector2d contact_goal(1e9, 1e9);
-  int failed_escapes = 0;
+  int failed_escapes = 0, no_goal_escapes = 0;
+  SensorModel sensor;  // the laser, from its first scan
   while (true) {
     if (sim_->time() >= options_.max_time_s ||
         sim_->robot().distance() >= options_.max_distance_m) {
@@ -278,7 +361,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         need_decision = true;
       }
     } else if (has_goal) {
-      cmd = nav.Step(est_now, sim_->time(), free, collided);
+      cmd = nav.Step(est_now, sim_->time(), free, collided, arc_free);
     }
     if (has_goal && nav.status() != NavStatus::kActive) {
       end_reason = ToString(nav.status());
@@ -303,6 +386,13 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     collided = out.collided;
     fresh_scan = nullptr;
     if (out.scan) {
+      if (sensor.angles_rad.empty()) {
+        for (float a : out.scan->scan.angles_rad) sensor.angles_rad.push_back(a);
+        sensor.max_range_m =
+            out.scan->scan.max_range_m > 0.0
+                ? std::min(out.scan->scan.max_range_m, slam_->options().max_usable_range_m)
+                : slam_->options().max_usable_range_m;
+      }
       last_scan = out.scan->scan;
       fresh_scan = &*last_scan;
       true_path_.push_back(out.scan->truth);
@@ -330,11 +420,25 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     if (!have_update || (!need_decision && !need_check)) continue;
 
     if (need_decision) {
-      const Decision d = planner_->Decide(slam_->best().map, est_now);
+      const FilterState filter{ViewOf(*slam_), sensor, &slam_->options()};
+      const Decision d = planner_->Decide(slam_->best().map, est_now, true, &filter);
       decision_times_.push_back(d.seconds);
       need_decision = need_check = false;
       if (d.status == DecisionStatus::kGoal) {
         send(d, end_reason);
+        no_goal_escapes = 0;
+      } else if (d.status == DecisionStatus::kNoReachableGoal && no_goal_escapes < 3 && last_scan) {
+        // Nothing reachable from here (the robot may stand where the map has no room for it,
+        // or every goal failed from this spot): move on the scan, then ask again.
+        LogDecision(d, end_reason, est_now);
+        ++decisions_count_;
+        ++no_goal_escapes;
+        recovery.Start(*last_scan, sim_->odometry());
+        end_reason = "no-reachable-goal";
+        if (!recovery.active()) {
+          result.termination = ToString(d.status);
+          break;
+        }
       } else {
         LogDecision(d, end_reason, est_now);
         result.termination = ToString(d.status);
@@ -345,14 +449,18 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     // A check after a map update: is the goal's frontier still there, is there a clearly
     // better goal?
     need_check = false;
-    const Decision d = planner_->Decide(slam_->best().map, est_now, /*plan_path=*/false);
+    const FilterState filter{ViewOf(*slam_), sensor, &slam_->options()};
+    const Decision d = planner_->Decide(slam_->best().map, est_now, /*plan_path=*/false, &filter);
     decision_times_.push_back(d.seconds);
     // The current goal is kept while a frontier it serves remains: a ranked candidate whose
     // frontier has a cell within reach of the goal.
     const Candidate* kept = nullptr;
     const double keep_reach = 1.0;
+    // A loop-closing or revisiting goal serves no frontier: it is kept until it ends, unless
+    // exploration itself is over.
+    if (current.frontier < 0 && !d.ranked.empty()) continue;
     for (const auto& rc : d.ranked) {
-      if (!rc.rejected.empty()) continue;
+      if (!rc.rejected.empty() || rc.candidate.frontier < 0) continue;
       const Frontier& f = planner_->frontiers()[static_cast<size_t>(rc.candidate.frontier)];
       for (const auto& cell : f.cells)
         if ((planner_->snapshot().Center(cell.x(), cell.y()) - current.goal.translation()).norm() <
@@ -366,7 +474,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     std::string why;
     if (!kept)
       why = "goal-explored";
-    else if (best && best != kept &&
+    else if (planner_->strategy().preempts() && best && best != kept &&
              best->score >
                  kept->score + options_.hysteresis + options_.ratio * std::abs(kept->score))
       why = "preempted-by-us";
@@ -376,6 +484,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     end_reason = why;
     need_decision = true;
   }
+  close_goal();
   if (progress) {
     progress({last_coverage_, sim_->robot().distance(), sim_->time(), 1.0, current.goal, has_goal});
   }
@@ -395,6 +504,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       MapEntropyBitsPerM2(u.map_bits, region_, slam_->options().delta_m);
   result.trajectory_entropy_bits = u.trajectory_bits;
   result.joint_entropy_bits = u.joint_bits;
+  result.gain_pairs = gains_.size();
+  result.gain_rank_correlation = SpearmanCorrelation(gains_);
   result.decision_time_p50_s = Percentile(decision_times_, 0.5);
   result.decision_time_p95_s = Percentile(decision_times_, 0.95);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -451,6 +562,8 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
                   ", \"map_entropy_bits_per_m2\": " + Num(r.map_entropy_bits_per_m2) +
                   ", \"trajectory_entropy_bits\": " + Num(r.trajectory_entropy_bits) +
                   ", \"joint_entropy_bits\": " + Num(r.joint_entropy_bits) +
+                  ", \"gain_rank_correlation\": " + Num(r.gain_rank_correlation) +
+                  ", \"gain_pairs\": " + std::to_string(r.gain_pairs) +
                   ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
                   ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +
                   ", \"wall_s\": " + Num(r.wall_s) + ", \"strategy\": \"" + r.strategy +

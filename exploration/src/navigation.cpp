@@ -48,7 +48,8 @@ void SimNavigation::Cancel() {
 }
 
 sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
-                               const std::function<bool(double, double)>& free, bool collided) {
+                               const std::function<bool(double, double)>& free, bool collided,
+                               const std::function<bool(double, double)>& arc_free) {
   now_s_ = now_s;
   if (status_ != NavStatus::kActive) return {};
   if (turning_) {
@@ -59,7 +60,7 @@ sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
     }
     return {0.0, std::copysign(std::min(max_turn_rate_, 2.0 * std::abs(err) + 0.1), err)};
   }
-  const sim::Twist cmd = follower_.Step(pose, now_s, free, collided);
+  const sim::Twist cmd = follower_.Step(pose, now_s, free, collided, arc_free);
   switch (follower_.status()) {
     case sim::FollowStatus::kReached:
       turning_ = true;

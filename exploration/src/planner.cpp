@@ -44,16 +44,18 @@ void ExplorationPlanner::SetAside(const Eigen::Vector2d& goal, const std::string
 }
 
 Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose2& robot,
-                                    bool plan_path) {
+                                    bool plan_path, const FilterState* filter) {
   const auto t0 = std::chrono::steady_clock::now();
   ++decisions_;
   Decision d;
   snapshot_ = SnapshotOf(map);
   costmap_ = InflatedCostmap(snapshot_, config_.robot_radius_m, config_.safety_margin_m);
   frontiers_.clear();
+  bool source_ok = true;
   if (snapshot_.width > 0) {
     const Eigen::Vector2d rp = robot.translation();
     const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
+    source_ok = source.x() >= 0;
     const Wavefront wf = ComputeWavefront(costmap_, source);
     // Goals set aside come back when the map around them has changed.
     set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
@@ -68,7 +70,7 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     frontiers_ = FindFrontiers(wf, rp, config_.frontier, excluded);
     d.frontiers = frontiers_.size();
     for (const auto& f : frontiers_) d.reachable_frontiers += f.reachable();
-    const DecisionInput input{&snapshot_, &costmap_, &wf, &frontiers_, robot};
+    const DecisionInput input{&snapshot_, &costmap_, &wf, &frontiers_, robot, filter, !plan_path};
     std::vector<Candidate> candidates = strategy_->Candidates(input);
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
@@ -105,6 +107,9 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
   // all set aside mean "no reachable goal now", not "explored".
   bool set_aside_only = false;
   for (const auto& f : frontiers_) set_aside_only = set_aside_only || f.goals_set_aside;
+  // No cell near the robot to start the wavefront from: nothing is reachable from here, which
+  // says nothing about what is left to explore.
+  if (snapshot_.width > 0 && !source_ok) set_aside_only = true;
   if (d.chosen >= 0)
     d.status = DecisionStatus::kGoal;
   else if (d.ranked.empty() && !set_aside_only)

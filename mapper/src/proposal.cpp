@@ -73,7 +73,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   // The scan-match mode, by hill climbing from the prediction: GMapping's optimize() on the scan
   // score (modePrior 0, the default), or the log of the tempered target τ with the motion prior
   // weighted by modePrior. The latter holds the odometry where the scan is degenerate (a corridor
-  // seen lengthwise) and cuts the simulated runs' ATE 2.5-10x; on the real logs, whose odometry
+  // seen lengthwise) and cuts the simulated routes' ATE 1.3-6.5x; on the real logs, whose odometry
   // is biased, it loses FR079's loops (README, "Exploration"), hence off by default.
   MatchScore at_mode;
   Pose2 mode;

@@ -47,6 +47,9 @@ follower:                # pure pursuit (Coulter 1992) with turning in place
   stuckTime: 15.0        # no progress along the path for this long = stuck [s]
   stuckProgress: 0.1     # progress below this does not count [m]
   blockedLookahead: 0.6  # the path this far ahead must be collision-free, else blocked [m]
+  arcCheck: 1.0          # the arc the command would drive for this long must be free, else the
+                         # robot turns in place toward the path first (pure pursuit cuts
+                         # corners and swings wide in narrow places) [s]; 0 = off
 
 landmarks: []            # poles the laser sees as discs: a list of {x, y, radius}
 

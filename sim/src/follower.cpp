@@ -48,7 +48,8 @@ Eigen::Vector2d PathFollower::PointAt(double s) const {
 }
 
 Twist PathFollower::Step(const Pose2& pose, double now_s,
-                         const std::function<bool(double, double)>& free, bool collided) {
+                         const std::function<bool(double, double)>& free, bool collided,
+                         const std::function<bool(double, double)>& arc_free_in) {
   if (status_ != FollowStatus::kRunning) return {};
   const Eigen::Vector2d p(pose.x, pose.y);
   const double total = cum_.back();
@@ -122,6 +123,26 @@ Twist PathFollower::Step(const Pose2& pose, double now_s,
   }
   cmd.v = v;
   cmd.w = w;
+  // The arc this command drives must stay free, else turn in place toward the path first. Not
+  // checked where the robot stands in a spot the check calls blocked (it must get out).
+  const std::function<bool(double, double)>& arc_free = arc_free_in ? arc_free_in : free;
+  if (arc_free && options_.arc_check_s > 0.0 && arc_free(pose.x, pose.y)) {
+    const double dt = check_step_m_ / std::max(v, 1e-3);
+    Pose2 q = pose;
+    for (double t = dt; t <= options_.arc_check_s + 1e-9; t += dt) {
+      q = IntegrateArc(q, v, w, dt);
+      if (!arc_free(q.x, q.y)) {
+        // Face the path just ahead (the path itself is free), then creep along it.
+        const Eigen::Vector2d near = PointAt(s_proj_ + 0.2) - p;
+        const double a2 = mapper::NormalizeAngle(std::atan2(near.y(), near.x()) - pose.theta);
+        if (std::abs(a2) > 0.15)
+          cmd = {0.0, std::copysign(std::min(robot_.max_turn_rate, 2.0 * std::abs(a2) + 0.1), a2)};
+        else
+          cmd = {0.1, a2};
+        break;
+      }
+    }
+  }
   return cmd;
 }
 

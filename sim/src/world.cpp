@@ -130,6 +130,7 @@ WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<s
   o.follower.stuck_time_s = c.Positive("follower.stuckTime", 1e5);
   o.follower.stuck_progress_m = c.Positive("follower.stuckProgress", 100.0);
   o.follower.blocked_lookahead_m = c.NonNegative("follower.blockedLookahead", 100.0);
+  o.follower.arc_check_s = c.NonNegative("follower.arcCheck", 100.0);
 
   const YAML::Node lm = cfg.GetNode("landmarks");
   for (const auto& item : lm) {

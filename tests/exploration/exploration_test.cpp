@@ -204,22 +204,32 @@ TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
     EXPECT_EQ(rc.rejected.find("aborted-unreachable"), std::string::npos);
 }
 
-TEST(Explorer, TinyIsExploredCompletelyAndReproducibly) {
+// Every strategy explores `tiny` completely, and the same seed gives the same run whatever the
+// thread count (the information-gain strategy evaluates its actions in parallel).
+class TinyExploration : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TinyExploration, IsCompleteAndReproducible) {
   const std::string worlds = std::string(RBPF_SOURCE_DIR) + "/worlds";
   const sim::World world = sim::LoadWorld(worlds + "/tiny/world.yaml", {});
-  mapper::MapperOptions mo =
-      mapper::LoadMapperOptions("", {"particles=10", "odometryCorrection.enabled=false"});
-  const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=600"});
+  mapper::MapperOptions mo = LoadExplorationMapperOptions("", {"particles=10"});
+  const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=600", "strategy=" + GetParam()});
   ExplorationRun a(world, mo, eo, 3);
   const ExplorationResult ra = a.Run();
   EXPECT_EQ(ra.termination, "complete");
   EXPECT_GE(ra.coverage, 0.95);
   EXPECT_EQ(ra.collisions, 0);
+  mo.threads = 1;
   ExplorationRun b(world, mo, eo, 3);
   b.Run();
   EXPECT_EQ(a.decisions_jsonl(), b.decisions_jsonl());
   EXPECT_EQ(a.entropy_csv(), b.entropy_csv());
+  if (GetParam() == "ig-map" || GetParam() == "ig") {
+    EXPECT_NE(a.decisions_jsonl().find("map_gain_bits"), std::string::npos);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Strategies, TinyExploration,
+                         ::testing::Values("frontier", "explore-lite", "ig-map", "ig"));
 
 TEST(Explorer, BadOptionsAreInputErrors) {
   EXPECT_THROW(LoadExplorerOptions("", {"strategy=magic"}), mapper::InputError);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "exploration/explorer.h"
+#include "sim/follower.h"
 #include "sim/sim_test_util.h"
 #include "sim/simulator.h"
 
@@ -75,6 +76,39 @@ TEST(ContactRecovery, EscapesFromAWallAndACornerWithoutTouching) {
         std::min({p.x - 1.0, 4.0 - p.x, p.y - 1.0, 4.0 - p.y}) - world.options().robot.radius_m;
     EXPECT_GT(clearance, 0.1) << p.x << " " << p.y;
   }
+}
+
+// Through the corner of a 0.55 m wide L-shaped corridor (the robot is 0.36 m wide), with and
+// without the arc check: the follower reaches the end without a contact either way (the check
+// must not block a path that is free).
+TEST(PathFollower, TheArcCheckLetsAFreePathThroughANarrowCorner) {
+  const std::string dir = sim::testing::TempDir("corner");
+  sim::MapBuilder m(6.0, 6.0, 0.05, sim::MapBuilder::kOccupied);
+  m.Rect(1.0, 1.0, 5.0, 1.55, sim::MapBuilder::kFree);  // along x, 0.55 m wide
+  m.Rect(4.45, 1.0, 5.0, 5.0, sim::MapBuilder::kFree);  // then up y
+  const std::vector<Eigen::Vector2d> path = {{1.3, 1.27}, {4.72, 1.27}, {4.72, 4.6}};
+  long contacts[2];
+  for (int check = 0; check < 2; ++check) {
+    const sim::World world = sim::testing::MakeWorld(
+        dir, m,
+        "start: {x: 1.3, y: 1.27, theta: 0.0}\nfollower: {arcCheck: " +
+            std::string(check ? "1.0" : "0.0") + ", blockedLookahead: 0.0}\n");
+    sim::Simulator s(world, 1);
+    const double radius = world.options().robot.radius_m;
+    sim::PathFollower f(world.options().follower, world.options().robot, 0.025);
+    f.SetPath(path, 0.0);
+    const auto free = [&](double x, double y) { return !world.DiscCollides(x, y, radius + 0.02); };
+    bool collided = false;
+    for (int k = 0; k < 6000 && f.status() == sim::FollowStatus::kRunning; ++k) {
+      const sim::StepOutput out = s.Step(f.Step(s.truth(), s.time(), free, collided));
+      collided = false;  // count contacts, do not stop on them
+      (void)out;
+    }
+    EXPECT_EQ(f.status(), sim::FollowStatus::kReached) << check;
+    contacts[check] = s.robot().collisions();
+  }
+  EXPECT_EQ(contacts[0], 0);
+  EXPECT_EQ(contacts[1], 0);
 }
 
 // rbpf-explore's mapper profile sits between the mapper's defaults and the user's settings.

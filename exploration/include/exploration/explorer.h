@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exploration/entropy.h"
+#include "exploration/information_gain.h"
 #include "exploration/navigation.h"
 #include "exploration/planner.h"
 #include "mapper/options.h"
@@ -25,6 +26,7 @@ struct ExplorerOptions {
   double hysteresis = 2.0, ratio = 0.5;
   double progress_timeout_s = 15.0;
   ExploreLiteParams explore_lite;
+  InformationGainOptions ig;
 };
 
 const std::string& DefaultExplorerYaml();
@@ -36,6 +38,10 @@ mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_pat
 // Defaults + config file + "KEY=VALUE" overrides; InputError on unknown keys or bad values.
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                                     const std::vector<std::string>& sets);
+// Spearman's rank correlation of (x, y) pairs, ties ranked by their mean rank; NaN for fewer than
+// three pairs or a constant variable.
+double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs);
+
 // The strategy named in the options; InputError for an unknown name.
 std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& options);
 
@@ -49,6 +55,10 @@ struct ExplorationResult {
   double coverage = 0.0, distance_m = 0.0, time_s = 0.0;
   long decisions = 0, collisions = 0;
   long escapes = 0;  // contact recoveries (ContactRecovery) run
+  // Spearman rank correlation of the executed goals' predicted map gain with the drop of the
+  // weighted map entropy while each was pursued (NaN when fewer than 3 goals had a prediction).
+  double gain_rank_correlation = 0.0;
+  std::size_t gain_pairs = 0;
   double ate_rmse_m = 0.0, map_accuracy = 0.0, map_entropy_bits = 0.0;
   double map_entropy_bits_per_m2 = 0.0, trajectory_entropy_bits = 0.0, joint_entropy_bits = 0.0;
   double decision_time_p50_s = 0.0, decision_time_p95_s = 0.0, wall_s = 0.0;
@@ -110,6 +120,7 @@ class ExplorationRun {
   long decisions_count_ = 0;
   long escapes_ = 0;
   FilterUncertainty last_uncertainty_;
+  std::vector<std::pair<double, double>> gains_;  // (predicted, realized) map gain per goal
   std::string frames_dir_;
   double last_coverage_ = 0.0;
 };

@@ -49,9 +49,10 @@ class SimNavigation : public Navigation {
 
   // One control step at simulated time `now_s`: `pose` is the estimated pose (map frame),
   // `free(x, y)` whether the robot fits there on the current map, `collided` whether the last
-  // motion was stopped by an obstacle. Returns the velocity command.
+  // motion was stopped by an obstacle, `arc_free` the check of the arc a command would drive
+  // (empty: `free`). Returns the velocity command.
   sim::Twist Step(const Pose2& pose, double now_s, const std::function<bool(double, double)>& free,
-                  bool collided);
+                  bool collided, const std::function<bool(double, double)>& arc_free = nullptr);
 
  private:
   sim::PathFollower follower_;

@@ -53,8 +53,10 @@ class ExplorationPlanner {
  public:
   ExplorationPlanner(const PlannerConfig& config, std::unique_ptr<Strategy> strategy);
 
-  // plan_path = false: rank only (suggest-only use, no OMPL).
-  Decision Decide(const mapper::OccupancyGrid& map, const Pose2& robot, bool plan_path = true);
+  // plan_path = false: rank only (suggest-only use, no OMPL). `filter`: the particles and the
+  // sensor, for the information-gain strategies (the frontier strategies ignore it).
+  Decision Decide(const mapper::OccupancyGrid& map, const Pose2& robot, bool plan_path = true,
+                  const FilterState* filter = nullptr);
 
   // Sets a goal aside (after it failed), with the map of the last decision as its reference.
   void SetAside(const Eigen::Vector2d& goal, const std::string& why);

@@ -6,7 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "exploration/entropy.h"
 #include "exploration/frontier.h"
+#include "mapper/options.h"
 
 namespace rbpf::exploration {
 
@@ -21,6 +23,20 @@ struct Candidate {
   std::vector<std::pair<std::string, double>> terms;
 };
 
+// The laser as the planner models it for simulated observations.
+struct SensorModel {
+  std::vector<double> angles_rad;  // beam directions in the robot frame
+  double max_range_m = 8.0;
+};
+
+// The filter as the information-gain strategies see it: every particle (map, weight, pose, path)
+// and the sensor. The frontier strategies need only the best map.
+struct FilterState {
+  std::vector<ParticleView> particles;
+  SensorModel sensor;
+  const mapper::MapperOptions* mapper = nullptr;  // its likelihood model (ig's trajectory term)
+};
+
 // What a strategy sees when it ranks.
 struct DecisionInput {
   const MapSnapshot* map = nullptr;
@@ -28,6 +44,8 @@ struct DecisionInput {
   const Wavefront* wavefront = nullptr;
   const std::vector<Frontier>* frontiers = nullptr;
   Pose2 robot;
+  const FilterState* filter = nullptr;  // null: best map only
+  bool ranking_only = false;            // a check between decisions: the cheap tier suffices
 };
 
 // A way to choose among exploration goals. The information-gain planner implements it too.
@@ -39,6 +57,11 @@ class Strategy {
   virtual std::vector<Candidate> Candidates(const DecisionInput& input) const = 0;
   // How long the robot may make no progress toward a goal before it is given up [s].
   virtual double progress_timeout_s() const = 0;
+  // Whether a clearly better candidate between decisions replaces the current goal. The
+  // information-gain strategies execute the chosen action (Stachniss et al. 2005): the gain of a
+  // goal falls as the robot approaches it and sees its surroundings on the way, so comparing it
+  // with untouched goals would preempt every goal before it is reached.
+  virtual bool preempts() const { return true; }
 };
 
 // Yamauchi 1997: the nearest frontier by path distance (score = -path length).

@@ -33,9 +33,10 @@ class PathFollower {
   void Cancel() { status_ = FollowStatus::kIdle; }
 
   // One control step. `free(x, y)`: whether the robot fits at a point (may be empty: no check).
-  // `collided`: the robot's last motion was stopped by an obstacle.
+  // `collided`: the robot's last motion was stopped by an obstacle. `arc_free`: the check of
+  // the arc the command would drive (empty: `free`).
   Twist Step(const Pose2& pose, double now_s, const std::function<bool(double, double)>& free,
-             bool collided);
+             bool collided, const std::function<bool(double, double)>& arc_free = nullptr);
 
   FollowStatus status() const { return status_; }
   double progress_m() const { return s_proj_; }

@@ -45,6 +45,7 @@ struct FollowerOptions {
   double stuck_time_s = 15.0;
   double stuck_progress_m = 0.1;
   double blocked_lookahead_m = 0.6;
+  double arc_check_s = 1.0;
 };
 
 struct Landmark {

@@ -1,0 +1,120 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "exploration/entropy.h"
+#include "exploration/strategy.h"
+#include "mapper/occupancy_grid.h"
+
+namespace rbpf::exploration {
+
+// Options of the information-gain planner (exploration/config/default.yaml, "ig").
+struct InformationGainOptions {
+  double alpha = 50.0;               // utility = expected gain [bits] - alpha * path length [m]
+  int beams = 61;                    // simulated beams per scan (evenly picked from the laser's)
+  double path_step_m = 1.0;          // one simulated scan per this much path (the mapper's
+                                     // linearUpdate), plus the goal and its turn in place
+  double turn_step_rad = 0.5;        // scans during the turn at the goal (the angularUpdate)
+  double unknown_free_path_m = 3.0;  // mean distance a beam travels through unknown cells
+  double particle_mass = 0.9;        // particles, heaviest first, until this weight is covered ...
+  int max_particles = 10;            // ... but at most this many
+  int max_candidates = 64;           // actions evaluated per decision, cheapest path first
+  double budget_s = 0.0;             // > 0: past this wall time the best so far is answered
+                                     // (cheaper tier first); 0: no limit (reproducible)
+  // ig only: the trajectory term and the actions that re-enter known terrain.
+  int trajectory_steps = 200;      // filter steps the trajectory entropy is evaluated on
+  double loop_min_m = 10.0;        // loop-closing: at least this far back along the trajectory,
+  double loop_ratio = 0.5;         // and at most this fraction of that through the map
+  int max_loop_actions = 8;        // loop-closing actions per decision (cheapest first)
+  int max_revisit_actions = 4;     // place-revisiting actions per decision (cheapest first)
+  double revisit_spacing_m = 5.0;  // candidate places along the trajectory, this far apart
+};
+
+// A sparse overlay of expected log-odds changes over a grid: never a map copy. Each touched cell
+// keeps the expected number of hit and miss updates the simulated beams bring.
+class CellOverlay {
+ public:
+  CellOverlay();
+  void Clear();
+  void Add(int i, int j, float hits, float misses);
+  // Expected entropy reduction of `base` under the overlay [bits], each cell's expected update
+  // applied at once and clamped as the mapper clamps: sum over touched cells of
+  // H(l) - H(clamp(l + hits l_hit + misses l_miss)).
+  double EntropyReductionBits(const mapper::OccupancyGrid& base) const;
+  size_t size() const { return used_.size(); }
+
+ private:
+  struct Slot {
+    std::int64_t key;
+    float hits, misses;
+  };
+  void Grow();
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> used_;
+  std::uint64_t mask_;
+};
+
+// Simulated observations of one particle: a scan from every pose of `poses` (robot poses in the
+// particle's frame), ray-cast in the particle's map and integrated into `overlay`. A beam runs
+// from the sensor through known-free cells; it ends with a hit at the first occupied cell. In
+// unknown cells it is stopped with probability resolution / unknown_free_path_m per cell (the
+// chance the unknown holds a wall there), so each cell along it counts a miss weighted by the
+// probability that the beam got that far, and a hit weighted by the probability it stopped there;
+// a beam whose survival drops below 2 % is cut short. Returns the cells traversed (its cost).
+long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
+                   const SensorModel& sensor, const InformationGainOptions& options,
+                   CellOverlay* overlay);
+
+// The poses at which the robot would take scans on the way along `path` (map frame): every
+// path_step_m of travel, heading along the path (the mapper processes a scan per linearUpdate).
+std::vector<Pose2> ScanPosesAlong(const std::vector<Eigen::Vector2d>& path,
+                                  const InformationGainOptions& options);
+
+// The scans at the goal: on arrival (heading `arrival_heading`), then through the turn in place
+// to the goal's heading, one per turn_step_rad (the mapper's angularUpdate).
+std::vector<Pose2> GoalTurnPoses(double arrival_heading, const Pose2& goal,
+                                 const InformationGainOptions& options);
+
+// The particles evaluated: heaviest first until particle_mass of the weight is covered, at most
+// max_particles; their weights renormalized. Ties keep the filter's order.
+std::vector<ParticleView> WeightOrderedSubset(const std::vector<ParticleView>& particles,
+                                              const InformationGainOptions& options);
+
+// Stachniss, Grisetti, Burgard, RSS 2005, Sec. V, map term: exploratory actions (the frontier
+// goals), E[I(a)] = sum_i w_i I_i(a) with I_i the map-entropy reduction of the scans simulated
+// along the action's path in particle i's map (the path expressed relative to the robot, so
+// in particle i's frame it starts at particle i's pose), U(a) = E[I(a)] - alpha cost(a).
+// Tiers: first the scans at the goal (arrival + turn) for every action, then the scans along the
+// path; with a budget, the actions not reached in a tier keep their previous tier's value.
+std::unique_ptr<Strategy> MakeInformationGainMapStrategy(const InformationGainOptions& options,
+                                                         double progress_timeout_s);
+
+// The trajectory term (Stachniss et al. 2005, Sec. V-B): how much the observations of an action
+// would concentrate the particles. For each particle j of the subset taken as the truth, the
+// scans along the action are simulated in m_j (only beams that end on an occupied cell: a beam
+// into unknown space tells nothing about the pose); every particle i is re-weighted by the
+// likelihood of those endpoints in its own map at its own version of the path,
+// w'_i ∝ w_i p(z_j | m_i, x_i)^(1/ogain) (the mapper's tempered likelihood field); the gain is
+// H(x_{1:t}; w) - sum_j w_j H(x_{1:t}; w'^(j)), the trajectory entropy (TrajectoryEntropyBits,
+// on at most trajectory_steps evenly spaced steps) before and expected after. This is what makes
+// closing a loop worth something: where particles' maps disagree, the observation tells them
+// apart. Cost: subset^2 x scans x beams likelihood evaluations plus subset x scans ray casts.
+// `poses`: the action's scan poses in the frame of `planned_on` (the heaviest particle's pose).
+double TrajectoryGainBits(const std::vector<ParticleView>& subset, const Pose2& planned_on,
+                          const std::vector<Pose2>& poses, const SensorModel& sensor,
+                          const mapper::MapperOptions& mapper,
+                          const InformationGainOptions& options);
+
+// Stachniss et al. 2005, the whole planner: the exploratory actions of ig-map plus loop-closing
+// actions (places on the heaviest particle's trajectory at least loop_min_m back along it but at
+// most loop_ratio of that away through the map: going there closes a loop; Stachniss, Haehnel,
+// Burgard, IROS 2004, detect them on the path's topology the same way) and place-revisiting
+// actions (earlier poses every revisit_spacing_m of the trajectory, in known terrain), each with
+// the map term and the trajectory term: U(a) = E[dH_map] + E[dH_traj] - alpha cost(a).
+std::unique_ptr<Strategy> MakeInformationGainStrategy(const InformationGainOptions& options,
+                                                      double progress_timeout_s);
+
+}  // namespace rbpf::exploration

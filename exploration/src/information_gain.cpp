@@ -1,0 +1,509 @@
+// Information-gain exploration on a Rao-Blackwellized particle filter: Stachniss, Grisetti,
+// Burgard, "Information Gain-based Exploration Using Rao-Blackwellized Particle Filters", RSS
+// 2005. Sec. IV (uncertainty of the filter, eq. 5-9), Sec. V (expected information gain of an
+// action from observations simulated in each particle's map, eq. 10-13; utility eq. 14).
+#include "exploration/information_gain.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "mapper/scan_matcher.h"
+
+namespace rbpf::exploration {
+
+namespace {
+
+constexpr std::int64_t kEmpty = std::numeric_limits<std::int64_t>::min();
+
+std::int64_t Key(int i, int j) {
+  return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
+}
+
+std::uint64_t Hash(std::int64_t k) {
+  std::uint64_t x = static_cast<std::uint64_t>(k);
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  return x;
+}
+
+double LogOdds(double p) { return std::log(p / (1.0 - p)); }
+
+// Binary entropy [bits] of the cell whose log-odds is l, tabulated over [-8, 8] in 1/64 steps
+// and interpolated linearly (error below 1e-4 bits).
+double EntropyOfLogOdds(double l) {
+  static const std::array<double, 1025> lut = [] {
+    std::array<double, 1025> t{};
+    for (size_t k = 0; k < t.size(); ++k) {
+      const double x = -8.0 + static_cast<double>(k) / 64.0;
+      const double p = 1.0 / (1.0 + std::exp(-x));
+      t[k] = -(p * std::log2(p) + (1.0 - p) * std::log2(1.0 - p));
+    }
+    return t;
+  }();
+  const double f = (std::clamp(l, -8.0, 8.0) + 8.0) * 64.0;
+  const size_t k = std::min<size_t>(static_cast<size_t>(f), lut.size() - 2);
+  const double t = f - static_cast<double>(k);
+  return lut[k] + t * (lut[k + 1] - lut[k]);
+}
+
+}  // namespace
+
+CellOverlay::CellOverlay() : slots_(1u << 14, Slot{kEmpty, 0.0f, 0.0f}), mask_((1u << 14) - 1) {}
+
+void CellOverlay::Clear() {
+  for (std::uint32_t s : used_) slots_[s].key = kEmpty;
+  used_.clear();
+}
+
+void CellOverlay::Grow() {
+  std::vector<Slot> old;
+  old.swap(slots_);
+  std::vector<std::uint32_t> old_used;
+  old_used.swap(used_);
+  slots_.assign(old.size() * 2, Slot{kEmpty, 0.0f, 0.0f});
+  mask_ = slots_.size() - 1;
+  for (std::uint32_t s : old_used) {
+    std::uint64_t h = Hash(old[s].key) & mask_;
+    while (slots_[h].key != kEmpty) h = (h + 1) & mask_;
+    slots_[h] = old[s];
+    used_.push_back(static_cast<std::uint32_t>(h));
+  }
+}
+
+void CellOverlay::Add(int i, int j, float hits, float misses) {
+  const std::int64_t k = Key(i, j);
+  std::uint64_t h = Hash(k) & mask_;
+  while (slots_[h].key != kEmpty && slots_[h].key != k) h = (h + 1) & mask_;
+  if (slots_[h].key == kEmpty) {
+    if (2 * (used_.size() + 1) > slots_.size()) {
+      Grow();
+      Add(i, j, hits, misses);
+      return;
+    }
+    slots_[h] = {k, 0.0f, 0.0f};
+    used_.push_back(static_cast<std::uint32_t>(h));
+  }
+  slots_[h].hits += hits;
+  slots_[h].misses += misses;
+}
+
+double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) const {
+  const mapper::GridParams& g = base.params();
+  const double lh = LogOdds(g.p_hit), lm = LogOdds(g.p_miss);
+  const double lmin = LogOdds(g.p_min), lmax = LogOdds(g.p_max);
+  double sum = 0.0;
+  for (std::uint32_t s : used_) {
+    const Slot& slot = slots_[s];
+    const int i = static_cast<int>(slot.key >> 32);
+    const int j = static_cast<int>(static_cast<std::int32_t>(slot.key & 0xffffffff));
+    const double l0 = base.At(i, j).log_odds / mapper::kLogOddsScale;
+    const double l1 = std::clamp(l0 + slot.hits * lh + slot.misses * lm, lmin, lmax);
+    sum += EntropyOfLogOdds(l0) - EntropyOfLogOdds(l1);
+  }
+  return sum;
+}
+
+namespace {
+
+// Amanatides-Woo traversal of the cells a beam crosses, from the cell of (ox, oy) (in cells) along
+// (dx, dy) for tmax cells; the start cell is skipped. f(i, j, cell) returns false to stop.
+template <class F>
+long TraceBeam(const mapper::OccupancyGrid& map, double ox, double oy, double dx, double dy,
+               double tmax, F&& f) {
+  int i = static_cast<int>(std::floor(ox)), j = static_cast<int>(std::floor(oy));
+  const int si = dx > 0 ? 1 : -1, sj = dy > 0 ? 1 : -1;
+  const double tdx = dx != 0.0 ? std::abs(1.0 / dx) : std::numeric_limits<double>::infinity();
+  const double tdy = dy != 0.0 ? std::abs(1.0 / dy) : std::numeric_limits<double>::infinity();
+  double tx = dx > 0 ? (i + 1 - ox) * tdx : dx < 0 ? (ox - i) * tdx : tdx;
+  double ty = dy > 0 ? (j + 1 - oy) * tdy : dy < 0 ? (oy - j) * tdy : tdy;
+  long cells = 0;
+  while (true) {
+    if (tx < ty) {
+      if (tx > tmax) break;
+      i += si;
+      tx += tdx;
+    } else {
+      if (ty > tmax) break;
+      j += sj;
+      ty += tdy;
+    }
+    ++cells;
+    if (!f(i, j, map.At(i, j))) break;
+  }
+  return cells;
+}
+
+// `beams` of the sensor's beam directions, evenly spread over its list.
+std::vector<double> PickBeams(const SensorModel& sensor, int beams) {
+  std::vector<double> angles;
+  const size_t n = sensor.angles_rad.size();
+  const size_t k = std::min<size_t>(n, static_cast<size_t>(std::max(1, beams)));
+  for (size_t b = 0; b < k; ++b)
+    angles.push_back(sensor.angles_rad[k > 1 ? b * (n - 1) / (k - 1) : n / 2]);
+  return angles;
+}
+
+// Robot-frame endpoints of the beams of a scan simulated in `map` from `pose` that end on an
+// occupied cell (its centre).
+std::vector<Eigen::Vector2f> SimulatedHits(const mapper::OccupancyGrid& map, const Pose2& pose,
+                                           const std::vector<double>& angles, double max_range) {
+  const double res = map.resolution();
+  std::vector<Eigen::Vector2f> pts;
+  const Pose2 inv = pose.inverse();
+  for (double a : angles) {
+    TraceBeam(map, pose.x / res, pose.y / res, std::cos(pose.theta + a), std::sin(pose.theta + a),
+              max_range / res, [&](int i, int j, const mapper::GridCell& c) {
+                if (!(c.known() && c.occupied())) return true;
+                const Eigen::Vector2d p = inv * map.CellCenter({i, j});
+                pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+                return false;
+              });
+  }
+  return pts;
+}
+
+}  // namespace
+
+long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
+                   const SensorModel& sensor, const InformationGainOptions& options,
+                   CellOverlay* overlay) {
+  const double res = map.resolution();
+  const float q = static_cast<float>(std::min(1.0, res / options.unknown_free_path_m));
+  const std::vector<double> angles = PickBeams(sensor, options.beams);
+  long cells = 0;
+  for (const Pose2& pose : poses)
+    for (double a : angles) {
+      float survive = 1.0f;
+      cells += TraceBeam(map, pose.x / res, pose.y / res, std::cos(pose.theta + a),
+                         std::sin(pose.theta + a), sensor.max_range_m / res,
+                         [&](int i, int j, const mapper::GridCell& c) {
+                           if (c.known()) {
+                             if (c.occupied()) {
+                               overlay->Add(i, j, survive, 0.0f);
+                               return false;
+                             }
+                             overlay->Add(i, j, 0.0f, survive);
+                             return true;
+                           }
+                           overlay->Add(i, j, survive * q, survive * (1.0f - q));
+                           survive *= 1.0f - q;
+                           return survive >= 0.02f;
+                         });
+    }
+  return cells;
+}
+
+std::vector<Pose2> ScanPosesAlong(const std::vector<Eigen::Vector2d>& path,
+                                  const InformationGainOptions& options) {
+  std::vector<Pose2> poses;
+  double heading = 0.0, next = options.path_step_m;
+  double along = 0.0;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Vector2d d = path[k] - path[k - 1];
+    const double len = d.norm();
+    if (len <= 0.0) continue;
+    heading = std::atan2(d.y(), d.x());
+    while (along + len >= next) {
+      const Eigen::Vector2d p = path[k - 1] + (next - along) / len * d;
+      poses.push_back({p.x(), p.y(), heading});
+      next += options.path_step_m;
+    }
+    along += len;
+  }
+  return poses;
+}
+
+std::vector<ParticleView> WeightOrderedSubset(const std::vector<ParticleView>& particles,
+                                              const InformationGainOptions& options) {
+  std::vector<size_t> order(particles.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return particles[a].weight > particles[b].weight; });
+  std::vector<ParticleView> out;
+  double mass = 0.0;
+  for (size_t idx : order) {
+    if (static_cast<int>(out.size()) >= options.max_particles) break;
+    if (!out.empty() && mass >= options.particle_mass) break;
+    out.push_back(particles[idx]);
+    mass += particles[idx].weight;
+  }
+  for (auto& p : out) p.weight = mass > 0.0 ? p.weight / mass : 1.0 / out.size();
+  return out;
+}
+
+namespace {
+
+// The subset's poses at evenly spaced filter steps (at most `max_steps`), [step][particle].
+std::vector<std::vector<Pose2>> PosesAtSteps(const std::vector<ParticleView>& subset,
+                                             int max_steps) {
+  std::vector<std::vector<const mapper::TrajectoryNode*>> paths;
+  size_t steps = 0;
+  for (const auto& p : subset) {
+    paths.push_back(mapper::PathTo(p.node));
+    steps = std::max(steps, paths.back().size());
+  }
+  std::vector<std::vector<Pose2>> out;
+  if (steps == 0) return out;
+  const size_t stride =
+      (steps + static_cast<size_t>(max_steps) - 1) / static_cast<size_t>(max_steps);
+  for (size_t t = 0; t < steps; t += std::max<size_t>(1, stride)) {
+    std::vector<Pose2> at;
+    for (const auto& path : paths)
+      if (t < path.size()) at.push_back(path[t]->pose());
+    if (at.size() == subset.size()) out.push_back(std::move(at));
+  }
+  return out;
+}
+
+double TrajectoryEntropyAt(const std::vector<std::vector<Pose2>>& steps,
+                           const std::vector<double>& w) {
+  if (steps.empty()) return 0.0;
+  double sum = 0.0;
+  for (const auto& at : steps)
+    sum += GaussianEntropyBits(PoseCovariance(at, w, PoseEntropyFloor{}));
+  return sum / static_cast<double>(steps.size());
+}
+
+}  // namespace
+
+double TrajectoryGainBits(const std::vector<ParticleView>& subset, const Pose2& planned_on,
+                          const std::vector<Pose2>& poses, const SensorModel& sensor,
+                          const mapper::MapperOptions& mapper,
+                          const InformationGainOptions& options) {
+  if (subset.size() < 2 || poses.empty()) return 0.0;
+  const mapper::ScanMatcher matcher(mapper);
+  const std::vector<std::vector<Pose2>> steps = PosesAtSteps(subset, options.trajectory_steps);
+  std::vector<double> w;
+  for (const auto& p : subset) w.push_back(p.weight);
+  const double before = TrajectoryEntropyAt(steps, w);
+  const std::vector<double> angles = PickBeams(sensor, options.beams);
+  std::vector<Pose2> frame;
+  for (const auto& p : subset) frame.push_back(p.pose * planned_on.inverse());
+  double after = 0.0;
+  for (size_t j = 0; j < subset.size(); ++j) {
+    std::vector<std::vector<Eigen::Vector2f>> z;  // the scans particle j's map would give
+    for (const Pose2& x : poses)
+      z.push_back(SimulatedHits(*subset[j].map, frame[j] * x, angles, sensor.max_range_m));
+    std::vector<double> lw(subset.size(), 0.0);
+    double max_lw = -std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < subset.size(); ++i) {
+      double ll = 0.0;
+      for (size_t k = 0; k < poses.size(); ++k)
+        if (!z[k].empty())
+          ll += matcher.Evaluate(*subset[i].map, frame[i] * poses[k], z[k]).log_likelihood;
+      lw[i] = std::log(w[i]) + ll / mapper.ogain;
+      max_lw = std::max(max_lw, lw[i]);
+    }
+    double sum = 0.0;
+    for (double& x : lw) sum += (x = std::exp(x - max_lw));
+    for (double& x : lw) x /= sum;
+    after += w[j] * TrajectoryEntropyAt(steps, lw);
+  }
+  return before - after;
+}
+
+std::vector<Pose2> GoalTurnPoses(double arrival_heading, const Pose2& goal,
+                                 const InformationGainOptions& options) {
+  const Pose2 arrival{goal.x, goal.y, arrival_heading};
+  std::vector<Pose2> poses{{goal.x, goal.y, arrival.theta}};
+  const double turn = mapper::NormalizeAngle(goal.theta - arrival.theta);
+  const int steps = static_cast<int>(std::ceil(std::abs(turn) / options.turn_step_rad));
+  for (int s = 1; s <= steps; ++s)
+    poses.push_back({goal.x, goal.y, mapper::NormalizeAngle(arrival.theta + turn * s / steps)});
+  return poses;
+}
+
+namespace {
+
+class InformationGainStrategy : public Strategy {
+ public:
+  InformationGainStrategy(const InformationGainOptions& o, double timeout, bool full)
+      : o_(o), timeout_(timeout), full_(full) {}
+  std::string name() const override { return full_ ? "ig" : "ig-map"; }
+  double progress_timeout_s() const override { return timeout_; }
+  bool preempts() const override { return false; }
+
+  std::vector<Candidate> Candidates(const DecisionInput& in) const override {
+    const auto t0 = std::chrono::steady_clock::now();
+    struct Action {
+      Candidate c;
+      std::vector<Pose2> path_poses, goal_poses;
+    };
+    std::vector<Action> actions;
+    auto add = [&](const std::string& type, int frontier, const Eigen::Vector2i& cell,
+                   double heading, double cost) {
+      Action a;
+      a.c.type = type;
+      a.c.frontier = frontier;
+      a.c.goal_cell = cell;
+      const Eigen::Vector2d p = in.map->Center(cell.x(), cell.y());
+      a.c.goal = {p.x(), p.y(), heading};
+      a.c.path_m = cost;
+      actions.push_back(std::move(a));
+    };
+    // Exploratory actions: each reachable frontier's goal cells (nearest and centroid).
+    for (size_t f = 0; f < in.frontiers->size(); ++f) {
+      const Frontier& fr = (*in.frontiers)[f];
+      if (!fr.reachable()) continue;
+      add("frontier", static_cast<int>(f), fr.nearest_goal, fr.heading, fr.nearest_cost_m);
+      if (fr.centroid_goal.x() >= 0 && fr.centroid_goal != fr.nearest_goal)
+        add("frontier", static_cast<int>(f), fr.centroid_goal, fr.heading, fr.centroid_cost_m);
+    }
+    // No frontier left: exploration is over, whatever loops could still be closed.
+    if (actions.empty()) return {};
+    std::stable_sort(actions.begin(), actions.end(),
+                     [](const Action& a, const Action& b) { return a.c.path_m < b.c.path_m; });
+    if (static_cast<int>(actions.size()) > o_.max_candidates)
+      actions.resize(static_cast<size_t>(o_.max_candidates));
+
+    std::vector<ParticleView> particles;
+    Pose2 planned_on = in.robot;
+    if (in.filter && !in.filter->particles.empty()) {
+      particles = WeightOrderedSubset(in.filter->particles, o_);
+      planned_on = particles.front().pose;
+    }
+    if (full_ && !particles.empty()) AddRevisitingActions(in, particles.front(), add);
+
+    for (Action& a : actions) {
+      const std::vector<Eigen::Vector2d> path =
+          in.wavefront->PathTo(a.c.goal_cell.x(), a.c.goal_cell.y());
+      a.path_poses = ScanPosesAlong(path, o_);
+      double arrival = in.robot.theta;
+      if (path.size() >= 2) {
+        const Eigen::Vector2d d = path.back() - path[path.size() - 2];
+        arrival = std::atan2(d.y(), d.x());
+      }
+      a.goal_poses = GoalTurnPoses(arrival, a.c.goal, o_);
+    }
+
+    const SensorModel sensor = in.filter ? in.filter->sensor : SensorModel{};
+    const mapper::MapperOptions* mapper = in.filter ? in.filter->mapper : nullptr;
+    // Between decisions the loop only asks whether the goal's frontier is still there: no gains.
+    const int tiers = in.ranking_only ? 0 : 2;
+    std::vector<double> gain(actions.size(), 0.0), traj(actions.size(), 0.0);
+    std::vector<int> tier(actions.size(), 0);
+    std::vector<long> cells(actions.size(), 0);
+    const double budget = o_.budget_s;
+    for (int t = 1; t <= tiers && !particles.empty(); ++t) {
+#pragma omp parallel
+      {
+        CellOverlay overlay;
+#pragma omp for schedule(dynamic, 1)
+        for (size_t k = 0; k < actions.size(); ++k) {
+          if (budget > 0.0 &&
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > budget)
+            continue;
+          std::vector<Pose2> poses = actions[k].goal_poses;
+          if (t == 2)
+            poses.insert(poses.begin(), actions[k].path_poses.begin(), actions[k].path_poses.end());
+          double g = 0.0;
+          long c = 0;
+          for (const ParticleView& p : particles) {
+            const Pose2 frame = p.pose * planned_on.inverse();
+            std::vector<Pose2> local(poses.size());
+            for (size_t m = 0; m < poses.size(); ++m) local[m] = frame * poses[m];
+            overlay.Clear();
+            c += SimulateScans(*p.map, local, sensor, o_, &overlay);
+            g += p.weight * overlay.EntropyReductionBits(*p.map);
+          }
+          if (full_ && t == 2 && mapper)
+            traj[k] = TrajectoryGainBits(particles, planned_on, poses, sensor, *mapper, o_);
+          gain[k] = g;
+          cells[k] = c;
+          tier[k] = t;
+        }
+      }
+    }
+    std::vector<Candidate> out;
+    for (size_t k = 0; k < actions.size(); ++k) {
+      Candidate c = actions[k].c;
+      const double utility = gain[k] + traj[k] - o_.alpha * c.path_m;
+      // Actions no tier reached (budget) rank below every evaluated one.
+      c.score = tier[k] > 0 ? utility : -1e12 - c.path_m;
+      if (in.ranking_only) c.score = -c.path_m;
+      c.terms = {{"map_gain_bits", gain[k]},
+                 {"trajectory_gain_bits", traj[k]},
+                 {"path_m", c.path_m},
+                 {"utility", utility},
+                 {"tier", tier[k]},
+                 {"particles", static_cast<double>(particles.size())},
+                 {"ray_cells", static_cast<double>(cells[k])}};
+      out.push_back(std::move(c));
+    }
+    return out;
+  }
+
+ private:
+  // Loop-closing and place-revisiting actions on the heaviest particle's trajectory.
+  template <class Add>
+  void AddRevisitingActions(const DecisionInput& in, const ParticleView& best, Add&& add) const {
+    const std::vector<const mapper::TrajectoryNode*> path = mapper::PathTo(best.node);
+    if (path.size() < 2) return;
+    std::vector<double> back(path.size(), 0.0);  // distance back along the trajectory
+    for (size_t t = path.size() - 1; t-- > 0;)
+      back[t] =
+          back[t + 1] + (path[t + 1]->pose().translation() - path[t]->pose().translation()).norm();
+    struct Place {
+      Eigen::Vector2i cell;
+      double heading, cost, back;
+    };
+    std::vector<Place> loops, revisits;
+    double next_revisit = o_.revisit_spacing_m;
+    for (size_t t = path.size(); t-- > 0;) {
+      const Pose2& p = path[t]->pose();
+      const Eigen::Vector2i cell = in.map->CellOf(p.translation());
+      if (!in.map->Inside(cell.x(), cell.y())) continue;
+      const double cost = in.wavefront->Cost(cell.x(), cell.y());
+      if (!std::isfinite(cost) || cost < 1.0 || !in.costmap->Traversable(cell.x(), cell.y()))
+        continue;
+      if (back[t] >= o_.loop_min_m && cost <= o_.loop_ratio * back[t])
+        loops.push_back({cell, p.theta, cost, back[t]});
+      else if (back[t] >= next_revisit) {
+        revisits.push_back({cell, p.theta, cost, back[t]});
+        next_revisit = back[t] + o_.revisit_spacing_m;
+      }
+    }
+    auto pick = [&](std::vector<Place>& places, int max, const std::string& type,
+                    std::vector<Eigen::Vector2d>& taken) {
+      std::stable_sort(places.begin(), places.end(),
+                       [](const Place& a, const Place& b) { return a.cost < b.cost; });
+      int n = 0;
+      for (const Place& pl : places) {
+        if (n >= max) break;
+        const Eigen::Vector2d c = in.map->Center(pl.cell.x(), pl.cell.y());
+        bool near = false;
+        for (const auto& q : taken) near = near || (q - c).norm() < 3.0;
+        if (near) continue;
+        taken.push_back(c);
+        add(type, -1, pl.cell, pl.heading, pl.cost);
+        ++n;
+      }
+    };
+    std::vector<Eigen::Vector2d> taken;
+    pick(loops, o_.max_loop_actions, "loop-closing", taken);
+    pick(revisits, o_.max_revisit_actions, "revisit", taken);
+  }
+
+  InformationGainOptions o_;
+  double timeout_;
+  bool full_;
+};
+
+}  // namespace
+
+std::unique_ptr<Strategy> MakeInformationGainMapStrategy(const InformationGainOptions& options,
+                                                         double progress_timeout_s) {
+  return std::make_unique<InformationGainStrategy>(options, progress_timeout_s, false);
+}
+
+std::unique_ptr<Strategy> MakeInformationGainStrategy(const InformationGainOptions& options,
+                                                      double progress_timeout_s) {
+  return std::make_unique<InformationGainStrategy>(options, progress_timeout_s, true);
+}
+
+}  // namespace rbpf::exploration

@@ -1,0 +1,206 @@
+#include "exploration/information_gain.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "mapper/options.h"
+#include "mapper/rbpf.h"
+#include "mapper/test_world.h"
+
+namespace rbpf::exploration {
+namespace {
+
+using mapper::Pose2;
+
+double H(double l) {
+  const double p = 1.0 / (1.0 + std::exp(-l));
+  return -(p * std::log2(p) + (1.0 - p) * std::log2(1.0 - p));
+}
+double L(double p) { return std::log(p / (1.0 - p)); }
+
+using Expected = std::map<std::pair<int, int>, std::pair<double, double>>;  // hits, misses
+
+// Sum over cells of H(l0) - H(clamp(l0 + hits l_hit + misses l_miss)), with exact entropies.
+double Reduction(const mapper::OccupancyGrid& g, const Expected& e) {
+  const auto& p = g.params();
+  double sum = 0.0;
+  for (const auto& [cell, hm] : e) {
+    const double l0 = g.At(cell.first, cell.second).log_odds / mapper::kLogOddsScale;
+    const double l1 =
+        std::clamp(l0 + hm.first * L(p.p_hit) + hm.second * L(p.p_miss), L(p.p_min), L(p.p_max));
+    sum += H(l0) - H(l1);
+  }
+  return sum;
+}
+
+mapper::OccupancyGrid PartlyMappedRoom() {
+  const mapper::MapperOptions o = mapper::LoadMapperOptions("", {});
+  mapper::OccupancyGrid g(mapper::GridParamsFrom(o));
+  // Only the left half of the test room was seen: the right is unknown.
+  testing::MapFromTruth(g, testing::TestRoom(), {Pose2{-3, 0, M_PI}, Pose2{-3, -2, 2.0}}, 30.0);
+  return g;
+}
+
+TEST(CellOverlay, EntropyReductionMatchesExactEntropies) {
+  const mapper::OccupancyGrid g = PartlyMappedRoom();
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<int> ci(-110, 110), cj(-90, 90);
+  std::uniform_real_distribution<double> w(0.0, 3.0);
+  CellOverlay overlay;
+  Expected e;
+  for (int k = 0; k < 40000; ++k) {  // enough to make the table grow
+    const int i = ci(rng), j = cj(rng);
+    const float h = static_cast<float>(k % 3 == 0 ? w(rng) : 0.0), m = static_cast<float>(w(rng));
+    overlay.Add(i, j, h, m);
+    e[{i, j}].first += h;
+    e[{i, j}].second += m;
+  }
+  EXPECT_EQ(overlay.size(), e.size());
+  const double exact = Reduction(g, e);
+  EXPECT_NEAR(overlay.EntropyReductionBits(g), exact, 1e-4 * e.size());
+  overlay.Clear();
+  EXPECT_EQ(overlay.size(), 0u);
+  EXPECT_EQ(overlay.EntropyReductionBits(g), 0.0);
+}
+
+// The traversal against brute force: each beam sampled every 0.2 mm, its cells in order, the
+// same rules (hit at the first occupied cell, survival through unknown cells).
+TEST(SimulateScans, MatchesABruteForceRayMarch) {
+  const mapper::OccupancyGrid g = PartlyMappedRoom();
+  InformationGainOptions o;
+  o.beams = 37;
+  SensorModel sensor;
+  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180 + 1e-3);
+  sensor.max_range_m = 6.0;
+  const std::vector<Pose2> poses = {{-2.0, 0.3, 0.1}, {0.5, -1.2, -0.4}, {2.0, 2.0, 2.5}};
+  CellOverlay overlay;
+  const long cells = SimulateScans(g, poses, sensor, o, &overlay);
+
+  const double res = g.resolution(), q = res / o.unknown_free_path_m;
+  Expected e;
+  long brute_cells = 0;
+  for (const Pose2& p : poses)
+    for (int b = 0; b < o.beams; ++b) {
+      const double a = p.theta + sensor.angles_rad[static_cast<size_t>(b * 180 / (o.beams - 1))];
+      const Eigen::Array2i start = g.WorldToCell(p.translation());
+      Eigen::Array2i last = start;
+      double survive = 1.0;
+      for (double t = 0.0; t <= sensor.max_range_m; t += 2e-4) {
+        const Eigen::Array2i c =
+            g.WorldToCell(p.translation() + t * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        if ((c == last).all()) continue;
+        last = c;
+        ++brute_cells;
+        const mapper::GridCell& cell = g.At(c);
+        auto& hm = e[{c.x(), c.y()}];
+        if (cell.known() && cell.occupied()) {
+          hm.first += survive;
+          break;
+        }
+        if (cell.known()) {
+          hm.second += survive;
+        } else {
+          hm.first += survive * q;
+          hm.second += survive * (1.0 - q);
+          survive *= 1.0 - q;
+          if (survive < 0.02) break;
+        }
+      }
+    }
+  // The march can miss a cell whose corner the beam clips within 0.2 mm: allow a few.
+  EXPECT_NEAR(static_cast<double>(cells), static_cast<double>(brute_cells), 0.002 * brute_cells);
+  EXPECT_NEAR(overlay.EntropyReductionBits(g), Reduction(g, e), 0.005 * Reduction(g, e));
+  EXPECT_GT(Reduction(g, e), 100.0);  // the unknown half holds information to gain
+}
+
+// One beam down a known-free corridor to a wall: every free cell gets one miss, the wall cell
+// one hit; the gain is the closed form sum of those updates' entropy drops.
+TEST(SimulateScans, OneBeamThroughKnownFreeCellsToAWall) {
+  const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {});
+  mapper::OccupancyGrid g(mapper::GridParamsFrom(mo));
+  const std::vector<testing::Segment> corridor = {{-1, -1, 5, -1}, {-1, 1, 5, 1}, {5, -1, 5, 1}};
+  testing::MapFromTruth(g, corridor, {Pose2{0.0, 0.0, 0.0}}, 30.0);
+  InformationGainOptions o;
+  o.beams = 1;
+  SensorModel sensor{{0.0}, 8.0};
+  CellOverlay overlay;
+  const Pose2 at{0.01, 0.01, 0.0};  // inside cell (0, 0), beam along the row j = 0
+  SimulateScans(g, {at}, sensor, o, &overlay);
+  Expected e;
+  int i = 1;
+  for (; !g.At(i, 0).occupied(); ++i) e[{i, 0}] = {0.0, 1.0};
+  e[{i, 0}] = {1.0, 0.0};
+  EXPECT_EQ(i, 100);  // the wall at x = 5 m
+  EXPECT_NEAR(overlay.EntropyReductionBits(g), Reduction(g, e), 1e-3);
+  EXPECT_EQ(overlay.size(), e.size());
+}
+
+TEST(InformationGain, WeightOrderedSubsetCoversTheMassHeaviestFirst) {
+  std::vector<ParticleView> ps(4);
+  const double w[] = {0.05, 0.5, 0.3, 0.15};
+  for (int k = 0; k < 4; ++k) ps[static_cast<size_t>(k)].weight = w[k];
+  InformationGainOptions o;
+  o.particle_mass = 0.9;
+  o.max_particles = 10;
+  const auto sub = WeightOrderedSubset(ps, o);
+  ASSERT_EQ(sub.size(), 3u);
+  EXPECT_NEAR(sub[0].weight, 0.5 / 0.95, 1e-12);
+  EXPECT_NEAR(sub[1].weight, 0.3 / 0.95, 1e-12);
+  EXPECT_NEAR(sub[2].weight, 0.15 / 0.95, 1e-12);
+  o.max_particles = 1;
+  ASSERT_EQ(WeightOrderedSubset(ps, o).size(), 1u);
+  EXPECT_EQ(WeightOrderedSubset(ps, o)[0].weight, 1.0);
+}
+
+TEST(InformationGain, ScanPosesEveryPathStepThenTheTurnAtTheGoal) {
+  InformationGainOptions o;
+  const auto along = ScanPosesAlong({{0, 0}, {2.5, 0}, {2.5, 1.0}}, o);
+  ASSERT_EQ(along.size(), 3u);  // at 1, 2 and 3 m of the 3.5 m path
+  EXPECT_NEAR(along[0].x, 1.0, 1e-12);
+  EXPECT_NEAR(along[1].x, 2.0, 1e-12);
+  EXPECT_NEAR(along[2].x, 2.5, 1e-12);
+  EXPECT_NEAR(along[2].y, 0.5, 1e-12);
+  EXPECT_NEAR(along[2].theta, M_PI / 2, 1e-12);
+  const auto turn = GoalTurnPoses(0.0, Pose2{1, 1, 1.2}, o);
+  ASSERT_EQ(turn.size(), 4u);  // arrival, then 1.2 rad in three steps of 0.4
+  EXPECT_NEAR(turn[0].theta, 0.0, 1e-12);
+  EXPECT_NEAR(turn[1].theta, 0.4, 1e-12);
+  EXPECT_NEAR(turn[3].theta, 1.2, 1e-12);
+}
+
+// Two particles whose maps disagree on where a wall is (x = 3 or 3.5 m) and agree on another
+// (x = -2 m), and whose paths differ by 0.1 m: looking at the disputed wall would tell them
+// apart (the trajectory entropy drops); looking at the agreed one tells nothing.
+TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
+  const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {});
+  auto world = [](double x) {
+    return std::vector<testing::Segment>{{x, -3, x, 3}, {-2, -3, -2, 3}};
+  };
+  mapper::OccupancyGrid ma(mapper::GridParamsFrom(mo)), mb(mapper::GridParamsFrom(mo));
+  testing::MapFromTruth(ma, world(3.0), {Pose2{0, 0, 0}, Pose2{0, 0, M_PI}}, 30.0);
+  testing::MapFromTruth(mb, world(3.5), {Pose2{0, 0, 0}, Pose2{0, 0, M_PI}}, 30.0);
+  auto path = [](double y) {
+    auto n0 = std::make_shared<const mapper::TrajectoryNode>(Pose2{0, y, 0}, 0, nullptr);
+    return std::make_shared<const mapper::TrajectoryNode>(Pose2{0.5, y, 0}, 1, n0);
+  };
+  const auto na = path(0.0), nb = path(0.1);
+  const std::vector<ParticleView> subset = {{&ma, 0.5, na->pose(), na.get()},
+                                            {&mb, 0.5, nb->pose(), nb.get()}};
+  SensorModel sensor;
+  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
+  sensor.max_range_m = 8.0;
+  const InformationGainOptions o;
+  const double disputed = TrajectoryGainBits(subset, na->pose(), {Pose2{0.5, 0, 0}}, sensor, mo, o);
+  const double agreed =
+      TrajectoryGainBits(subset, na->pose(), {Pose2{0.5, 0, M_PI}}, sensor, mo, o);
+  EXPECT_GT(disputed, 1.0);
+  EXPECT_NEAR(agreed, 0.0, 0.05);
+  // One particle: nothing to tell apart.
+  EXPECT_EQ(TrajectoryGainBits({subset[0]}, na->pose(), {Pose2{0.5, 0, 0}}, sensor, mo, o), 0.0);
+}
+
+}  // namespace
+}  // namespace rbpf::exploration
