@@ -17,10 +17,13 @@ namespace rbpf::exploration {
 
 namespace {
 
+// No slot: the key of cell (INT32_MIN, 0), which no map reaches.
 constexpr std::int64_t kEmpty = std::numeric_limits<std::int64_t>::min();
 
-std::int64_t Key(int i, int j) {
-  return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
+std::int64_t Key(int i, int j) {  // (i, j) packed without shifting a negative value
+  return static_cast<std::int64_t>(
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+      static_cast<std::uint32_t>(j));
 }
 
 std::uint64_t Hash(std::int64_t k) {
@@ -99,8 +102,9 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
   double sum = 0.0;
   for (std::uint32_t s : used_) {
     const Slot& slot = slots_[s];
-    const int i = static_cast<int>(slot.key >> 32);
-    const int j = static_cast<int>(static_cast<std::int32_t>(slot.key & 0xffffffff));
+    const std::uint64_t key = static_cast<std::uint64_t>(slot.key);
+    const int i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+    const int j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
     const double l0 = base.At(i, j).log_odds / mapper::kLogOddsScale;
     const double l1 = std::clamp(l0 + slot.hits * lh + slot.misses * lm, lmin, lmax);
     sum += EntropyOfLogOdds(l0) - EntropyOfLogOdds(l1);
