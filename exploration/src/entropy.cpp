@@ -15,10 +15,8 @@ const std::array<double, 256>& EntropyLut() {
   static const std::array<double, 256> lut = [] {
     std::array<double, 256> t{};
     for (int v = -128; v <= 127; ++v) {
-      const double p = 1.0 / (1.0 + std::exp(-v / mapper::kLogOddsScale));
-      double h = 0.0;
-      if (p > 0.0 && p < 1.0) h = -(p * std::log2(p) + (1.0 - p) * std::log2(1.0 - p));
-      t[static_cast<size_t>(v + 128)] = h;
+      t[static_cast<size_t>(v + 128)] =
+          BinaryEntropyBits(1.0 / (1.0 + std::exp(-v / mapper::kLogOddsScale)));
     }
     return t;
   }();
@@ -49,6 +47,10 @@ double RegionCells(const mapper::CellBox& region) {
 }
 
 }  // namespace
+
+double BinaryEntropyBits(double p) {
+  return p > 0.0 && p < 1.0 ? -(p * std::log2(p) + (1.0 - p) * std::log2(1.0 - p)) : 0.0;
+}
 
 double CellEntropyBits(std::int8_t log_odds) {
   return EntropyLut()[static_cast<size_t>(log_odds + 128)];
@@ -149,6 +151,35 @@ double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& l
     ++counted;
   }
   return counted ? sum / counted : 0.0;
+}
+
+std::vector<std::vector<mapper::Pose2>> PoseCloudsAtSteps(
+    const std::vector<const mapper::TrajectoryNode*>& leaves, int max_steps) {
+  std::vector<std::vector<const mapper::TrajectoryNode*>> paths;
+  size_t steps = 0;
+  for (const auto* leaf : leaves) {
+    paths.push_back(mapper::PathTo(leaf));
+    steps = std::max(steps, paths.back().size());
+  }
+  std::vector<std::vector<mapper::Pose2>> out;
+  if (steps == 0) return out;
+  const size_t stride =
+      (steps + static_cast<size_t>(max_steps) - 1) / static_cast<size_t>(max_steps);
+  for (size_t t = 0; t < steps; t += std::max<size_t>(1, stride)) {
+    std::vector<mapper::Pose2> at;
+    for (const auto& path : paths)
+      if (t < path.size()) at.push_back(path[t]->pose());
+    if (at.size() == leaves.size()) out.push_back(std::move(at));
+  }
+  return out;
+}
+
+double MeanPoseEntropyBits(const std::vector<std::vector<mapper::Pose2>>& clouds,
+                           const std::vector<double>& weights, const PoseEntropyFloor& floor) {
+  if (clouds.empty()) return 0.0;
+  double sum = 0.0;
+  for (const auto& at : clouds) sum += GaussianEntropyBits(PoseCovariance(at, weights, floor));
+  return sum / static_cast<double>(clouds.size());
 }
 
 std::vector<ParticleView> ViewOf(const mapper::RbpfSlam& slam) {

@@ -297,22 +297,23 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   // leg (to where the wavefront started, up to 1 m away) and 0.2 m more.
   Eigen::Vector2d goal_start(0.0, 0.0);
   double exempt_m = 0.6;
+  // The costmap cell under (x, y), or -1 where there is no map to say (then anything goes).
+  auto cell_at = [&](double x, double y) -> long {
+    const Costmap& cm = planner_->costmap();
+    if (!cm.map || cm.map->width == 0) return -1;
+    const Eigen::Vector2i c = cm.map->CellOf({x, y});
+    return cm.map->Inside(c.x(), c.y()) ? static_cast<long>(cm.map->Index(c.x(), c.y())) : -1;
+  };
   const std::function<bool(double, double)> free = [&](double x, double y) {
     if ((Eigen::Vector2d(x, y) - goal_start).norm() < exempt_m) return true;
-    const Costmap& cm = planner_->costmap();
-    if (!cm.map || cm.map->width == 0) return true;
-    const Eigen::Vector2i c = cm.map->CellOf({x, y});
-    if (!cm.map->Inside(c.x(), c.y())) return true;
-    return cm.Passable(c.x(), c.y());
+    const long i = cell_at(x, y);
+    return i < 0 || planner_->costmap().level[static_cast<size_t>(i)] != 0;  // passable
   };
   // The arc a command would drive must not touch a mapped wall (clearance >= radius), on the way
   // out of a tight spot too.
   const std::function<bool(double, double)> arc_free = [&](double x, double y) {
-    const Costmap& cm = planner_->costmap();
-    if (!cm.map || cm.map->width == 0) return true;
-    const Eigen::Vector2i c = cm.map->CellOf({x, y});
-    if (!cm.map->Inside(c.x(), c.y())) return true;
-    return cm.clearance_m[cm.map->Index(c.x(), c.y())] >= radius;
+    const long i = cell_at(x, y);
+    return i < 0 || planner_->costmap().clearance_m[static_cast<size_t>(i)] >= radius;
   };
   // Predicted map gain of each executed goal against the drop of the weighted map entropy
   // while it was pursued (from its decision to the next).

@@ -10,8 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-
-#include "mapper/scan_matcher.h"
+#include <optional>
 
 namespace rbpf::exploration {
 
@@ -43,8 +42,7 @@ double EntropyOfLogOdds(double l) {
     std::array<double, 1025> t{};
     for (size_t k = 0; k < t.size(); ++k) {
       const double x = -8.0 + static_cast<double>(k) / 64.0;
-      const double p = 1.0 / (1.0 + std::exp(-x));
-      t[k] = -(p * std::log2(p) + (1.0 - p) * std::log2(1.0 - p));
+      t[k] = BinaryEntropyBits(1.0 / (1.0 + std::exp(-x)));
     }
     return t;
   }();
@@ -240,75 +238,54 @@ std::vector<ParticleView> WeightOrderedSubset(const std::vector<ParticleView>& p
   return out;
 }
 
-namespace {
-
-// The subset's poses at evenly spaced filter steps (at most `max_steps`), [step][particle].
-std::vector<std::vector<Pose2>> PosesAtSteps(const std::vector<ParticleView>& subset,
-                                             int max_steps) {
-  std::vector<std::vector<const mapper::TrajectoryNode*>> paths;
-  size_t steps = 0;
-  for (const auto& p : subset) {
-    paths.push_back(mapper::PathTo(p.node));
-    steps = std::max(steps, paths.back().size());
+TrajectoryGain::TrajectoryGain(const std::vector<ParticleView>& subset, const Pose2& planned_on,
+                               const SensorModel& sensor, const mapper::MapperOptions& mapper,
+                               const InformationGainOptions& options)
+    : subset_(subset),
+      angles_(PickBeams(sensor, options.beams)),
+      max_range_m_(sensor.max_range_m),
+      ogain_(mapper.ogain),
+      matcher_(mapper) {
+  std::vector<const mapper::TrajectoryNode*> leaves;
+  for (const auto& p : subset_) {
+    weights_.push_back(p.weight);
+    leaves.push_back(p.node);
+    frames_.push_back(p.pose * planned_on.inverse());
   }
-  std::vector<std::vector<Pose2>> out;
-  if (steps == 0) return out;
-  const size_t stride =
-      (steps + static_cast<size_t>(max_steps) - 1) / static_cast<size_t>(max_steps);
-  for (size_t t = 0; t < steps; t += std::max<size_t>(1, stride)) {
-    std::vector<Pose2> at;
-    for (const auto& path : paths)
-      if (t < path.size()) at.push_back(path[t]->pose());
-    if (at.size() == subset.size()) out.push_back(std::move(at));
-  }
-  return out;
+  clouds_ = PoseCloudsAtSteps(leaves, options.trajectory_steps);
+  before_ = MeanPoseEntropyBits(clouds_, weights_, PoseEntropyFloor{});
 }
 
-double TrajectoryEntropyAt(const std::vector<std::vector<Pose2>>& steps,
-                           const std::vector<double>& w) {
-  if (steps.empty()) return 0.0;
-  double sum = 0.0;
-  for (const auto& at : steps)
-    sum += GaussianEntropyBits(PoseCovariance(at, w, PoseEntropyFloor{}));
-  return sum / static_cast<double>(steps.size());
-}
-
-}  // namespace
-
-double TrajectoryGainBits(const std::vector<ParticleView>& subset, const Pose2& planned_on,
-                          const std::vector<Pose2>& poses, const SensorModel& sensor,
-                          const mapper::MapperOptions& mapper,
-                          const InformationGainOptions& options) {
-  if (subset.size() < 2 || poses.empty()) return 0.0;
-  const mapper::ScanMatcher matcher(mapper);
-  const std::vector<std::vector<Pose2>> steps = PosesAtSteps(subset, options.trajectory_steps);
-  std::vector<double> w;
-  for (const auto& p : subset) w.push_back(p.weight);
-  const double before = TrajectoryEntropyAt(steps, w);
-  const std::vector<double> angles = PickBeams(sensor, options.beams);
-  std::vector<Pose2> frame;
-  for (const auto& p : subset) frame.push_back(p.pose * planned_on.inverse());
+double TrajectoryGain::Bits(const std::vector<Pose2>& poses) const {
+  if (subset_.size() < 2 || poses.empty()) return 0.0;
   double after = 0.0;
-  for (size_t j = 0; j < subset.size(); ++j) {
+  for (size_t j = 0; j < subset_.size(); ++j) {
     std::vector<std::vector<Eigen::Vector2f>> z;  // the scans particle j's map would give
     for (const Pose2& x : poses)
-      z.push_back(SimulatedHits(*subset[j].map, frame[j] * x, angles, sensor.max_range_m));
-    std::vector<double> lw(subset.size(), 0.0);
+      z.push_back(SimulatedHits(*subset_[j].map, frames_[j] * x, angles_, max_range_m_));
+    std::vector<double> lw(subset_.size(), 0.0);
     double max_lw = -std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < subset.size(); ++i) {
+    for (size_t i = 0; i < subset_.size(); ++i) {
       double ll = 0.0;
       for (size_t k = 0; k < poses.size(); ++k)
         if (!z[k].empty())
-          ll += matcher.Evaluate(*subset[i].map, frame[i] * poses[k], z[k]).log_likelihood;
-      lw[i] = std::log(w[i]) + ll / mapper.ogain;
+          ll += matcher_.Evaluate(*subset_[i].map, frames_[i] * poses[k], z[k]).log_likelihood;
+      lw[i] = std::log(weights_[i]) + ll / ogain_;
       max_lw = std::max(max_lw, lw[i]);
     }
     double sum = 0.0;
     for (double& x : lw) sum += (x = std::exp(x - max_lw));
     for (double& x : lw) x /= sum;
-    after += w[j] * TrajectoryEntropyAt(steps, lw);
+    after += weights_[j] * MeanPoseEntropyBits(clouds_, lw, PoseEntropyFloor{});
   }
-  return before - after;
+  return before_ - after;
+}
+
+double TrajectoryGainBits(const std::vector<ParticleView>& subset, const Pose2& planned_on,
+                          const std::vector<Pose2>& poses, const SensorModel& sensor,
+                          const mapper::MapperOptions& mapper,
+                          const InformationGainOptions& options) {
+  return TrajectoryGain(subset, planned_on, sensor, mapper, options).Bits(poses);
 }
 
 std::vector<Pose2> GoalTurnPoses(double arrival_heading, const Pose2& goal,
@@ -341,14 +318,7 @@ class InformationGainStrategy : public Strategy {
     std::vector<Action> actions;
     auto add = [&](const std::string& type, int frontier, const Eigen::Vector2i& cell,
                    double heading, double cost) {
-      Action a;
-      a.c.type = type;
-      a.c.frontier = frontier;
-      a.c.goal_cell = cell;
-      const Eigen::Vector2d p = in.map->Center(cell.x(), cell.y());
-      a.c.goal = {p.x(), p.y(), heading};
-      a.c.path_m = cost;
-      actions.push_back(std::move(a));
+      actions.push_back({CandidateAt(*in.map, type, frontier, cell, heading, cost), {}, {}});
     };
     // Exploratory actions: each reachable frontier's goal cells (nearest and centroid).
     for (size_t f = 0; f < in.frontiers->size(); ++f) {
@@ -389,6 +359,9 @@ class InformationGainStrategy : public Strategy {
     const mapper::MapperOptions* mapper = in.filter ? in.filter->mapper : nullptr;
     // Between decisions the loop only asks whether the goal's frontier is still there: no gains.
     const int tiers = in.ranking_only ? 0 : 2;
+    std::optional<TrajectoryGain> trajectory;
+    if (full_ && mapper && tiers > 0 && !particles.empty())
+      trajectory.emplace(particles, planned_on, sensor, *mapper, o_);
     std::vector<double> gain(actions.size(), 0.0), traj(actions.size(), 0.0);
     std::vector<int> tier(actions.size(), 0);
     std::vector<long> cells(actions.size(), 0);
@@ -415,8 +388,7 @@ class InformationGainStrategy : public Strategy {
             c += SimulateScans(*p.map, local, sensor, o_, &overlay);
             g += p.weight * overlay.EntropyReductionBits(*p.map);
           }
-          if (full_ && t == 2 && mapper)
-            traj[k] = TrajectoryGainBits(particles, planned_on, poses, sensor, *mapper, o_);
+          if (trajectory && t == 2) traj[k] = trajectory->Bits(poses);
           gain[k] = g;
           cells[k] = c;
           tier[k] = t;

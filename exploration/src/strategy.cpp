@@ -4,18 +4,24 @@
 
 namespace rbpf::exploration {
 
+Candidate CandidateAt(const MapSnapshot& map, const std::string& type, int frontier,
+                      const Eigen::Vector2i& cell, double heading, double cost) {
+  Candidate c;
+  c.type = type;
+  c.frontier = frontier;
+  c.goal_cell = cell;
+  const Eigen::Vector2d p = map.Center(cell.x(), cell.y());
+  c.goal = {p.x(), p.y(), heading};
+  c.path_m = cost;
+  return c;
+}
+
 namespace {
 
 Candidate FromFrontier(const DecisionInput& in, int index, const Eigen::Vector2i& cell,
                        double cost) {
   const Frontier& f = (*in.frontiers)[static_cast<size_t>(index)];
-  Candidate c;
-  c.frontier = index;
-  c.goal_cell = cell;
-  const Eigen::Vector2d p = in.map->Center(cell.x(), cell.y());
-  c.goal = {p.x(), p.y(), f.heading};
-  c.path_m = cost;
-  return c;
+  return CandidateAt(*in.map, "frontier", index, cell, f.heading, cost);
 }
 
 class FrontierStrategy : public Strategy {

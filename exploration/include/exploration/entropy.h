@@ -9,6 +9,9 @@
 
 namespace rbpf::exploration {
 
+// Binary entropy -p log2 p - (1 - p) log2 (1 - p), in bits (0 at p = 0 or 1).
+double BinaryEntropyBits(double p);
+
 // Binary entropy of one cell, in bits, from its quantized log-odds.
 double CellEntropyBits(std::int8_t log_odds);
 
@@ -52,6 +55,15 @@ double GaussianEntropyBits(const Eigen::Matrix3d& cov);
 // newest node. Cost: one walk of each particle's path, O(particles x steps).
 double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& leaves,
                              const std::vector<double>& weights, const PoseEntropyFloor& floor);
+
+// The same quantity in the form that is re-evaluated under other weights (the trajectory term of
+// the information-gain planner): the particles' poses at evenly spaced filter steps, at most
+// `max_steps` of them, [step][particle] ...
+std::vector<std::vector<mapper::Pose2>> PoseCloudsAtSteps(
+    const std::vector<const mapper::TrajectoryNode*>& leaves, int max_steps);
+// ... and the mean over those steps of the entropy of the weighted Gaussian fit.
+double MeanPoseEntropyBits(const std::vector<std::vector<mapper::Pose2>>& clouds,
+                           const std::vector<double>& weights, const PoseEntropyFloor& floor);
 
 // What exploration sees of the filter: per particle its map, normalized weight, newest pose and
 // newest trajectory node (its whole path through the shared tree).

@@ -8,6 +8,7 @@
 #include "exploration/entropy.h"
 #include "exploration/strategy.h"
 #include "mapper/occupancy_grid.h"
+#include "mapper/scan_matcher.h"
 
 namespace rbpf::exploration {
 
@@ -98,11 +99,28 @@ std::unique_ptr<Strategy> MakeInformationGainMapStrategy(const InformationGainOp
 // into unknown space tells nothing about the pose); every particle i is re-weighted by the
 // likelihood of those endpoints in its own map at its own version of the path,
 // w'_i ∝ w_i p(z_j | m_i, x_i)^(1/ogain) (the mapper's tempered likelihood field); the gain is
-// H(x_{1:t}; w) - sum_j w_j H(x_{1:t}; w'^(j)), the trajectory entropy (TrajectoryEntropyBits,
-// on at most trajectory_steps evenly spaced steps) before and expected after. This is what makes
-// closing a loop worth something: where particles' maps disagree, the observation tells them
-// apart. Cost: subset^2 x scans x beams likelihood evaluations plus subset x scans ray casts.
-// `poses`: the action's scan poses in the frame of `planned_on` (the heaviest particle's pose).
+// H(x_{1:t}; w) - sum_j w_j H(x_{1:t}; w'^(j)), the trajectory entropy (MeanPoseEntropyBits
+// on PoseCloudsAtSteps: at most trajectory_steps evenly spaced steps) before and expected after.
+// This is what makes closing a loop worth something: where particles' maps disagree, the
+// observation tells them apart. Cost: subset^2 x scans x beams likelihood evaluations plus subset x
+// scans ray casts. `poses`: the action's scan poses in the frame of `planned_on` (the heaviest
+// particle's pose). What does not depend on the action (the pose clouds, the entropy before, the
+// frames, the likelihood model) is prepared once per decision by the constructor.
+class TrajectoryGain {
+ public:
+  TrajectoryGain(const std::vector<ParticleView>& subset, const Pose2& planned_on,
+                 const SensorModel& sensor, const mapper::MapperOptions& mapper,
+                 const InformationGainOptions& options);
+  double Bits(const std::vector<Pose2>& poses) const;
+
+ private:
+  std::vector<ParticleView> subset_;
+  std::vector<double> weights_, angles_;
+  std::vector<Pose2> frames_;
+  std::vector<std::vector<Pose2>> clouds_;
+  double before_ = 0.0, max_range_m_, ogain_;
+  mapper::ScanMatcher matcher_;
+};
 double TrajectoryGainBits(const std::vector<ParticleView>& subset, const Pose2& planned_on,
                           const std::vector<Pose2>& poses, const SensorModel& sensor,
                           const mapper::MapperOptions& mapper,

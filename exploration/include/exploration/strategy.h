@@ -23,6 +23,10 @@ struct Candidate {
   std::vector<std::pair<std::string, double>> terms;
 };
 
+// A candidate at a goal cell of `map`: goal at the cell centre with `heading`, path cost `cost`.
+Candidate CandidateAt(const MapSnapshot& map, const std::string& type, int frontier,
+                      const Eigen::Vector2i& cell, double heading, double cost);
+
 // The laser as the planner models it for simulated observations.
 struct SensorModel {
   std::vector<double> angles_rad;  // beam directions in the robot frame
