@@ -24,9 +24,28 @@ endif()
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
+# The version recorded in every study run: the project version and the commit it was built from
+# (refreshed when HEAD moves).
+set(RBPF_VERSION "${PROJECT_VERSION}")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=10 HEAD
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE rbpf_commit
+    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rbpf_git_rc)
+  if(rbpf_git_rc EQUAL 0 AND rbpf_commit)
+    set(RBPF_VERSION "${PROJECT_VERSION}+g${rbpf_commit}")
+  endif()
+  foreach(f .git/HEAD .git/logs/HEAD)
+    if(EXISTS "${PROJECT_SOURCE_DIR}/${f}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${f}")
+    endif()
+  endforeach()
+endif()
+
 add_subdirectory(mapper)
 add_subdirectory(sim)
 add_subdirectory(exploration)
+add_subdirectory(study)
 add_subdirectory(apps)
 
 if(RBPF_BUILD_TESTS)

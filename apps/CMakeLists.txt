@@ -16,3 +16,9 @@ target_link_libraries(rbpf-make-worlds PRIVATE rbpf_cli rbpf::sim rbpf_warnings)
 
 add_executable(rbpf-explore rbpf_explore.cpp)
 target_link_libraries(rbpf-explore PRIVATE rbpf_cli rbpf::exploration rbpf_warnings)
+
+add_executable(rbpf-study rbpf_study.cpp)
+target_compile_definitions(rbpf-study PRIVATE RBPF_VERSION="${RBPF_VERSION}")
+target_link_libraries(rbpf-study PRIVATE rbpf_cli rbpf::study rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings)
+# rbpf-study runs rbpf-explore from its own folder.
+add_dependencies(rbpf-study rbpf-explore)

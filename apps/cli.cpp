@@ -14,12 +14,16 @@ namespace rbpf::apps {
 using mapper::InputError;
 
 Args::Args(int argc, char** argv, const std::vector<std::string>& value_flags,
-           const std::vector<std::string>& switch_flags) {
+           const std::vector<std::string>& switch_flags, bool positionals, int first) {
   auto is = [](const std::vector<std::string>& v, const std::string& s) {
     return std::find(v.begin(), v.end(), s) != v.end();
   };
-  for (int i = 1; i < argc; ++i) {
+  for (int i = first; i < argc; ++i) {
     std::string a = argv[i];
+    if (positionals && (a.empty() || a[0] != '-')) {
+      positional_.push_back(a);
+      continue;
+    }
     std::string value;
     bool has_value = false;
     const auto eq = a.find('=');
@@ -67,20 +71,30 @@ Progress::Progress(std::string label)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-void Progress::Update(double fraction, const std::string& detail) {
+void Progress::Update(double fraction, const std::string& detail, double eta_s) {
   if (!tty_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_ < std::chrono::milliseconds(100)) return;
   last_ = now;
   fraction = std::clamp(fraction, 0.0, 1.0);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double eta = fraction > 1e-3 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  const double eta = eta_s >= 0.0      ? eta_s
+                     : fraction > 1e-3 ? elapsed * (1.0 - fraction) / fraction
+                                       : 0.0;
   const int width = 30, filled = static_cast<int>(fraction * width);
   std::fprintf(stderr, "\r%s [%s%s] %3.0f%%  %s  ETA %.0fs   ", label_.c_str(),
                std::string(static_cast<size_t>(filled), '#').c_str(),
                std::string(static_cast<size_t>(width - filled), '.').c_str(), 100.0 * fraction,
                detail.c_str(), eta);
   std::fflush(stderr);
+}
+
+void Progress::Line(const std::string& text) {
+  if (tty_) std::fprintf(stderr, "\r\033[K");
+  std::fflush(stderr);
+  std::printf("%s\n", text.c_str());
+  std::fflush(stdout);
+  last_ = start_;  // redraw at the next Update
 }
 
 void Progress::Finish() {

@@ -10,25 +10,31 @@
 
 namespace rbpf::apps {
 
-// Minimal flag parser for the thin mains: --name value, --name=value, repeated flags, switches.
-// Unknown flags and missing values are usage errors (exit code 2).
+// Minimal flag parser for the thin mains: --name value, --name=value, repeated flags, switches,
+// and (when allowed) positional arguments from argv[first] on. Unknown flags, missing values and
+// unexpected positional arguments are usage errors (exit code 2).
 class Args {
  public:
   Args(int argc, char** argv, const std::vector<std::string>& value_flags,
-       const std::vector<std::string>& switch_flags);
+       const std::vector<std::string>& switch_flags, bool positionals = false, int first = 1);
   bool Has(const std::string& flag) const;
+  const std::vector<std::string>& positional() const { return positional_; }
   std::string Get(const std::string& flag, const std::string& fallback = "") const;
   std::vector<std::string> GetAll(const std::string& flag) const;
 
  private:
   std::vector<std::pair<std::string, std::string>> values_;
+  std::vector<std::string> positional_;
 };
 
 // A progress bar on stderr, drawn only when stderr is a terminal; at most ~10 redraws/s.
 class Progress {
  public:
   explicit Progress(std::string label);
-  void Update(double fraction, const std::string& detail);
+  // eta_s < 0: estimated from the elapsed time and the fraction done.
+  void Update(double fraction, const std::string& detail, double eta_s = -1.0);
+  // Prints one line on stdout above the bar (the bar is redrawn by the next Update).
+  void Line(const std::string& text);
   void Finish();
 
  private:

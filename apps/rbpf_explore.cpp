@@ -46,15 +46,8 @@ int Run(int argc, char** argv) {
   }
   if (!args.Has("--world") || !args.Has("--out"))
     throw mapper::InputError(std::string("usage: --world and --out are required\n") + kUsage);
-  std::vector<std::string> world_sets, mapper_sets, explore_sets;
-  for (const auto& s : args.GetAll("--set")) {
-    if (s.rfind("mapper.", 0) == 0)
-      mapper_sets.push_back(s.substr(7));
-    else if (s.rfind("explore.", 0) == 0)
-      explore_sets.push_back(s.substr(8));
-    else
-      world_sets.push_back(s);
-  }
+  exploration::SetAssignments sets = exploration::RouteSetAssignments(args.GetAll("--set"));
+  std::vector<std::string>& explore_sets = sets.explore;
   if (args.Has("--strategy")) explore_sets.push_back("strategy=" + args.Get("--strategy"));
   if (args.Has("--max-distance"))
     explore_sets.push_back("maxDistance=" + args.Get("--max-distance"));
@@ -62,8 +55,8 @@ int Run(int argc, char** argv) {
   const exploration::ExplorerOptions options =
       exploration::LoadExplorerOptions(args.Get("--config"), explore_sets);
   const mapper::MapperOptions mapper =
-      exploration::LoadExplorationMapperOptions(args.Get("--mapper-config"), mapper_sets);
-  const sim::World world = sim::LoadWorld(args.Get("--world"), world_sets);
+      exploration::LoadExplorationMapperOptions(args.Get("--mapper-config"), sets.mapper);
+  const sim::World world = sim::LoadWorld(args.Get("--world"), sets.world);
   const std::uint64_t seed =
       args.Has("--seed") ? ParseSeed(args.Get("--seed")) : world.options().seed;
   const std::string out = args.Get("--out");

@@ -160,6 +160,19 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   return o;
 }
 
+SetAssignments RouteSetAssignments(const std::vector<std::string>& sets) {
+  SetAssignments out;
+  for (const auto& s : sets) {
+    if (s.rfind("mapper.", 0) == 0)
+      out.mapper.push_back(s.substr(7));
+    else if (s.rfind("explore.", 0) == 0)
+      out.explore.push_back(s.substr(8));
+    else
+      out.world.push_back(s);
+  }
+  return out;
+}
+
 std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& o) {
   if (o.strategy == "frontier") return MakeFrontierStrategy(o.progress_timeout_s);
   if (o.strategy == "explore-lite") return MakeExploreLiteStrategy(o.explore_lite);

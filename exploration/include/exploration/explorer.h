@@ -38,6 +38,13 @@ mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_pat
 // Defaults + config file + "KEY=VALUE" overrides; InputError on unknown keys or bad values.
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                                     const std::vector<std::string>& sets);
+// rbpf-explore's --set routing: "mapper.KEY=V" sets a mapper key, "explore.KEY=V" a loop key,
+// any other "KEY=V" a world key (the prefixes are removed).
+struct SetAssignments {
+  std::vector<std::string> world, mapper, explore;
+};
+SetAssignments RouteSetAssignments(const std::vector<std::string>& sets);
+
 // Spearman's rank correlation of (x, y) pairs, ties ranked by their mean rank; NaN for fewer than
 // three pairs or a constant variable.
 double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs);

@@ -1,0 +1,283 @@
+// The study runner: rbpf-explore processes in parallel, each run committed by one rename.
+#include "study/runner.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "mapper/error.h"
+#include "mapper/map_io.h"
+
+namespace rbpf::study {
+namespace {
+
+using mapper::InputError;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(15);
+  s << v;
+  return s.str();
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string LastLine(const std::string& text) {
+  size_t end = text.find_last_not_of("\r\n");
+  if (end == std::string::npos) return "";
+  const size_t start = text.find_last_of("\r\n", end);
+  return text.substr(start == std::string::npos ? 0 : start + 1,
+                     end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+// True when OUT/runs/<id>/ holds a finished run with the same parameters.
+bool Finished(const fs::path& dir, const StudyRun& run) {
+  const fs::path json = dir / "run.json";
+  if (!fs::is_regular_file(json) || !fs::is_regular_file(dir / "summary.json")) return false;
+  try {
+    const YAML::Node n = YAML::LoadFile(json.string());
+    return n["fingerprint"] && n["fingerprint"].Scalar() == RunFingerprint(run);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+struct Child {
+  StudyRun run;
+  fs::path tmp;
+  Clock::time_point start;
+};
+
+pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args, const fs::path& log,
+            int threads) {
+  std::vector<std::string> argv_s = {explorer};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : argv_s) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  const std::string threads_s = std::to_string(threads);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid != 0) return pid;  // parent (or -1)
+  // Child: die with the runner; stdout and stderr into the run's log.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(128 + SIGKILL);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  const int devnull = open("/dev/null", O_RDONLY);
+  if (devnull >= 0) dup2(devnull, STDIN_FILENO);
+  setenv("OMP_NUM_THREADS", threads_s.c_str(), 1);
+  execv(explorer.c_str(), argv.data());
+  std::fprintf(stderr, "rbpf-study: cannot run %s\n", explorer.c_str());
+  _exit(127);
+}
+
+}  // namespace
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          out += b;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string RunFingerprint(const StudyRun& r) {
+  std::string f = r.world + "|" + r.label + "|" + r.strategy + "|" + std::to_string(r.seed) + "|" +
+                  Num(r.max_distance_m) + "|" + Num(r.max_time_s);
+  for (const auto& s : r.sets) f += "|" + s;
+  return f;
+}
+
+std::string RunJson(const Study& study, const StudyRun& r, const RunOutcome& o,
+                    const std::string& machine, const std::string& version) {
+  std::string sets = "[";
+  for (size_t i = 0; i < r.sets.size(); ++i) sets += (i ? ", " : "") + JsonString(r.sets[i]);
+  sets += "]";
+  return "{\"id\": " + JsonString(r.id) + ", \"study\": " + JsonString(study.name) +
+         ", \"world\": " + JsonString(r.world) + ", \"label\": " + JsonString(r.label) +
+         ", \"strategy\": " + JsonString(r.strategy) + ", \"seed\": " + std::to_string(r.seed) +
+         ", \"max_distance_m\": " + Num(r.max_distance_m) +
+         ", \"max_time_s\": " + Num(r.max_time_s) + ", \"sets\": " + sets +
+         ", \"exit_code\": " + std::to_string(o.exit_code) + ", \"wall_s\": " + Num(o.wall_s) +
+         ", \"machine\": " + JsonString(machine) + ", \"version\": " + JsonString(version) +
+         ", \"fingerprint\": " + JsonString(RunFingerprint(r)) + "}\n";
+}
+
+std::string MachineDescription() {
+  std::string model = "unknown CPU";
+  {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("model name", 0) == 0) {
+        const auto colon = line.find(':');
+        if (colon != std::string::npos) model = line.substr(line.find_first_not_of(' ', colon + 1));
+        break;
+      }
+  }
+  std::string os = "Linux";
+  {
+    std::ifstream in("/etc/os-release");
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("PRETTY_NAME=", 0) == 0) {
+        os = line.substr(12);
+        os.erase(std::remove(os.begin(), os.end(), '"'), os.end());
+      }
+  }
+  return model + ", " + std::to_string(std::max(1u, std::thread::hardware_concurrency())) +
+         " cores, " + os;
+}
+
+RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
+                      const RunnerOptions& options,
+                      const std::function<void(const RunnerStatus&)>& on_status,
+                      const std::function<void(const StudyRun&, const RunOutcome&)>& on_finish) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : cores;
+  const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
+  if (access(options.explorer.c_str(), X_OK) != 0)
+    throw InputError(options.explorer + ": rbpf-explore not found or not executable");
+  const fs::path out(options.out_dir);
+  const fs::path runs_dir = out / "runs", failed_dir = out / "failed";
+  std::error_code ec;
+  fs::create_directories(runs_dir, ec);
+  fs::create_directories(failed_dir, ec);
+  if (!fs::is_directory(runs_dir) || !fs::is_directory(failed_dir))
+    throw InputError(options.out_dir + ": cannot create the study's output folders");
+  mapper::WriteFileAtomic((out / "study.yaml").string(), ReadFile(study.path));
+
+  // Leftovers of interrupted invocations: their runs were never committed.
+  for (const auto& e : fs::directory_iterator(runs_dir))
+    if (e.path().filename().string().rfind(".tmp.", 0) == 0) fs::remove_all(e.path(), ec);
+
+  const std::string machine = MachineDescription();
+  RunnerStatus st;
+  st.total = runs.size();
+  std::vector<StudyRun> pending;
+  for (const auto& r : runs) {
+    if (Finished(runs_dir / r.id, r))
+      ++st.skipped;
+    else
+      pending.push_back(r);
+  }
+  std::reverse(pending.begin(), pending.end());  // pop_back takes them in study order
+  const auto t0 = Clock::now();
+  double finished_wall = 0.0;
+  std::map<pid_t, Child> children;
+  auto status = [&] {
+    st.running = children.size();
+    st.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const size_t finished = st.done + st.failed;
+    if (finished > 0) {
+      const double mean = finished_wall / static_cast<double>(finished);
+      st.eta_s = mean * (static_cast<double>(pending.size()) + 0.5 * st.running) / jobs;
+    }
+    if (on_status) on_status(st);
+  };
+  auto last_status = Clock::now();
+  while (!pending.empty() || !children.empty()) {
+    while (static_cast<int>(children.size()) < jobs && !pending.empty()) {
+      StudyRun r = std::move(pending.back());
+      pending.pop_back();
+      const fs::path tmp = runs_dir / (".tmp." + r.id + "." + std::to_string(getpid()));
+      fs::remove_all(tmp, ec);
+      fs::create_directories(tmp, ec);
+      if (!fs::is_directory(tmp)) throw InputError(tmp.string() + ": cannot create run folder");
+      std::vector<std::string> args = r.ExploreArgs(tmp.string());
+      args.insert(args.end() - 2, {"--set", "mapper.threads=" + std::to_string(threads)});
+      const pid_t pid = Spawn(options.explorer, args, tmp / "log.txt", threads);
+      if (pid < 0) throw std::runtime_error("fork failed");
+      children[pid] = Child{std::move(r), tmp, Clock::now()};
+    }
+    int wstatus = 0;
+    const pid_t pid = waitpid(-1, &wstatus, WNOHANG);
+    if (pid <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (Clock::now() - last_status > std::chrono::milliseconds(200)) {
+        last_status = Clock::now();
+        status();
+      }
+      continue;
+    }
+    const auto it = children.find(pid);
+    if (it == children.end()) continue;
+    Child c = std::move(it->second);
+    children.erase(it);
+    RunOutcome o;
+    o.wall_s = std::chrono::duration<double>(Clock::now() - c.start).count();
+    o.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+    o.ok = o.exit_code == 0 && fs::is_regular_file(c.tmp / "summary.json");
+    const fs::path final_dir = runs_dir / c.run.id;
+    const fs::path failed_log = failed_dir / (c.run.id + ".log");
+    if (o.ok) {
+      mapper::WriteFileAtomic((c.tmp / "run.json").string(),
+                              RunJson(study, c.run, o, machine, options.version));
+      fs::remove_all(final_dir, ec);  // a stale run of changed parameters
+      fs::rename(c.tmp, final_dir, ec);
+      if (ec) throw InputError(final_dir.string() + ": cannot commit the run: " + ec.message());
+      fs::remove(failed_log, ec);
+      ++st.done;
+    } else {
+      const std::string log = ReadFile((c.tmp / "log.txt").string());
+      o.message = LastLine(log);
+      if (o.exit_code == 0) o.message = "exited 0 without writing summary.json";
+      mapper::WriteFileAtomic(failed_log.string(), log + "\n[rbpf-study] exit code " +
+                                                       std::to_string(o.exit_code) + "\n");
+      fs::remove_all(c.tmp, ec);
+      ++st.failed;
+    }
+    finished_wall += o.wall_s;
+    if (on_finish) on_finish(c.run, o);
+    status();
+  }
+  status();
+  return st;
+}
+
+}  // namespace rbpf::study
