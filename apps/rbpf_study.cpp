@@ -78,11 +78,14 @@ int Run(const apps::Args& args) {
               args.Has("--shard") ? (", shard " + args.Get("--shard")).c_str() : "", o.jobs);
   std::fflush(stdout);
   apps::Progress progress("rbpf-study");
-  size_t finished = 0, skipped = 0;
+  size_t finished = 0, skipped = 0, failed = 0;
+  double eta_s = -1.0;
   const study::RunnerStatus st = study::RunStudy(
       s, runs, o,
       [&](const study::RunnerStatus& x) {
         skipped = x.skipped;
+        failed = x.failed;
+        eta_s = x.eta_s;
         const size_t settled = x.skipped + x.done + x.failed;
         char b[160];
         std::snprintf(b, sizeof b, "%zu/%zu done, %zu running, %zu failed, %s elapsed", settled,
@@ -105,8 +108,9 @@ int Run(const apps::Args& args) {
           } catch (const std::exception&) {
             detail = "finished";
           }
-          std::snprintf(b, sizeof b, "[%zu/%zu] %s: %s (%.0f s)", skipped + finished, runs.size(),
-                        r.id.c_str(), detail.c_str(), out.wall_s);
+          std::snprintf(b, sizeof b, "[%zu/%zu] %s: %s (%.0f s; %zu failed so far, ETA %s)",
+                        skipped + finished, runs.size(), r.id.c_str(), detail.c_str(), out.wall_s,
+                        failed, Clock(eta_s).c_str());
         } else {
           std::snprintf(b, sizeof b, "[%zu/%zu] %s: FAILED (exit %d): %s", skipped + finished,
                         runs.size(), r.id.c_str(), out.exit_code, out.message.c_str());

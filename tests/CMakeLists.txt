@@ -94,3 +94,30 @@ if(RBPF_BUILD_BENCHMARKS)
   target_compile_definitions(exploration_bench PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(exploration_bench PRIVATE rbpf::exploration benchmark::benchmark_main)
 endif()
+
+add_executable(study_tests study/stats_test.cpp study/study_test.cpp study/runner_test.cpp
+  study/report_test.cpp)
+target_include_directories(study_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(study_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RBPF_EXPLORE_BIN="$<TARGET_FILE:rbpf-explore>")
+target_link_libraries(study_tests PRIVATE rbpf::study rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings
+  GTest::gtest_main)
+add_dependencies(study_tests rbpf-explore)
+gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+# rbpf-study: a bad study file is one clear line and exit code 2, before any run starts.
+set(studies ${CMAKE_CURRENT_SOURCE_DIR}/data/studies)
+rbpf_app_test(apps.study_unknown_world 2 "unknown_world.yaml:3: unknown world 'atlantis'"
+  $<TARGET_FILE:rbpf-study> run ${studies}/unknown_world.yaml --out ${bin}/study_bad)
+rbpf_app_test(apps.study_unknown_strategy 2 "unknown strategy 'magic'"
+  $<TARGET_FILE:rbpf-study> run ${studies}/unknown_strategy.yaml --out ${bin}/study_bad)
+rbpf_app_test(apps.study_unknown_key 2 "unknown_key.yaml:5: unknown key 'seed'"
+  $<TARGET_FILE:rbpf-study> run ${studies}/unknown_key.yaml --out ${bin}/study_bad)
+rbpf_app_test(apps.study_empty 2 "empty.yaml: key 'seeds' is empty: the study has no runs"
+  $<TARGET_FILE:rbpf-study> run ${studies}/empty.yaml --out ${bin}/study_bad)
+rbpf_app_test(apps.study_bad_shard 2 "--shard 3/2: expected K/N"
+  $<TARGET_FILE:rbpf-study> run ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --shard 3/2 --out ${bin}/study_bad)
+rbpf_app_test(apps.study_list 0 "tiny.frontier.s1"
+  $<TARGET_FILE:rbpf-study> list ${PROJECT_SOURCE_DIR}/studies/smoke.yaml)
+rbpf_app_test(apps.study_report_nothing 2 "no finished runs"
+  $<TARGET_FILE:rbpf-study> report ${studies} --out ${bin}/study_report_bad)

@@ -273,8 +273,8 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
       ++st.failed;
     }
     finished_wall += o.wall_s;
-    if (on_finish) on_finish(c.run, o);
     status();
+    if (on_finish) on_finish(c.run, o);
   }
   status();
   return st;
