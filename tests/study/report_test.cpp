@@ -117,6 +117,17 @@ TEST(SmokeStudy, ReportMatchesTheRunFolders) {
     }
   EXPECT_NE(md.find("| tiny | ig-map |"), std::string::npos);  // paired against frontier
 
+  // Reproducible whatever the parallelism: one job with all mapper threads gives the same
+  // entropy.csv and map.pgm byte for byte.
+  RunnerOptions serial = o;
+  serial.out_dir = (dir / "serial").string();
+  serial.jobs = 1;
+  ASSERT_EQ(RunStudy(s, s.runs, serial, nullptr, nullptr).done, s.runs.size());
+  for (const auto& r : s.runs)
+    for (const char* f : {"entropy.csv", "map.pgm"})
+      EXPECT_EQ(ReadText(dir / "out/runs" / r.id / f), ReadText(dir / "serial/runs" / r.id / f))
+          << r.id << " " << f;
+
   if (!plotted) GTEST_SKIP() << "gnuplot not installed: no plots to check";
   for (const std::string png : {"coverage_tiny.png", "coverage_unreachable.png", "entropy_tiny.png",
                                 "entropy_unreachable.png", "distance_to_95.png"}) {
