@@ -47,6 +47,26 @@ TEST(OccupancyGrid, GrowsInEveryDirection) {
   EXPECT_FALSE(g.At(g.WorldToCell({-200.0, 300.0})).known());  // outside: unknown, no allocation
 }
 
+TEST(OccupancyGrid, ForEachTileAtNamesEachTilesFirstCellAlsoBelowZero) {
+  OccupancyGrid g(Params());
+  g.IntegrateScan({0.0, 0.0}, {{-4.0, -3.0}, {5.0, 2.0}}, {true, true});
+  // Brute force: the cell (x0 + i, y0 + j) read through At() is the tile's cell (i, j).
+  size_t tiles = 0;
+  bool negative = false;
+  g.ForEachTileAt([&](const Tile* t, int x0, int y0) {
+    ++tiles;
+    EXPECT_EQ(x0 % kTileSize, 0);
+    EXPECT_EQ(y0 % kTileSize, 0);
+    negative = negative || x0 < 0 || y0 < 0;
+    for (int j = 0; j < kTileSize; ++j)
+      for (int i = 0; i < kTileSize; ++i)
+        EXPECT_EQ(g.At(x0 + i, y0 + j).log_odds,
+                  t->cells[static_cast<size_t>(j * kTileSize + i)].log_odds);
+  });
+  EXPECT_EQ(tiles, g.TileCount());
+  EXPECT_TRUE(negative);
+}
+
 TEST(OccupancyGrid, WorldCellRoundTrip) {
   OccupancyGrid g(Params());
   for (double x : {-3.01, -0.001, 0.0, 0.024, 0.051, 7.5}) {

@@ -130,7 +130,7 @@ class OccupancyGrid {
     for (int ty = 0; ty < tiles_h_; ++ty)
       for (int tx = 0; tx < tiles_w_; ++tx)
         if (const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get())
-          f(t, (tx + tile_x0_) << kTileBits, (ty + tile_y0_) << kTileBits);
+          f(t, (tx + tile_x0_) * kTileSize, (ty + tile_y0_) * kTileSize);  // may be < 0
   }
 
   // The traversal used for beams: all cells of the 8-connected digital line from a to b
