@@ -32,7 +32,8 @@ constexpr const char* kUsage =
     "report: merges the finished runs of one or more study folders (e.g. one per shard) into\n"
     "        REPORT/{runs.csv,summary.md} and plots (coverage_<world>.png, entropy_<world>.png,\n"
     "        distance_to_95.png; gnuplot).\n"
-    "Exit codes: 0 done, 1 some runs failed, 2 bad input (nothing run).\n";
+    "Exit codes: 0 done, 1 some runs failed, 2 bad input (nothing run), 130 interrupted\n"
+    "(SIGINT/SIGTERM: running runs stopped and removed).\n";
 
 std::string SelfDir() {
   std::error_code ec;
@@ -123,6 +124,10 @@ int Run(const apps::Args& args) {
   if (st.failed > 0)
     std::printf("failed runs keep their logs in %s/failed/; rerun to retry them\n",
                 o.out_dir.c_str());
+  if (st.interrupted) {
+    std::printf("interrupted: the running runs were stopped and removed; rerun to continue\n");
+    return 130;
+  }
   return st.failed > 0 ? 1 : 0;
 }
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,30 @@ namespace {
 using mapper::InputError;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void OnStopSignal(int) { g_stop = 1; }
+
+// Installs the SIGINT/SIGTERM handlers for the runner's lifetime.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 std::string Num(double v) {
   std::ostringstream s;
@@ -221,7 +246,18 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
     if (on_status) on_status(st);
   };
   auto last_status = Clock::now();
+  const StopSignals stop_signals;
   while (!pending.empty() || !children.empty()) {
+    if (g_stop) {
+      for (const auto& [pid, c] : children) kill(pid, SIGTERM);
+      for (const auto& [pid, c] : children) {
+        waitpid(pid, nullptr, 0);
+        fs::remove_all(c.tmp, ec);
+      }
+      children.clear();
+      st.interrupted = true;
+      break;
+    }
     while (static_cast<int>(children.size()) < jobs && !pending.empty()) {
       StudyRun r = std::move(pending.back());
       pending.pop_back();

@@ -140,6 +140,32 @@ TEST(Runner, ResumesAfterTheRunnerIsKilledMidRun) {
   }
 }
 
+TEST(Runner, SigtermStopsRunningRunsAndLeavesNoTemporaryFolder) {
+  const Bench b("sigterm", 3);
+  WriteText(b.dir / "hang.2", "");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const RunnerStatus st =
+        RunStudy(b.study, b.study.runs, Options(b.out, b.explorer, 1), nullptr, nullptr);
+    _exit(st.interrupted ? 7 : 0);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (ReadText(b.dir / "started.txt").find("frontier.2") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 7);  // interrupted
+  EXPECT_TRUE(fs::is_regular_file(b.out / "runs/tiny.frontier.s1/run.json"));
+  EXPECT_FALSE(fs::exists(b.out / "runs/tiny.frontier.s2"));
+  EXPECT_FALSE(fs::exists(b.out / "runs/tiny.frontier.s3"));  // never started
+  EXPECT_TRUE(TmpFolders(b.out / "runs").empty());
+}
+
 TEST(Runner, FailedRunsKeepTheirLogAndAreRedone) {
   const Bench b("failed", 3);
   const auto& [dir, explorer, out, s] = std::tie(b.dir, b.explorer, b.out, b.study);
