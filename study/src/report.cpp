@@ -237,9 +237,10 @@ std::string Paired(const std::vector<const RunRecord*>& a, const std::vector<con
   }
   if (d.empty()) return "– (0)";
   const WilcoxonResult w = WilcoxonSignedRank(d);
-  std::string sign = Quantile(d, 0.5) > 0 ? "+" : "";
-  return sign + Fmt(Quantile(d, 0.5), digits) + " (p " + Pval(w.p) + ", n " +
-         std::to_string(d.size()) + ")";
+  const std::string median = Fmt(Quantile(d, 0.5), digits);
+  const bool positive = median.find_first_of("123456789") != std::string::npos && median[0] != '-';
+  return (positive ? "+" : "") + median + " (p " + Pval(w.p) + ", n " + std::to_string(d.size()) +
+         ")";
 }
 
 std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Group>& groups) {
@@ -499,15 +500,30 @@ std::vector<RunRecord> CollectRuns(const std::vector<std::string>& dirs) {
       runs.push_back(std::move(r));
     }
   }
-  // Worlds and labels in the order first seen (the studies' order), seeds ascending.
+  // Worlds and labels in the order the studies list them (each folder's copy of its study file,
+  // the first folder first), then any others by name; seeds ascending.
   std::map<std::string, size_t> world_rank, label_rank;
-  for (const auto& r : runs) {
-    world_rank.emplace(r.world, world_rank.size());
-    label_rank.emplace(r.label, label_rank.size());
+  for (const auto& d : dirs) {
+    try {
+      const YAML::Node study = YAML::LoadFile((fs::path(d) / "study.yaml").string());
+      for (const auto& w : study["worlds"])
+        world_rank.emplace(w.IsMap() ? w["name"].Scalar() : w.Scalar(), world_rank.size());
+      for (const auto& l : study["strategies"])
+        label_rank.emplace(
+            l.IsMap() ? (l["label"] ? l["label"] : l["strategy"]).Scalar() : l.Scalar(),
+            label_rank.size());
+    } catch (const std::exception&) {
+      // no study file beside the runs (a runs/ folder given directly): order by name
+    }
   }
+  auto rank = [](const std::map<std::string, size_t>& ranks, const std::string& name) {
+    const auto it = ranks.find(name);
+    return it == ranks.end() ? ranks.size() : it->second;
+  };
   std::stable_sort(runs.begin(), runs.end(), [&](const RunRecord& a, const RunRecord& b) {
-    return std::make_tuple(world_rank[a.world], label_rank[a.label], a.seed) <
-           std::make_tuple(world_rank[b.world], label_rank[b.label], b.seed);
+    return std::make_tuple(rank(world_rank, a.world), a.world, rank(label_rank, a.label), a.label,
+                           a.seed) < std::make_tuple(rank(world_rank, b.world), b.world,
+                                                     rank(label_rank, b.label), b.label, b.seed);
   });
   return runs;
 }
