@@ -54,40 +54,78 @@ double EntropyOfLogOdds(double l) {
 
 }  // namespace
 
-CellOverlay::CellOverlay() : slots_(1u << 14, Slot{kEmpty, 0.0f, 0.0f}), mask_((1u << 14) - 1) {}
+CellOverlay::CellOverlay() : slots_(1u << 10, Slot{kEmpty, 0.0f, 0.0f}), mask_((1u << 10) - 1) {}
+
+void CellOverlay::SetWindow(const mapper::CellBox& box) {
+  Clear();
+  ww_ = wh_ = 0;
+  if (box.empty()) return;
+  const std::int64_t w = std::int64_t{box.max.x()} - box.min.x() + 1;
+  const std::int64_t h = std::int64_t{box.max.y()} - box.min.y() + 1;
+  if (w * h > (std::int64_t{1} << 23)) return;
+  wx0_ = box.min.x();
+  wy0_ = box.min.y();
+  ww_ = static_cast<int>(w);
+  wh_ = static_cast<int>(h);
+  if (dense_.size() < static_cast<size_t>(w * h))
+    dense_.assign(static_cast<size_t>(w * h), DenseCell{0, 0.0f, 0.0f});
+}
 
 void CellOverlay::Clear() {
-  for (std::uint32_t s : used_) slots_[s].key = kEmpty;
-  used_.clear();
+  for (std::int64_t e : order_)
+    if (e < 0) slots_[static_cast<size_t>(~e)].key = kEmpty;
+  order_.clear();
+  hashed_ = 0;
+  if (++stamp_ == 0) {  // wrapped: no stale stamp may equal a future one
+    for (auto& c : dense_) c.stamp = 0;
+    stamp_ = 1;
+  }
 }
 
 void CellOverlay::Grow() {
   std::vector<Slot> old;
   old.swap(slots_);
-  std::vector<std::uint32_t> old_used;
-  old_used.swap(used_);
   slots_.assign(old.size() * 2, Slot{kEmpty, 0.0f, 0.0f});
   mask_ = slots_.size() - 1;
-  for (std::uint32_t s : old_used) {
-    std::uint64_t h = Hash(old[s].key) & mask_;
+  for (std::int64_t& e : order_) {
+    if (e >= 0) continue;
+    const Slot& o = old[static_cast<size_t>(~e)];
+    std::uint64_t h = Hash(o.key) & mask_;
     while (slots_[h].key != kEmpty) h = (h + 1) & mask_;
-    slots_[h] = old[s];
-    used_.push_back(static_cast<std::uint32_t>(h));
+    slots_[h] = o;
+    e = ~static_cast<std::int64_t>(h);
   }
 }
 
 void CellOverlay::Add(int i, int j, float hits, float misses) {
+  const std::int64_t di = std::int64_t{i} - wx0_, dj = std::int64_t{j} - wy0_;
+  if (di >= 0 && dj >= 0 && di < ww_ && dj < wh_) {
+    const std::int64_t d = dj * ww_ + di;
+    DenseCell& c = dense_[static_cast<size_t>(d)];
+    if (c.stamp != stamp_) {
+      c = {stamp_, 0.0f, 0.0f};
+      order_.push_back(d);
+    }
+    c.hits += hits;
+    c.misses += misses;
+    return;
+  }
+  AddHashed(i, j, hits, misses);
+}
+
+void CellOverlay::AddHashed(int i, int j, float hits, float misses) {
   const std::int64_t k = Key(i, j);
   std::uint64_t h = Hash(k) & mask_;
   while (slots_[h].key != kEmpty && slots_[h].key != k) h = (h + 1) & mask_;
   if (slots_[h].key == kEmpty) {
-    if (2 * (used_.size() + 1) > slots_.size()) {
+    if (2 * (hashed_ + 1) > slots_.size()) {
       Grow();
-      Add(i, j, hits, misses);
+      AddHashed(i, j, hits, misses);
       return;
     }
     slots_[h] = {k, 0.0f, 0.0f};
-    used_.push_back(static_cast<std::uint32_t>(h));
+    order_.push_back(~static_cast<std::int64_t>(h));
+    ++hashed_;
   }
   slots_[h].hits += hits;
   slots_[h].misses += misses;
@@ -98,13 +136,25 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
   const double lh = LogOdds(g.p_hit), lm = LogOdds(g.p_miss);
   const double lmin = LogOdds(g.p_min), lmax = LogOdds(g.p_max);
   double sum = 0.0;
-  for (std::uint32_t s : used_) {
-    const Slot& slot = slots_[s];
-    const std::uint64_t key = static_cast<std::uint64_t>(slot.key);
-    const int i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
-    const int j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
+  for (std::int64_t e : order_) {
+    int i, j;
+    float hits, misses;
+    if (e >= 0) {
+      const DenseCell& c = dense_[static_cast<size_t>(e)];
+      i = wx0_ + static_cast<int>(e % ww_);
+      j = wy0_ + static_cast<int>(e / ww_);
+      hits = c.hits;
+      misses = c.misses;
+    } else {
+      const Slot& slot = slots_[static_cast<size_t>(~e)];
+      const std::uint64_t key = static_cast<std::uint64_t>(slot.key);
+      i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+      j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
+      hits = slot.hits;
+      misses = slot.misses;
+    }
     const double l0 = base.At(i, j).log_odds / mapper::kLogOddsScale;
-    const double l1 = std::clamp(l0 + slot.hits * lh + slot.misses * lm, lmin, lmax);
+    const double l1 = std::clamp(l0 + hits * lh + misses * lm, lmin, lmax);
     sum += EntropyOfLogOdds(l0) - EntropyOfLogOdds(l1);
   }
   return sum;
@@ -366,10 +416,24 @@ class InformationGainStrategy : public Strategy {
     std::vector<int> tier(actions.size(), 0);
     std::vector<long> cells(actions.size(), 0);
     const double budget = o_.budget_s;
-    for (int t = 1; t <= tiers && !particles.empty(); ++t) {
+    // The overlay's dense window: every evaluated map's known cells and a laser range around.
+    mapper::CellBox window;
+    for (const ParticleView& p : particles) {
+      const mapper::CellBox b = p.map->KnownBounds();
+      if (b.empty()) continue;
+      const int margin = static_cast<int>(std::ceil(sensor.max_range_m / p.map->resolution())) + 2;
+      const Eigen::Array2i lo = b.min - margin, hi = b.max + margin;
+      const bool first = window.empty();
+      window.min = first ? lo : window.min.min(lo);
+      window.max = first ? hi : window.max.max(hi);
+    }
+    // Tier 1 (the goal's scans) is the fallback a budget may stop at; without a budget tier 2,
+    // which contains those scans, is computed for every action anyway.
+    for (int t = budget > 0.0 ? 1 : 2; t <= tiers && !particles.empty(); ++t) {
 #pragma omp parallel
       {
         CellOverlay overlay;
+        overlay.SetWindow(window);
 #pragma omp for schedule(dynamic, 1)
         for (size_t k = 0; k < actions.size(); ++k) {
           if (budget > 0.0 &&

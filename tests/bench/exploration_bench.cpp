@@ -1,7 +1,8 @@
 // Decision time of the information-gain planner (issue: 30 particles, <= 64 candidates, 0.05 m
 // grid, 8 m laser, p95 <= 1 s on 2 cores) and how it grows with particles and candidates. The
-// filter state is made once, reproducibly: the office explored with the frontier strategy for
-// 300 simulated seconds (seed 1, rbpf-explore's mapper profile, 30 particles).
+// filter state is made once, reproducibly: the office explored with ig-map for 370 simulated
+// seconds (seed 1, rbpf-explore's mapper profile, 30 particles), when its map offers 64
+// candidate goals.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -25,7 +26,7 @@ struct SavedState {
   std::unique_ptr<ExplorationRun> run;
   SensorModel sensor;
   SavedState() {
-    const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=300"});
+    const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=370", "strategy=ig-map"});
     run = std::make_unique<ExplorationRun>(world, LoadExplorationMapperOptions("", {}), eo, 1);
     run->Run();
     const auto& laser = world.options().laser;
@@ -40,10 +41,12 @@ const SavedState& State() {
   return s;
 }
 
-// Args: particles evaluated, candidates evaluated.
-void BM_IgMapDecision(benchmark::State& state) {
+// Args: particles evaluated, candidates evaluated; `budget` > 0 evaluates the goal-scan tier
+// first (as a decision under a time budget does; this one never runs out).
+void IgMapDecision(benchmark::State& state, double budget) {
   const SavedState& s = State();
   ExplorerOptions eo = LoadExplorerOptions("", {"strategy=ig-map"});
+  eo.ig.budget_s = budget;
   eo.ig.max_particles = static_cast<int>(state.range(0));
   eo.ig.particle_mass = 1.0;
   eo.ig.max_candidates = static_cast<int>(state.range(1));
@@ -60,6 +63,9 @@ void BM_IgMapDecision(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(candidates);
   state.counters["particles"] = static_cast<double>(slam.particles().size());
 }
+void BM_IgMapDecision(benchmark::State& state) { IgMapDecision(state, 0.0); }
+void BM_IgMapDecisionTwoTiers(benchmark::State& state) { IgMapDecision(state, 1e9); }
+BENCHMARK(BM_IgMapDecisionTwoTiers)->Unit(benchmark::kMillisecond)->Args({10, 64})->Args({30, 64});
 BENCHMARK(BM_IgMapDecision)
     ->Unit(benchmark::kMillisecond)
     ->Args({1, 64})

@@ -46,24 +46,41 @@ mapper::OccupancyGrid PartlyMappedRoom() {
 
 TEST(CellOverlay, EntropyReductionMatchesExactEntropies) {
   const mapper::OccupancyGrid g = PartlyMappedRoom();
-  std::mt19937 rng(1);
-  std::uniform_int_distribution<int> ci(-110, 110), cj(-90, 90);
-  std::uniform_real_distribution<double> w(0.0, 3.0);
-  CellOverlay overlay;
-  Expected e;
-  for (int k = 0; k < 40000; ++k) {  // enough to make the table grow
-    const int i = ci(rng), j = cj(rng);
-    const float h = static_cast<float>(k % 3 == 0 ? w(rng) : 0.0), m = static_cast<float>(w(rng));
-    overlay.Add(i, j, h, m);
-    e[{i, j}].first += h;
-    e[{i, j}].second += m;
+  // No dense window, one over part of the cells, one over all: the same sum, bit for bit (cells
+  // are summed in first-touch order however they are stored), before and after a Clear.
+  mapper::CellBox part, all;
+  part.min = {-50, -40};
+  part.max = {60, 30};
+  all.min = {-110, -90};
+  all.max = {110, 90};
+  std::vector<double> sums;
+  for (const mapper::CellBox& window : {mapper::CellBox{}, part, all}) {
+    CellOverlay overlay;
+    overlay.SetWindow(window);
+    for (int round = 0; round < 2; ++round) {
+      std::mt19937 rng(1 + round);
+      std::uniform_int_distribution<int> ci(-110, 110), cj(-90, 90);
+      std::uniform_real_distribution<double> w(0.0, 3.0);
+      Expected e;
+      for (int k = 0; k < 40000; ++k) {  // enough to make the hash table grow
+        const int i = ci(rng), j = cj(rng);
+        const float h = static_cast<float>(k % 3 == 0 ? w(rng) : 0.0),
+                    m = static_cast<float>(w(rng));
+        overlay.Add(i, j, h, m);
+        e[{i, j}].first += h;
+        e[{i, j}].second += m;
+      }
+      EXPECT_EQ(overlay.size(), e.size());
+      const double exact = Reduction(g, e);
+      sums.push_back(overlay.EntropyReductionBits(g));
+      EXPECT_NEAR(sums.back(), exact, 1e-4 * e.size());
+      overlay.Clear();
+      EXPECT_EQ(overlay.size(), 0u);
+      EXPECT_EQ(overlay.EntropyReductionBits(g), 0.0);
+    }
   }
-  EXPECT_EQ(overlay.size(), e.size());
-  const double exact = Reduction(g, e);
-  EXPECT_NEAR(overlay.EntropyReductionBits(g), exact, 1e-4 * e.size());
-  overlay.Clear();
-  EXPECT_EQ(overlay.size(), 0u);
-  EXPECT_EQ(overlay.EntropyReductionBits(g), 0.0);
+  ASSERT_EQ(sums.size(), 6u);
+  for (size_t k = 2; k < sums.size(); ++k) EXPECT_EQ(sums[k], sums[k % 2]) << k;
 }
 
 // The traversal against brute force: each beam sampled every 0.2 mm, its cells in order, the

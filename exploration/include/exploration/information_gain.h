@@ -35,27 +35,42 @@ struct InformationGainOptions {
 };
 
 // A sparse overlay of expected log-odds changes over a grid: never a map copy. Each touched cell
-// keeps the expected number of hit and miss updates the simulated beams bring.
+// keeps the expected number of hit and miss updates the simulated beams bring. Cells inside the
+// window (SetWindow) live in a dense, generation-stamped array (beams touch neighbouring cells,
+// which a dense array keeps close in memory), all others in an open-addressing hash table; the
+// result does not depend on the window (cells are summed in the order they were first touched).
 class CellOverlay {
  public:
   CellOverlay();
+  // Cells of `box` go to the dense array (empty box or more than 8M cells: none). Clears.
+  void SetWindow(const mapper::CellBox& box);
   void Clear();
   void Add(int i, int j, float hits, float misses);
   // Expected entropy reduction of `base` under the overlay [bits], each cell's expected update
   // applied at once and clamped as the mapper clamps: sum over touched cells of
   // H(l) - H(clamp(l + hits l_hit + misses l_miss)).
   double EntropyReductionBits(const mapper::OccupancyGrid& base) const;
-  size_t size() const { return used_.size(); }
+  size_t size() const { return order_.size(); }
 
  private:
   struct Slot {
     std::int64_t key;
     float hits, misses;
   };
+  struct DenseCell {
+    std::uint32_t stamp;  // == stamp_: touched since the last Clear
+    float hits, misses;
+  };
   void Grow();
+  void AddHashed(int i, int j, float hits, float misses);
   std::vector<Slot> slots_;
-  std::vector<std::uint32_t> used_;
   std::uint64_t mask_;
+  size_t hashed_ = 0;  // slots in use
+  std::vector<DenseCell> dense_;
+  int wx0_ = 0, wy0_ = 0, ww_ = 0, wh_ = 0;
+  std::uint32_t stamp_ = 1;
+  // Touched cells in first-touch order: a dense index (>= 0) or ~slot (< 0).
+  std::vector<std::int64_t> order_;
 };
 
 // Simulated observations of one particle: a scan from every pose of `poses` (robot poses in the
