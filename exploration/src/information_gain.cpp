@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <optional>
 
@@ -221,12 +222,16 @@ std::vector<Eigen::Vector2f> SimulatedHits(const mapper::OccupancyGrid& map, con
 
 }  // namespace
 
-long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
-                   const SensorModel& sensor, const InformationGainOptions& options,
-                   CellOverlay* overlay) {
+namespace {
+
+// SimulateScans into any sink with Add(i, j, hits, misses): the overlay itself, or a recorder
+// that keeps the calls to replay them later in the same order.
+template <class Sink>
+long SimulateScansInto(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
+                       const SensorModel& sensor, const InformationGainOptions& options,
+                       const std::vector<double>& angles, Sink& sink) {
   const double res = map.resolution();
   const float q = static_cast<float>(std::min(1.0, res / options.unknown_free_path_m));
-  const std::vector<double> angles = PickBeams(sensor, options.beams);
   long cells = 0;
   for (const Pose2& pose : poses)
     for (double a : angles) {
@@ -236,18 +241,37 @@ long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& p
                          [&](int i, int j, const mapper::GridCell& c) {
                            if (c.known()) {
                              if (c.occupied()) {
-                               overlay->Add(i, j, survive, 0.0f);
+                               sink.Add(i, j, survive, 0.0f);
                                return false;
                              }
-                             overlay->Add(i, j, 0.0f, survive);
+                             sink.Add(i, j, 0.0f, survive);
                              return true;
                            }
-                           overlay->Add(i, j, survive * q, survive * (1.0f - q));
+                           sink.Add(i, j, survive * q, survive * (1.0f - q));
                            survive *= 1.0f - q;
                            return survive >= 0.02f;
                          });
     }
   return cells;
+}
+
+// One simulated scan's overlay updates, in the order SimulateScans makes them.
+struct ScanTrace {
+  struct Entry {
+    int i, j;
+    float hits, misses;
+  };
+  std::vector<Entry> entries;
+  long cells = 0;
+  void Add(int i, int j, float hits, float misses) { entries.push_back({i, j, hits, misses}); }
+};
+
+}  // namespace
+
+long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
+                   const SensorModel& sensor, const InformationGainOptions& options,
+                   CellOverlay* overlay) {
+  return SimulateScansInto(map, poses, sensor, options, PickBeams(sensor, options.beams), *overlay);
 }
 
 std::vector<Pose2> ScanPosesAlong(const std::vector<Eigen::Vector2d>& path,
@@ -429,7 +453,59 @@ class InformationGainStrategy : public Strategy {
     }
     // Tier 1 (the goal's scans) is the fallback a budget may stop at; without a budget tier 2,
     // which contains those scans, is computed for every action anyway.
-    for (int t = budget > 0.0 ? 1 : 2; t <= tiers && !particles.empty(); ++t) {
+    if (budget <= 0.0 && tiers == 2 && !particles.empty()) {
+      // No budget: every action gets its full scans (path, then goal). Actions share poses
+      // (paths from the robot share their first metres), so each particle's map simulates each
+      // distinct pose once and each action replays its poses' updates in its own order: the
+      // same overlay, the same sums as simulating them per action.
+      std::vector<Pose2> unique;
+      std::map<std::array<double, 3>, size_t> index;
+      std::vector<std::vector<size_t>> uses(actions.size());
+      for (size_t k = 0; k < actions.size(); ++k)
+        for (const auto* list : {&actions[k].path_poses, &actions[k].goal_poses})
+          for (const Pose2& x : *list) {
+            const auto [it, fresh] =
+                index.emplace(std::array<double, 3>{x.x, x.y, x.theta}, unique.size());
+            if (fresh) unique.push_back(x);
+            uses[k].push_back(it->second);
+          }
+      const std::vector<double> angles = PickBeams(sensor, o_.beams);
+      std::vector<ScanTrace> traces(unique.size());
+      for (const ParticleView& p : particles) {
+        const Pose2 frame = p.pose * planned_on.inverse();
+#pragma omp parallel for schedule(dynamic, 4)
+        for (size_t u = 0; u < unique.size(); ++u) {
+          traces[u].entries.clear();
+          traces[u].cells =
+              SimulateScansInto(*p.map, {frame * unique[u]}, sensor, o_, angles, traces[u]);
+        }
+#pragma omp parallel
+        {
+          CellOverlay overlay;
+          overlay.SetWindow(window);
+#pragma omp for schedule(dynamic, 1)
+          for (size_t k = 0; k < actions.size(); ++k) {
+            overlay.Clear();
+            for (size_t u : uses[k]) {
+              for (const ScanTrace::Entry& e : traces[u].entries)
+                overlay.Add(e.i, e.j, e.hits, e.misses);
+              cells[k] += traces[u].cells;
+            }
+            gain[k] += p.weight * overlay.EntropyReductionBits(*p.map);
+          }
+        }
+      }
+      if (trajectory) {
+#pragma omp parallel for schedule(dynamic, 1)
+        for (size_t k = 0; k < actions.size(); ++k) {
+          std::vector<Pose2> poses = actions[k].path_poses;
+          poses.insert(poses.end(), actions[k].goal_poses.begin(), actions[k].goal_poses.end());
+          traj[k] = trajectory->Bits(poses);
+        }
+      }
+      std::fill(tier.begin(), tier.end(), 2);
+    }
+    for (int t = 1; t <= tiers && !particles.empty() && budget > 0.0; ++t) {
 #pragma omp parallel
       {
         CellOverlay overlay;
