@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <optional>
 
@@ -37,21 +36,27 @@ std::uint64_t Hash(std::int64_t k) {
 double LogOdds(double p) { return std::log(p / (1.0 - p)); }
 
 // Binary entropy [bits] of the cell whose log-odds is l, tabulated over [-8, 8] in 1/64 steps
-// and interpolated linearly (error below 1e-4 bits).
-double EntropyOfLogOdds(double l) {
-  static const std::array<double, 1025> lut = [] {
-    std::array<double, 1025> t{};
-    for (size_t k = 0; k < t.size(); ++k) {
+// and interpolated linearly (error below 1e-4 bits); and the same function at each stored int8
+// log-odds value, precomputed.
+struct EntropyTable {
+  std::array<double, 1025> lut{};
+  std::array<double, 256> of_cell{};
+  EntropyTable() {
+    for (size_t k = 0; k < lut.size(); ++k) {
       const double x = -8.0 + static_cast<double>(k) / 64.0;
-      t[k] = BinaryEntropyBits(1.0 / (1.0 + std::exp(-x)));
+      lut[k] = BinaryEntropyBits(1.0 / (1.0 + std::exp(-x)));
     }
-    return t;
-  }();
-  const double f = (std::clamp(l, -8.0, 8.0) + 8.0) * 64.0;
-  const size_t k = std::min<size_t>(static_cast<size_t>(f), lut.size() - 2);
-  const double t = f - static_cast<double>(k);
-  return lut[k] + t * (lut[k + 1] - lut[k]);
-}
+    for (int v = -128; v < 128; ++v)
+      of_cell[static_cast<size_t>(v + 128)] = Of(v / mapper::kLogOddsScale);
+  }
+  double Of(double l) const {
+    const double f = (std::clamp(l, -8.0, 8.0) + 8.0) * 64.0;
+    const size_t k = std::min<size_t>(static_cast<size_t>(f), lut.size() - 2);
+    const double t = f - static_cast<double>(k);
+    return lut[k] + t * (lut[k + 1] - lut[k]);
+  }
+};
+const EntropyTable kEntropy;
 
 }  // namespace
 
@@ -73,8 +78,8 @@ void CellOverlay::SetWindow(const mapper::CellBox& box) {
 }
 
 void CellOverlay::Clear() {
-  for (std::int64_t e : order_)
-    if (e < 0) slots_[static_cast<size_t>(~e)].key = kEmpty;
+  for (const Touched& e : order_)
+    if (e.ref < 0) slots_[static_cast<size_t>(~e.ref)].key = kEmpty;
   order_.clear();
   hashed_ = 0;
   if (++stamp_ == 0) {  // wrapped: no stale stamp may equal a future one
@@ -88,30 +93,14 @@ void CellOverlay::Grow() {
   old.swap(slots_);
   slots_.assign(old.size() * 2, Slot{kEmpty, 0.0f, 0.0f});
   mask_ = slots_.size() - 1;
-  for (std::int64_t& e : order_) {
-    if (e >= 0) continue;
-    const Slot& o = old[static_cast<size_t>(~e)];
+  for (Touched& e : order_) {
+    if (e.ref >= 0) continue;
+    const Slot& o = old[static_cast<size_t>(~e.ref)];
     std::uint64_t h = Hash(o.key) & mask_;
     while (slots_[h].key != kEmpty) h = (h + 1) & mask_;
     slots_[h] = o;
-    e = ~static_cast<std::int64_t>(h);
+    e.ref = ~static_cast<std::int64_t>(h);
   }
-}
-
-void CellOverlay::Add(int i, int j, float hits, float misses) {
-  const std::int64_t di = std::int64_t{i} - wx0_, dj = std::int64_t{j} - wy0_;
-  if (di >= 0 && dj >= 0 && di < ww_ && dj < wh_) {
-    const std::int64_t d = dj * ww_ + di;
-    DenseCell& c = dense_[static_cast<size_t>(d)];
-    if (c.stamp != stamp_) {
-      c = {stamp_, 0.0f, 0.0f};
-      order_.push_back(d);
-    }
-    c.hits += hits;
-    c.misses += misses;
-    return;
-  }
-  AddHashed(i, j, hits, misses);
 }
 
 void CellOverlay::AddHashed(int i, int j, float hits, float misses) {
@@ -125,7 +114,7 @@ void CellOverlay::AddHashed(int i, int j, float hits, float misses) {
       return;
     }
     slots_[h] = {k, 0.0f, 0.0f};
-    order_.push_back(~static_cast<std::int64_t>(h));
+    order_.push_back({i, j, ~static_cast<std::int64_t>(h)});
     ++hashed_;
   }
   slots_[h].hits += hits;
@@ -137,26 +126,22 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
   const double lh = LogOdds(g.p_hit), lm = LogOdds(g.p_miss);
   const double lmin = LogOdds(g.p_min), lmax = LogOdds(g.p_max);
   double sum = 0.0;
-  for (std::int64_t e : order_) {
-    int i, j;
+  for (const Touched& e : order_) {
+    const int i = e.i, j = e.j;
     float hits, misses;
-    if (e >= 0) {
-      const DenseCell& c = dense_[static_cast<size_t>(e)];
-      i = wx0_ + static_cast<int>(e % ww_);
-      j = wy0_ + static_cast<int>(e / ww_);
+    if (e.ref >= 0) {
+      const DenseCell& c = dense_[static_cast<size_t>(e.ref)];
       hits = c.hits;
       misses = c.misses;
     } else {
-      const Slot& slot = slots_[static_cast<size_t>(~e)];
-      const std::uint64_t key = static_cast<std::uint64_t>(slot.key);
-      i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
-      j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
+      const Slot& slot = slots_[static_cast<size_t>(~e.ref)];
       hits = slot.hits;
       misses = slot.misses;
     }
-    const double l0 = base.At(i, j).log_odds / mapper::kLogOddsScale;
+    const std::int8_t stored = base.At(i, j).log_odds;
+    const double l0 = stored / mapper::kLogOddsScale;
     const double l1 = std::clamp(l0 + hits * lh + misses * lm, lmin, lmax);
-    sum += EntropyOfLogOdds(l0) - EntropyOfLogOdds(l1);
+    sum += kEntropy.of_cell[static_cast<size_t>(stored + 128)] - kEntropy.Of(l1);
   }
   return sum;
 }
@@ -175,6 +160,10 @@ long TraceBeam(const mapper::OccupancyGrid& map, double ox, double oy, double dx
   double tx = dx > 0 ? (i + 1 - ox) * tdx : dx < 0 ? (ox - i) * tdx : tdx;
   double ty = dy > 0 ? (j + 1 - oy) * tdy : dy < 0 ? (oy - j) * tdy : tdy;
   long cells = 0;
+  // The tile under the beam, looked up again only when the beam enters another tile.
+  static const mapper::GridCell kUnknownCell{};
+  int tile_i = std::numeric_limits<int>::min(), tile_j = 0;
+  const mapper::Tile* tile = nullptr;
   while (true) {
     if (tx < ty) {
       if (tx > tmax) break;
@@ -186,7 +175,16 @@ long TraceBeam(const mapper::OccupancyGrid& map, double ox, double oy, double dx
       ty += tdy;
     }
     ++cells;
-    if (!f(i, j, map.At(i, j))) break;
+    if ((i >> mapper::kTileBits) != tile_i || (j >> mapper::kTileBits) != tile_j) {
+      tile_i = i >> mapper::kTileBits;
+      tile_j = j >> mapper::kTileBits;
+      tile = map.TileAt(i, j);
+    }
+    const mapper::GridCell& c =
+        tile ? tile->cells[static_cast<size_t>(((j & mapper::kTileMask) << mapper::kTileBits) |
+                                               (i & mapper::kTileMask))]
+             : kUnknownCell;
+    if (!f(i, j, c)) break;
   }
   return cells;
 }
@@ -222,16 +220,12 @@ std::vector<Eigen::Vector2f> SimulatedHits(const mapper::OccupancyGrid& map, con
 
 }  // namespace
 
-namespace {
-
-// SimulateScans into any sink with Add(i, j, hits, misses): the overlay itself, or a recorder
-// that keeps the calls to replay them later in the same order.
-template <class Sink>
-long SimulateScansInto(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
-                       const SensorModel& sensor, const InformationGainOptions& options,
-                       const std::vector<double>& angles, Sink& sink) {
+long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
+                   const SensorModel& sensor, const InformationGainOptions& options,
+                   CellOverlay* overlay) {
   const double res = map.resolution();
   const float q = static_cast<float>(std::min(1.0, res / options.unknown_free_path_m));
+  const std::vector<double> angles = PickBeams(sensor, options.beams);
   long cells = 0;
   for (const Pose2& pose : poses)
     for (double a : angles) {
@@ -241,37 +235,18 @@ long SimulateScansInto(const mapper::OccupancyGrid& map, const std::vector<Pose2
                          [&](int i, int j, const mapper::GridCell& c) {
                            if (c.known()) {
                              if (c.occupied()) {
-                               sink.Add(i, j, survive, 0.0f);
+                               overlay->Add(i, j, survive, 0.0f);
                                return false;
                              }
-                             sink.Add(i, j, 0.0f, survive);
+                             overlay->Add(i, j, 0.0f, survive);
                              return true;
                            }
-                           sink.Add(i, j, survive * q, survive * (1.0f - q));
+                           overlay->Add(i, j, survive * q, survive * (1.0f - q));
                            survive *= 1.0f - q;
                            return survive >= 0.02f;
                          });
     }
   return cells;
-}
-
-// One simulated scan's overlay updates, in the order SimulateScans makes them.
-struct ScanTrace {
-  struct Entry {
-    int i, j;
-    float hits, misses;
-  };
-  std::vector<Entry> entries;
-  long cells = 0;
-  void Add(int i, int j, float hits, float misses) { entries.push_back({i, j, hits, misses}); }
-};
-
-}  // namespace
-
-long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& poses,
-                   const SensorModel& sensor, const InformationGainOptions& options,
-                   CellOverlay* overlay) {
-  return SimulateScansInto(map, poses, sensor, options, PickBeams(sensor, options.beams), *overlay);
 }
 
 std::vector<Pose2> ScanPosesAlong(const std::vector<Eigen::Vector2d>& path,
@@ -453,59 +428,7 @@ class InformationGainStrategy : public Strategy {
     }
     // Tier 1 (the goal's scans) is the fallback a budget may stop at; without a budget tier 2,
     // which contains those scans, is computed for every action anyway.
-    if (budget <= 0.0 && tiers == 2 && !particles.empty()) {
-      // No budget: every action gets its full scans (path, then goal). Actions share poses
-      // (paths from the robot share their first metres), so each particle's map simulates each
-      // distinct pose once and each action replays its poses' updates in its own order: the
-      // same overlay, the same sums as simulating them per action.
-      std::vector<Pose2> unique;
-      std::map<std::array<double, 3>, size_t> index;
-      std::vector<std::vector<size_t>> uses(actions.size());
-      for (size_t k = 0; k < actions.size(); ++k)
-        for (const auto* list : {&actions[k].path_poses, &actions[k].goal_poses})
-          for (const Pose2& x : *list) {
-            const auto [it, fresh] =
-                index.emplace(std::array<double, 3>{x.x, x.y, x.theta}, unique.size());
-            if (fresh) unique.push_back(x);
-            uses[k].push_back(it->second);
-          }
-      const std::vector<double> angles = PickBeams(sensor, o_.beams);
-      std::vector<ScanTrace> traces(unique.size());
-      for (const ParticleView& p : particles) {
-        const Pose2 frame = p.pose * planned_on.inverse();
-#pragma omp parallel for schedule(dynamic, 4)
-        for (size_t u = 0; u < unique.size(); ++u) {
-          traces[u].entries.clear();
-          traces[u].cells =
-              SimulateScansInto(*p.map, {frame * unique[u]}, sensor, o_, angles, traces[u]);
-        }
-#pragma omp parallel
-        {
-          CellOverlay overlay;
-          overlay.SetWindow(window);
-#pragma omp for schedule(dynamic, 1)
-          for (size_t k = 0; k < actions.size(); ++k) {
-            overlay.Clear();
-            for (size_t u : uses[k]) {
-              for (const ScanTrace::Entry& e : traces[u].entries)
-                overlay.Add(e.i, e.j, e.hits, e.misses);
-              cells[k] += traces[u].cells;
-            }
-            gain[k] += p.weight * overlay.EntropyReductionBits(*p.map);
-          }
-        }
-      }
-      if (trajectory) {
-#pragma omp parallel for schedule(dynamic, 1)
-        for (size_t k = 0; k < actions.size(); ++k) {
-          std::vector<Pose2> poses = actions[k].path_poses;
-          poses.insert(poses.end(), actions[k].goal_poses.begin(), actions[k].goal_poses.end());
-          traj[k] = trajectory->Bits(poses);
-        }
-      }
-      std::fill(tier.begin(), tier.end(), 2);
-    }
-    for (int t = 1; t <= tiers && !particles.empty() && budget > 0.0; ++t) {
+    for (int t = budget > 0.0 ? 1 : 2; t <= tiers && !particles.empty(); ++t) {
 #pragma omp parallel
       {
         CellOverlay overlay;

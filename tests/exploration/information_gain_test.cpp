@@ -222,10 +222,10 @@ TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
   EXPECT_EQ(TrajectoryGainBits({subset[0]}, na->pose(), {Pose2{0.5, 0, 0}}, sensor, mo, o), 0.0);
 }
 
-// The decision without a budget simulates each distinct pose once per particle and replays it
-// for every action using it; under a budget (here one that never runs out) each action simulates
-// its own scans, tier by tier. Both must give the same candidates, term for term, bit for bit.
-TEST(InformationGainStrategy, SharedScansGiveTheSameTermsAsPerActionScans) {
+// Without a budget the decision evaluates the full scans (path and goal) of every action at once;
+// under a budget (here one that never runs out) it evaluates the goal scans of all actions first,
+// then the full scans. Both must give the same candidates, term for term, bit for bit.
+TEST(InformationGainStrategy, NoBudgetGivesTheTermsOfABudgetThatNeverRunsOut) {
   const sim::World world =
       sim::LoadWorld(std::string(RBPF_SOURCE_DIR) + "/worlds/unreachable/world.yaml", {});
   ExplorationRun run(world, LoadExplorationMapperOptions("", {"particles=6"}),

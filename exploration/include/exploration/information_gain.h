@@ -45,7 +45,21 @@ class CellOverlay {
   // Cells of `box` go to the dense array (empty box or more than 8M cells: none). Clears.
   void SetWindow(const mapper::CellBox& box);
   void Clear();
-  void Add(int i, int j, float hits, float misses);
+  void Add(int i, int j, float hits, float misses) {
+    const std::int64_t di = std::int64_t{i} - wx0_, dj = std::int64_t{j} - wy0_;
+    if (di >= 0 && dj >= 0 && di < ww_ && dj < wh_) {
+      const std::int64_t d = dj * ww_ + di;
+      DenseCell& c = dense_[static_cast<size_t>(d)];
+      if (c.stamp != stamp_) {
+        c = {stamp_, 0.0f, 0.0f};
+        order_.push_back({i, j, d});
+      }
+      c.hits += hits;
+      c.misses += misses;
+      return;
+    }
+    AddHashed(i, j, hits, misses);
+  }
   // Expected entropy reduction of `base` under the overlay [bits], each cell's expected update
   // applied at once and clamped as the mapper clamps: sum over touched cells of
   // H(l) - H(clamp(l + hits l_hit + misses l_miss)).
@@ -69,8 +83,12 @@ class CellOverlay {
   std::vector<DenseCell> dense_;
   int wx0_ = 0, wy0_ = 0, ww_ = 0, wh_ = 0;
   std::uint32_t stamp_ = 1;
-  // Touched cells in first-touch order: a dense index (>= 0) or ~slot (< 0).
-  std::vector<std::int64_t> order_;
+  // Touched cells in first-touch order, each with its dense index (>= 0) or ~slot (< 0).
+  struct Touched {
+    int i, j;
+    std::int64_t ref;
+  };
+  std::vector<Touched> order_;
 };
 
 // Simulated observations of one particle: a scan from every pose of `poses` (robot poses in the
