@@ -272,14 +272,16 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
     md << "\n## " << g.world << "\n\n"
        << "| strategy | runs | terminations | coverage | to 90 % [m] | to 95 % [m] | to 99 % [m] | "
           "distance [m] | ATE [m] | map accuracy | joint entropy [kbit] | decision p95 [ms] | "
-          "collisions |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "collisions | complete, coverage ≥ 0.99 |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& label : g.labels) {
       const auto& rs = g.by_label.at(label);
       std::map<std::string, int> term;
       double collisions = 0.0;
+      size_t finished = 0;  // explored: complete with coverage >= 0.99
       for (const RunRecord* r : rs) {
         ++term[r->Text("termination")];
+        finished += r->Text("termination") == "complete" && r->Number("coverage") >= 0.99;
         const double c = r->Number("collisions");
         if (std::isfinite(c)) collisions += c;
       }

@@ -291,6 +291,7 @@ TEST(Report, SummaryTablesFromKnownRuns) {
       << md;
   EXPECT_NE(md.find("| 15 [10, ∞] (2/3) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 20 [16, 26] | 0.020 [0.015, 0.025] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0 | 0/3 |\n"), std::string::npos) << md;  // none reached 0.99 coverage
   // ig vs frontier: equal coverage (zero differences: no test); distance to 95 % +1 and +3 m on
   // the two seeds both reached it (exact p = 2/4); ATE +0.001, +0.002, +0.003 (exact p = 2/8).
   EXPECT_NE(
