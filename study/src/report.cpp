@@ -296,7 +296,7 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
          << MedIqr(Values(rs, Plain, "map_accuracy"), 3) << " | "
          << MedIqr(Values(rs, Plain, "joint_entropy_bits"), 1, 1e-3) << " | "
          << MedIqr(Values(rs, Plain, "decision_time_p95_s"), 0, 1e3) << " | " << Fmt(collisions, 0)
-         << " |\n";
+         << " | " << finished << "/" << rs.size() << " |\n";
     }
   }
   md << "\n## Paired comparisons against frontier\n\n"
