@@ -268,6 +268,29 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
         "Distances to a coverage level count a run that never reached it as infinitely far; "
         "\"(k/n)\": k of the n runs reached it. ATE and map accuracy as in `summary.json`; "
         "joint entropy at the end of the run in kbit.\n";
+  // Overview: one row per world x strategy, medians only.
+  md << "\n## Overview\n\n"
+     << "| world | strategy | runs | complete, coverage ≥ 0.99 | coverage | to 95 % [m] | ATE [m] "
+        "| map accuracy | collisions |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : groups)
+    for (const auto& label : g.labels) {
+      const auto& rs = g.by_label.at(label);
+      size_t finished = 0, reached = 0;
+      double collisions = 0.0;
+      for (const RunRecord* r : rs) {
+        finished += r->Text("termination") == "complete" && r->Number("coverage") >= 0.99;
+        reached += std::isfinite(Milestone(*r, "distance_to_95_m"));
+        const double c = r->Number("collisions");
+        if (std::isfinite(c)) collisions += c;
+      }
+      const double to95 = Quantile(Values(rs, Milestone, "distance_to_95_m"), 0.5);
+      md << "| " << g.world << " | " << label << " | " << rs.size() << " | " << finished << "/"
+         << rs.size() << " | " << Fmt(Quantile(Values(rs, Plain, "coverage"), 0.5), 3) << " | "
+         << (std::isinf(to95) ? std::string("not reached") : Fmt(to95, 0)) << " (" << reached << "/"
+         << rs.size() << ") | " << Fmt(Quantile(Values(rs, Plain, "ate_rmse_m"), 0.5), 3) << " | "
+         << Fmt(Quantile(Values(rs, Plain, "map_accuracy"), 0.5), 3) << " | " << Fmt(collisions, 0)
+         << " |\n";
+    }
   for (const auto& g : groups) {
     md << "\n## " << g.world << "\n\n"
        << "| strategy | runs | terminations | coverage | to 90 % [m] | to 95 % [m] | to 99 % [m] | "
