@@ -233,15 +233,28 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
   }
   std::reverse(pending.begin(), pending.end());  // pop_back takes them in study order
   const auto t0 = Clock::now();
+  // Wall times of finished runs, per world x label and per world: the ETA estimates each
+  // pending or running run by the most specific mean it has (worlds differ by 100x).
   double finished_wall = 0.0;
+  std::map<std::string, std::pair<double, int>> wall_by;
+  auto estimate = [&](const StudyRun& r) {
+    for (const std::string& key : {r.world + "." + r.label, r.world}) {
+      const auto it = wall_by.find(key);
+      if (it != wall_by.end()) return it->second.first / it->second.second;
+    }
+    return finished_wall / static_cast<double>(st.done + st.failed);
+  };
   std::map<pid_t, Child> children;
   auto status = [&] {
     st.running = children.size();
     st.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const size_t finished = st.done + st.failed;
-    if (finished > 0) {
-      const double mean = finished_wall / static_cast<double>(finished);
-      st.eta_s = mean * (static_cast<double>(pending.size()) + 0.5 * st.running) / jobs;
+    if (st.done + st.failed > 0) {
+      double work = 0.0;
+      for (const auto& r : pending) work += estimate(r);
+      for (const auto& [pid, c] : children)
+        work += std::max(
+            0.0, estimate(c.run) - std::chrono::duration<double>(Clock::now() - c.start).count());
+      st.eta_s = work / jobs;
     }
     if (on_status) on_status(st);
   };
@@ -309,6 +322,10 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
       ++st.failed;
     }
     finished_wall += o.wall_s;
+    for (const std::string& key : {c.run.world + "." + c.run.label, c.run.world}) {
+      wall_by[key].first += o.wall_s;
+      ++wall_by[key].second;
+    }
     status();
     if (on_finish) on_finish(c.run, o);
   }
