@@ -161,7 +161,6 @@ long TraceBeam(const mapper::OccupancyGrid& map, double ox, double oy, double dx
   double ty = dy > 0 ? (j + 1 - oy) * tdy : dy < 0 ? (oy - j) * tdy : tdy;
   long cells = 0;
   // The tile under the beam, looked up again only when the beam enters another tile.
-  static const mapper::GridCell kUnknownCell{};
   int tile_i = std::numeric_limits<int>::min(), tile_j = 0;
   const mapper::Tile* tile = nullptr;
   while (true) {
@@ -180,11 +179,7 @@ long TraceBeam(const mapper::OccupancyGrid& map, double ox, double oy, double dx
       tile_j = j >> mapper::kTileBits;
       tile = map.TileAt(i, j);
     }
-    const mapper::GridCell& c =
-        tile ? tile->cells[static_cast<size_t>(((j & mapper::kTileMask) << mapper::kTileBits) |
-                                               (i & mapper::kTileMask))]
-             : kUnknownCell;
-    if (!f(i, j, c)) break;
+    if (!f(i, j, tile ? tile->At(i, j) : mapper::OccupancyGrid::kUnknown)) break;
   }
   return cells;
 }
@@ -415,12 +410,14 @@ class InformationGainStrategy : public Strategy {
     std::vector<int> tier(actions.size(), 0);
     std::vector<long> cells(actions.size(), 0);
     const double budget = o_.budget_s;
-    // The overlay's dense window: every evaluated map's known cells and a laser range around.
+    // The overlay's dense window (when gains are computed): every evaluated map's known cells
+    // and a laser range around.
     mapper::CellBox window;
-    for (const ParticleView& p : particles) {
-      const mapper::CellBox b = p.map->KnownBounds();
+    for (size_t n = 0; tiers > 0 && n < particles.size(); ++n) {
+      const mapper::OccupancyGrid& map = *particles[n].map;
+      const mapper::CellBox b = map.KnownBounds();
       if (b.empty()) continue;
-      const int margin = static_cast<int>(std::ceil(sensor.max_range_m / p.map->resolution())) + 2;
+      const int margin = static_cast<int>(std::ceil(sensor.max_range_m / map.resolution())) + 2;
       const Eigen::Array2i lo = b.min - margin, hi = b.max + margin;
       const bool first = window.empty();
       window.min = first ? lo : window.min.min(lo);

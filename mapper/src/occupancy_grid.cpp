@@ -82,7 +82,7 @@ class TileCursor {
       tile_ = g_.OwnTile(index);
       index_ = index;
     }
-    return tile_->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+    return tile_->At(i, j);
   }
 
  private:

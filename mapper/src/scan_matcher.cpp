@@ -94,8 +94,7 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
         if (kWithLikelihood) ll += unknown_ll_;
         continue;
       }
-      const GridCell* cell =
-          &t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+      const GridCell* cell = &t->At(i, j);
       d00 = cell[0].field;
       d10 = cell[1].field;
       d01 = cell[kTileSize].field;

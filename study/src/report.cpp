@@ -243,6 +243,26 @@ std::string Paired(const std::vector<const RunRecord*>& a, const std::vector<con
          ")";
 }
 
+// Counts over one world x strategy's runs.
+struct Tally {
+  std::map<std::string, int> terminations;
+  size_t explored = 0;  // complete with coverage >= 0.99
+  size_t reached_95 = 0;
+  double collisions = 0.0;
+};
+
+Tally TallyOf(const std::vector<const RunRecord*>& runs) {
+  Tally t;
+  for (const RunRecord* r : runs) {
+    ++t.terminations[r->Text("termination")];
+    t.explored += r->Text("termination") == "complete" && r->Number("coverage") >= 0.99;
+    t.reached_95 += std::isfinite(Milestone(*r, "distance_to_95_m"));
+    const double c = r->Number("collisions");
+    if (std::isfinite(c)) t.collisions += c;
+  }
+  return t;
+}
+
 std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Group>& groups) {
   std::set<std::string> studies, machines, versions;
   double wall = 0.0;
@@ -275,21 +295,14 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
   for (const auto& g : groups)
     for (const auto& label : g.labels) {
       const auto& rs = g.by_label.at(label);
-      size_t finished = 0, reached = 0;
-      double collisions = 0.0;
-      for (const RunRecord* r : rs) {
-        finished += r->Text("termination") == "complete" && r->Number("coverage") >= 0.99;
-        reached += std::isfinite(Milestone(*r, "distance_to_95_m"));
-        const double c = r->Number("collisions");
-        if (std::isfinite(c)) collisions += c;
-      }
+      const Tally t = TallyOf(rs);
       const double to95 = Quantile(Values(rs, Milestone, "distance_to_95_m"), 0.5);
-      md << "| " << g.world << " | " << label << " | " << rs.size() << " | " << finished << "/"
+      md << "| " << g.world << " | " << label << " | " << rs.size() << " | " << t.explored << "/"
          << rs.size() << " | " << Fmt(Quantile(Values(rs, Plain, "coverage"), 0.5), 3) << " | "
-         << (std::isinf(to95) ? std::string("not reached") : Fmt(to95, 0)) << " (" << reached << "/"
-         << rs.size() << ") | " << Fmt(Quantile(Values(rs, Plain, "ate_rmse_m"), 0.5), 3) << " | "
-         << Fmt(Quantile(Values(rs, Plain, "map_accuracy"), 0.5), 3) << " | " << Fmt(collisions, 0)
-         << " |\n";
+         << (std::isinf(to95) ? std::string("not reached") : Fmt(to95, 0)) << " (" << t.reached_95
+         << "/" << rs.size() << ") | " << Fmt(Quantile(Values(rs, Plain, "ate_rmse_m"), 0.5), 3)
+         << " | " << Fmt(Quantile(Values(rs, Plain, "map_accuracy"), 0.5), 3) << " | "
+         << Fmt(t.collisions, 0) << " |\n";
     }
   for (const auto& g : groups) {
     md << "\n## " << g.world << "\n\n"
@@ -299,17 +312,9 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& label : g.labels) {
       const auto& rs = g.by_label.at(label);
-      std::map<std::string, int> term;
-      double collisions = 0.0;
-      size_t finished = 0;  // explored: complete with coverage >= 0.99
-      for (const RunRecord* r : rs) {
-        ++term[r->Text("termination")];
-        finished += r->Text("termination") == "complete" && r->Number("coverage") >= 0.99;
-        const double c = r->Number("collisions");
-        if (std::isfinite(c)) collisions += c;
-      }
+      const Tally tally = TallyOf(rs);
       std::string terms;
-      for (const auto& [t, n] : term)
+      for (const auto& [t, n] : tally.terminations)
         terms += (terms.empty() ? "" : ", ") + (t.empty() ? "?" : t) + " " + std::to_string(n);
       md << "| " << label << " | " << rs.size() << " | " << terms << " | "
          << MedIqr(Values(rs, Plain, "coverage"), 3) << " | " << Reached(rs, "distance_to_90_m")
@@ -318,8 +323,8 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
          << MedIqr(Values(rs, Plain, "ate_rmse_m"), 3) << " | "
          << MedIqr(Values(rs, Plain, "map_accuracy"), 3) << " | "
          << MedIqr(Values(rs, Plain, "joint_entropy_bits"), 1, 1e-3) << " | "
-         << MedIqr(Values(rs, Plain, "decision_time_p95_s"), 0, 1e3) << " | " << Fmt(collisions, 0)
-         << " | " << finished << "/" << rs.size() << " |\n";
+         << MedIqr(Values(rs, Plain, "decision_time_p95_s"), 0, 1e3) << " | "
+         << Fmt(tally.collisions, 0) << " | " << tally.explored << "/" << rs.size() << " |\n";
     }
   }
   md << "\n## Paired comparisons against frontier\n\n"

@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -227,7 +226,7 @@ Study LoadStudy(const std::string& path) {
 
   // Every world x strategy combination is loaded the way rbpf-explore will load it, so a bad
   // override fails now and not in run 137.
-  std::map<std::string, bool> worlds_checked;
+  std::set<std::string> worlds_checked;  // world file + overrides already loaded
   for (const auto& w : worlds) {
     for (const auto& s : strategies) {
       std::vector<std::string> sets = study_sets;
@@ -243,10 +242,7 @@ Study LoadStudy(const std::string& path) {
         exploration::LoadExplorationMapperOptions("", routed.mapper);
         std::string key = w.path;
         for (const auto& ws : routed.world) key += "\n" + ws;
-        if (!worlds_checked[key]) {
-          sim::LoadWorld(w.path, routed.world);
-          worlds_checked[key] = true;
-        }
+        if (worlds_checked.insert(key).second) sim::LoadWorld(w.path, routed.world);
       } catch (const InputError& e) {
         throw InputError(Line(path, s.node) + ": world '" + w.name + "', strategy '" + s.label +
                          "': " + e.what());

@@ -260,7 +260,6 @@ TEST(InformationGainStrategy, NoBudgetGivesTheTermsOfABudgetThatNeverRunsOut) {
     for (const auto& t : c.terms)
       if (t.first == "map_gain_bits") gain = std::max(gain, t.second);
   EXPECT_GT(gain, 10.0);
-
 }
 
 }  // namespace

@@ -80,6 +80,16 @@ RunnerOptions Options(const fs::path& out, const std::string& explorer, int jobs
   return o;
 }
 
+// Waits (at most a minute) until the fake explorer has logged the start of `run`, and a moment
+// more so that it is running.
+void WaitUntilStarted(const fs::path& dir, const std::string& run) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (ReadText(dir / "started.txt").find(run) == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+}
+
 // A temporary folder with the fake explorer, and a study of tiny x frontier x seeds 1..n.
 struct Bench {
   explicit Bench(const std::string& name, int seeds)
@@ -104,12 +114,8 @@ TEST(Runner, ResumesAfterTheRunnerIsKilledMidRun) {
     RunStudy(s, s.runs, Options(out, explorer, 1), nullptr, nullptr);
     _exit(0);
   }
-  // Wait until run 3 has started (runs are started in study order, one at a time), then kill.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (ReadText(dir / "started.txt").find("frontier.3") == std::string::npos &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Runs are started in study order, one at a time.
+  WaitUntilStarted(dir, "frontier.3");
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
@@ -150,11 +156,7 @@ TEST(Runner, SigtermStopsRunningRunsAndLeavesNoTemporaryFolder) {
         RunStudy(b.study, b.study.runs, Options(b.out, b.explorer, 1), nullptr, nullptr);
     _exit(st.interrupted ? 7 : 0);
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (ReadText(b.dir / "started.txt").find("frontier.2") == std::string::npos &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  WaitUntilStarted(b.dir, "frontier.2");
   kill(child, SIGTERM);
   int status = 0;
   waitpid(child, &status, 0);

@@ -121,8 +121,9 @@ std::vector<ParticleView> WeightOrderedSubset(const std::vector<ParticleView>& p
 // goals), E[I(a)] = sum_i w_i I_i(a) with I_i the map-entropy reduction of the scans simulated
 // along the action's path in particle i's map (the path expressed relative to the robot, so
 // in particle i's frame it starts at particle i's pose), U(a) = E[I(a)] - alpha cost(a).
-// Tiers: first the scans at the goal (arrival + turn) for every action, then the scans along the
-// path; with a budget, the actions not reached in a tier keep their previous tier's value.
+// With a budget (budget_s > 0) in tiers: first the scans at the goal (arrival + turn) for every
+// action, then all its scans (path and goal); actions not reached in a tier keep their previous
+// tier's value. Without a budget only the second tier runs (it contains the first).
 std::unique_ptr<Strategy> MakeInformationGainMapStrategy(const InformationGainOptions& options,
                                                          double progress_timeout_s);
 

@@ -37,6 +37,13 @@ struct Tile {
   Tile& operator=(const Tile&) = default;
   ~Tile() { live.fetch_sub(1, std::memory_order_relaxed); }
   std::array<GridCell, kTileSize * kTileSize> cells{};
+  // The cell of this tile holding grid cell (i, j) (the tile must be the one holding it).
+  const GridCell& At(int i, int j) const {
+    return cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+  }
+  GridCell& At(int i, int j) {
+    return cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
+  }
   // Tiles alive in the process (all grids), for memory statistics.
   static inline std::atomic<long> live{0};
 };
@@ -75,6 +82,9 @@ class OccupancyGrid {
     return {(c.x() + 0.5) * resolution_, (c.y() + 0.5) * resolution_};
   }
 
+  // What At() returns where no tile is allocated: never observed.
+  static const GridCell kUnknown;
+
   // The cell, or an unknown cell if nothing was ever written there. Never allocates.
   const GridCell& At(int i, int j) const {
     const int tx = (i >> kTileBits) - tile_x0_;
@@ -83,8 +93,7 @@ class OccupancyGrid {
         static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
       return kUnknown;
     const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
-    return t ? t->cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))]
-             : kUnknown;
+    return t ? t->At(i, j) : kUnknown;
   }
   const GridCell& At(const Eigen::Array2i& c) const { return At(c.x(), c.y()); }
 
@@ -143,7 +152,6 @@ class OccupancyGrid {
   void EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Array2i& max_cell);
   Tile* OwnTile(size_t index);
 
-  static const GridCell kUnknown;
   GridParams params_;
   double resolution_;
   double inv_resolution_;

@@ -25,7 +25,7 @@ struct RunnerStatus {
   size_t failed = 0;   // exited non-zero or wrote no summary.json
   size_t running = 0;
   double elapsed_s = 0.0;
-  double eta_s = -1.0;  // -1: unknown yet
+  double eta_s = -1.0;       // -1: unknown yet
   bool interrupted = false;  // SIGINT or SIGTERM arrived: running runs were stopped and removed
 };
 
@@ -44,9 +44,9 @@ struct RunOutcome {
 // folders of interrupted invocations are removed and their runs redone; failed runs are redone;
 // a finished run whose parameters changed in the study file is redone. Children die with the
 // runner (PR_SET_PDEATHSIG). On SIGINT or SIGTERM (Ctrl-C, a scheduler's time limit) the runner
-// stops its running children, removes their temporary folders and returns `interrupted`. `on_status` is called about 5 times a second and after every run,
-// `on_finish` after every run. Throws mapper::InputError when OUT cannot be written or the
-// explorer is not executable.
+// stops its running children, removes their temporary folders and returns `interrupted`.
+// `on_status` is called about 5 times a second and after every run, `on_finish` after every run.
+// Throws mapper::InputError when OUT cannot be written or the explorer is not executable.
 RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
                       const RunnerOptions& options,
                       const std::function<void(const RunnerStatus&)>& on_status,
