@@ -81,7 +81,7 @@ rbpf_app_test(apps.explore_bad_strategy 2 "unknown strategy 'magic'"
   $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --strategy magic --out ${bin}/ex0)
 rbpf_app_test(apps.explore_bad_world_key 2 "unknown key 'laser.colour'"
   $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set laser.colour=1 --out ${bin}/ex1)
-rbpf_app_test(apps.explore_tiny 0 "frontier: complete, coverage 0.9[0-9]+"
+rbpf_app_test(apps.explore_tiny 0 "frontier: complete, coverage (0.9[0-9]+|1.000)"
   $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set mapper.particles=10 --out ${bin}/ex_tiny)
 
 if(RBPF_BUILD_BENCHMARKS)

@@ -269,20 +269,21 @@ std::vector<Pose2> ExplorationRun::BestPath() const {
   return path;
 }
 
-double ExplorationRun::BestPathAte() const {
+ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
   const std::vector<Pose2> est = BestPath();
   const size_t k = std::min(est.size(), truth_at_update_.size());
   const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
   const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
-  return sim::EvaluateTrajectory(t, e).ate_rmse_m;
+  return {sim::EvaluateTrajectory(t, e).ate_rmse_m, sim::AlignRigid(t, e)};
 }
 
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
   const mapper::Particle& best = slam_->best();
   last_uncertainty_ = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
-  last_coverage_ = sim::Coverage(world_, reachable_, best.map, Pose2{});
-  const double ate = BestPathAte();
+  const PathFit fit = BestPathFit();
+  const double ate = fit.ate_rmse_m;
+  last_coverage_ = sim::Coverage(world_, reachable_, best.map, fit.world_T_map);
   entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," +
               Num(last_uncertainty_.map_bits) + "," + Num(last_coverage_) + "," + Num(ate) + "," +
               Num(last_uncertainty_.trajectory_bits) + "," + Num(last_uncertainty_.joint_bits) +
@@ -350,6 +351,15 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     goal_start = est_now.translation();
     exempt_m = d.path.size() > 1 ? std::max(0.6, (d.path[1] - d.path[0]).norm() + 0.2) : 0.6;
   };
+  // What the recent scans saw, for the follower's arcs: a map point goes to the odometry frame
+  // through the current estimate (the estimate's error cancels: the robot, the arc and the hits
+  // are all where odometry says relative to one another).
+  ScanObstacles obstacles;
+  Pose2 odom_T_map;
+  sim::ScanCheck scans;
+  scans.clearance = [&](double x, double y) {
+    return obstacles.Clearance(odom_T_map * Eigen::Vector2d(x, y));
+  };
   ContactRecovery recovery(radius, wo.robot.max_turn_rate);
   std::optional<mapper::LaserScan> last_scan;
   const mapper::LaserScan* fresh_scan = nullptr;
@@ -375,16 +385,20 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         need_decision = true;
       }
     } else if (has_goal) {
-      cmd = nav.Step(est_now, sim_->time(), free, collided, arc_free);
+      odom_T_map = sim_->odometry() * est_now.inverse();
+      scans.velocity = sim_->robot().velocity();  // the base's measured velocity
+      cmd = nav.Step(est_now, sim_->time(), free, collided, arc_free, &scans);
     }
     if (has_goal && nav.status() != NavStatus::kActive) {
       end_reason = ToString(nav.status());
       // A contact ends the goal and starts an escape planned on the scan. It is not the goal's
       // failure the first time (the pose estimate is off near walls); a second contact on the
       // way to the same goal sets it aside.
+      // Closer to what the scans see than the follower allows, in every direction it could
+      // drive, is handled the same way, without the bump.
       bool set_aside = nav.status() != NavStatus::kPreemptedByUs;
-      if (collided && nav.status() == NavStatus::kAbortedUnreachable) {
-        end_reason = "contact";
+      if ((collided || nav.too_close()) && nav.status() == NavStatus::kAbortedUnreachable) {
+        end_reason = collided ? "contact" : "too-close";
         const bool again = (current.goal.translation() - contact_goal).norm() < 0.3;
         contact_goal = again ? Eigen::Vector2d(1e9, 1e9) : current.goal.translation();
         set_aside = again;
@@ -408,6 +422,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
                 : slam_->options().max_usable_range_m;
       }
       last_scan = out.scan->scan;
+      obstacles.Add(out.scan->scan);
       fresh_scan = &*last_scan;
       true_path_.push_back(out.scan->truth);
       if (slam_->AddScan(out.scan->scan)) {
@@ -510,8 +525,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.decisions = decisions_count_;
   result.collisions = sim_->robot().collisions();
   result.escapes = escapes_;
-  result.ate_rmse_m = BestPathAte();
-  result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, Pose2{}).accuracy;
+  const PathFit fit = BestPathFit();
+  result.ate_rmse_m = fit.ate_rmse_m;
+  result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, fit.world_T_map).accuracy;
   const FilterUncertainty u = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
   result.map_entropy_bits = u.map_bits;
   result.map_entropy_bits_per_m2 =

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rbpf::exploration {
 
@@ -49,7 +50,8 @@ void SimNavigation::Cancel() {
 
 sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
                                const std::function<bool(double, double)>& free, bool collided,
-                               const std::function<bool(double, double)>& arc_free) {
+                               const std::function<bool(double, double)>& arc_free,
+                               const sim::ScanCheck* scans) {
   now_s_ = now_s;
   if (status_ != NavStatus::kActive) return {};
   if (turning_) {
@@ -60,7 +62,7 @@ sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
     }
     return {0.0, std::copysign(std::min(max_turn_rate_, 2.0 * std::abs(err) + 0.1), err)};
   }
-  const sim::Twist cmd = follower_.Step(pose, now_s, free, collided, arc_free);
+  const sim::Twist cmd = follower_.Step(pose, now_s, free, collided, arc_free, scans);
   switch (follower_.status()) {
     case sim::FollowStatus::kReached:
       turning_ = true;
@@ -76,6 +78,28 @@ sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
       break;
   }
   return cmd;
+}
+
+ScanObstacles::ScanObstacles(int scans, double range_m) : scans_(scans), range_m_(range_m) {}
+
+void ScanObstacles::Add(const mapper::LaserScan& scan) {
+  std::vector<Eigen::Vector2d> hits;
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double a = scan.angles_rad[i], r = scan.ranges_m[i];
+    if (!(r > 0.0) || (scan.max_range_m > 0.0 && r >= scan.max_range_m)) continue;
+    const Eigen::Vector2d in_robot =
+        scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    if (in_robot.norm() <= range_m_) hits.push_back(scan.odom * in_robot);
+  }
+  if (static_cast<int>(kept_.size()) >= scans_) kept_.erase(kept_.begin());
+  kept_.push_back(std::move(hits));
+}
+
+double ScanObstacles::Clearance(const Eigen::Vector2d& p) const {
+  double d2 = std::numeric_limits<double>::infinity();
+  for (const auto& hits : kept_)
+    for (const Eigen::Vector2d& h : hits) d2 = std::min(d2, (h - p).squaredNorm());
+  return std::sqrt(d2);
 }
 
 ContactRecovery::ContactRecovery(double radius_m, double max_turn_rate, double drive_m)

@@ -50,6 +50,10 @@ follower:                # pure pursuit (Coulter 1992) with turning in place
   arcCheck: 1.0          # the arc the command would drive for this long must be free, else the
                          # robot turns in place toward the path first (pure pursuit cuts
                          # corners and swings wide in narrow places) [s]; 0 = off
+  scanClearance: 0.03    # that arc must also keep the robot this far from what the recent scans
+                         # saw (where they are relative to the robot, whatever the pose estimate's
+                         # error), else a nearby clear arc is driven, or the robot turns toward
+                         # the path, or the path is blocked [m]; without scans (rbpf-sim) unused
 
 landmarks: []            # poles the laser sees as discs: a list of {x, y, radius}
 

@@ -72,12 +72,34 @@ namespace {
 const double kKnownLogOdds =
     std::log((0.5 + kKnownThreshold) / (0.5 - kKnownThreshold)) * mapper::kLogOddsScale;
 
-// Known state of the estimate at a world point: -1 unknown, 0 free, 1 occupied.
-int StateAt(const mapper::OccupancyGrid& est, const Pose2& map_T_world, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d q = map_T_world * p;
-  const mapper::GridCell& cell = est.At(est.WorldToCell(q));
+int StateOf(const mapper::GridCell& cell) {
   if (!cell.known() || std::abs(cell.log_odds) < kKnownLogOdds) return -1;
   return cell.log_odds > 0 ? 1 : 0;
+}
+
+// Known state of the estimate at a world point: -1 unknown, 0 free, 1 occupied.
+int StateAt(const mapper::OccupancyGrid& est, const Pose2& map_T_world, const Eigen::Vector2d& p) {
+  return StateOf(est.At(est.WorldToCell(map_T_world * p)));
+}
+
+// The state at a world point, or, where the estimate's cell there is unknown, that of its 8
+// neighbours (free if one is free, else occupied if one is): the world's cells and the
+// estimate's are not aligned, so a free cell beside a wall or a frontier falls onto the
+// estimate's wall or unknown cell about half the time, which is quantization, not a gap in the
+// map. `known`: the estimate's known cells' bounds (nothing to find beyond them).
+int StateNear(const mapper::OccupancyGrid& est, const mapper::CellBox& known,
+              const Pose2& map_T_world, const Eigen::Vector2d& p) {
+  const Eigen::Array2i c = est.WorldToCell(map_T_world * p);
+  const int st = StateOf(est.At(c));
+  if (st >= 0 || (c < known.min - 1).any() || (c > known.max + 1).any()) return st;
+  bool occupied = false;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      const int n = StateOf(est.At(c.x() + di, c.y() + dj));
+      if (n == 0) return 0;
+      occupied = occupied || n == 1;
+    }
+  return occupied ? 1 : -1;
 }
 
 }  // namespace
@@ -85,11 +107,12 @@ int StateAt(const mapper::OccupancyGrid& est, const Pose2& map_T_world, const Ei
 double Coverage(const World& world, const ReachableArea& reachable,
                 const mapper::OccupancyGrid& estimate, const Pose2& world_T_map) {
   const Pose2 map_T_world = world_T_map.inverse();
+  const mapper::CellBox bounds = estimate.KnownBounds();
   long known = 0;
   for (int r = 0; r < world.height(); ++r)
     for (int c = 0; c < world.width(); ++c)
       if (reachable.mask[static_cast<size_t>(r) * world.width() + c] &&
-          StateAt(estimate, map_T_world, world.CellCenter(c, r)) >= 0)
+          StateNear(estimate, bounds, map_T_world, world.CellCenter(c, r)) >= 0)
         ++known;
   return reachable.cells > 0 ? static_cast<double>(known) / reachable.cells : 0.0;
 }
@@ -97,6 +120,7 @@ double Coverage(const World& world, const ReachableArea& reachable,
 MapScore ScoreMap(const World& world, const ReachableArea& reachable,
                   const mapper::OccupancyGrid& estimate, const Pose2& world_T_map) {
   const Pose2 map_T_world = world_T_map.inverse();
+  const mapper::CellBox bounds = estimate.KnownBounds();
   const int w = world.width(), h = world.height();
   MapScore s;
   s.reachable = reachable.cells;
@@ -106,7 +130,7 @@ MapScore ScoreMap(const World& world, const ReachableArea& reachable,
       const size_t i = static_cast<size_t>(r) * w + c;
       const Eigen::Vector2d p = world.CellCenter(c, r);
       if (reachable.mask[i]) {
-        const int st = StateAt(estimate, map_T_world, p);
+        const int st = StateNear(estimate, bounds, map_T_world, p);
         if (st < 0) continue;
         ++s.known;
         ++s.free_known;

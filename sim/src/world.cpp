@@ -131,6 +131,7 @@ WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<s
   o.follower.stuck_progress_m = c.Positive("follower.stuckProgress", 100.0);
   o.follower.blocked_lookahead_m = c.NonNegative("follower.blockedLookahead", 100.0);
   o.follower.arc_check_s = c.NonNegative("follower.arcCheck", 100.0);
+  o.follower.scan_clearance_m = c.NonNegative("follower.scanClearance", 10.0);
 
   const YAML::Node lm = cfg.GetNode("landmarks");
   for (const auto& item : lm) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "exploration/explorer.h"
@@ -109,6 +110,82 @@ TEST(PathFollower, TheArcCheckLetsAFreePathThroughANarrowCorner) {
   }
   EXPECT_EQ(contacts[0], 0);
   EXPECT_EQ(contacts[1], 0);
+}
+
+// The kept hits against brute force over the last five scans' endpoints (random scans at
+// random odometry poses; the oldest scan falls out).
+TEST(ScanObstacles, ClearanceMatchesBruteForceOverTheLastScans) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), range(0.1, 3.0);
+  ScanObstacles obstacles(5, 2.0);
+  std::vector<std::vector<Eigen::Vector2d>> kept;
+  for (int k = 0; k < 12; ++k) {
+    mapper::LaserScan scan;
+    scan.odom = Pose2{u(rng), u(rng), M_PI * u(rng)};
+    scan.robot_T_laser = Pose2{0.1, 0.0, 0.0};
+    scan.max_range_m = 2.8;
+    std::vector<Eigen::Vector2d> hits;
+    for (int b = 0; b < 30; ++b) {
+      const double a = -M_PI / 2 + b * M_PI / 29, r = range(rng);
+      scan.angles_rad.push_back(static_cast<float>(a));
+      scan.ranges_m.push_back(static_cast<float>(r));
+      const double rr = scan.ranges_m.back(), aa = scan.angles_rad.back();
+      const Eigen::Vector2d in_robot =
+          scan.robot_T_laser * Eigen::Vector2d(rr * std::cos(aa), rr * std::sin(aa));
+      if (rr < 2.8 && in_robot.norm() <= 2.0) hits.push_back(scan.odom * in_robot);
+    }
+    obstacles.Add(scan);
+    kept.push_back(hits);
+    if (kept.size() > 5) kept.erase(kept.begin());
+    for (int q = 0; q < 20; ++q) {
+      const Eigen::Vector2d p(2.0 * u(rng), 2.0 * u(rng));
+      double brute = std::numeric_limits<double>::infinity();
+      for (const auto& h : kept)
+        for (const auto& x : h) brute = std::min(brute, (x - p).norm());
+      EXPECT_NEAR(obstacles.Clearance(p), brute, 1e-6) << k << " " << q;
+    }
+  }
+}
+
+// Through a 0.7 m door on a pose estimate 0.25 m off to one side (the path, planned on that
+// estimate, runs 0.1 m from the true door frame): pure pursuit alone touches the frame; with
+// the scans the follower keeps clear of it and still reaches the end of the path.
+TEST(PathFollower, TheScansKeepAnOffEstimateClearOfADoorFrame) {
+  const std::string dir = sim::testing::TempDir("door");
+  sim::MapBuilder m(7.0, 5.0, 0.05, sim::MapBuilder::kOccupied);
+  m.Rect(1.0, 1.0, 6.0, 4.0, sim::MapBuilder::kFree);
+  m.Rect(3.4, 1.0, 3.6, 2.15, sim::MapBuilder::kOccupied);  // the wall, door at y in [2.15, 2.85]
+  m.Rect(3.4, 2.85, 3.6, 4.0, sim::MapBuilder::kOccupied);
+  const sim::World world =
+      sim::testing::MakeWorld(dir, m, "start: {x: 1.5, y: 2.25, theta: 0.0}\n");
+  const std::vector<Eigen::Vector2d> path = {{1.5, 2.5}, {5.5, 2.5}};  // in the estimate's frame
+  const auto estimate = [](const Pose2& t) { return Pose2{t.x, t.y + 0.25, t.theta}; };
+  long contacts[2];
+  sim::FollowStatus status[2];
+  for (int use_scans = 0; use_scans < 2; ++use_scans) {
+    sim::Simulator s(world, 1);
+    sim::PathFollower f(world.options().follower, world.options().robot, 0.025);
+    f.SetPath(path, 0.0);
+    ScanObstacles obstacles;
+    Pose2 odom_T_map;
+    sim::ScanCheck scans;
+    scans.clearance = [&](double x, double y) {
+      return obstacles.Clearance(odom_T_map * Eigen::Vector2d(x, y));
+    };
+    for (int k = 0; k < 6000 && f.status() == sim::FollowStatus::kRunning; ++k) {
+      const Pose2 est = estimate(s.truth());
+      odom_T_map = s.odometry() * est.inverse();
+      scans.velocity = s.robot().velocity();
+      const sim::StepOutput out =
+          s.Step(f.Step(est, s.time(), nullptr, false, nullptr, use_scans ? &scans : nullptr));
+      if (out.scan) obstacles.Add(out.scan->scan);
+    }
+    contacts[use_scans] = s.robot().collisions();
+    status[use_scans] = f.status();
+  }
+  EXPECT_GT(contacts[0], 0);  // the case is a real one
+  EXPECT_EQ(contacts[1], 0);
+  EXPECT_EQ(status[1], sim::FollowStatus::kReached);
 }
 
 // rbpf-explore's mapper profile sits between the mapper's defaults and the user's settings.

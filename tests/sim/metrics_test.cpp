@@ -76,7 +76,21 @@ TEST(Metrics, CoverageAndAccuracyOnHandMadeEstimates) {
   EXPECT_NEAR(p.accuracy, 1.0, 1e-9);
   EXPECT_GT(p.walls, 100);
   const MapScore h = ScoreMap(w, r, half, identity);
-  EXPECT_NEAR(h.coverage, static_cast<double>(left_pts.size()) / r.cells, 1e-9);
+  // Known: the estimate's cell under the centre, or one of its 8 neighbours, is known (brute
+  // force over all cells); that adds the column beside the known half, no more.
+  long near_known = 0;
+  for (int row = 0; row < w.height(); ++row)
+    for (int col = 0; col < w.width(); ++col) {
+      if (!r.mask[static_cast<size_t>(row) * w.width() + col]) continue;
+      const Eigen::Array2i c = half.WorldToCell(w.CellCenter(col, row));
+      bool known = false;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) known = known || half.At(c.x() + di, c.y() + dj).known();
+      near_known += known;
+    }
+  EXPECT_NEAR(h.coverage, static_cast<double>(near_known) / r.cells, 1e-9);
+  EXPECT_GT(near_known, static_cast<long>(left_pts.size()));
+  EXPECT_LT(near_known, static_cast<long>(left_pts.size()) + 2 * w.height());
   EXPECT_NEAR(Coverage(w, r, half, identity), h.coverage, 1e-12);
   EXPECT_NEAR(h.accuracy, 1.0, 1e-9);  // what is known is right
   const MapScore x = ScoreMap(w, r, wrong, identity);

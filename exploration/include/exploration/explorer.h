@@ -111,7 +111,13 @@ class ExplorationRun {
   void WriteFrame(const Decision& d, const Pose2& robot) const;
   void RecordUpdate(const sim::SimScan& scan);
   std::vector<Pose2> BestPath() const;  // the best particle's path, one pose per update
-  double BestPathAte() const;           // its ATE against the truth at the updates
+  // Its ATE against the truth at the updates, and the alignment of that ATE (the estimated
+  // map's frame in the world, in which coverage and map accuracy are scored).
+  struct PathFit {
+    double ate_rmse_m = 0.0;
+    Pose2 world_T_map;
+  };
+  PathFit BestPathFit() const;
 
   const sim::World& world_;
   ExplorerOptions options_;

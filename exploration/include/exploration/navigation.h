@@ -46,13 +46,19 @@ class SimNavigation : public Navigation {
   void SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2d>& path) override;
   void Cancel() override;
   NavStatus status() const override { return status_; }
+  // The goal was aborted because no arc kept clear of what the scans saw.
+  bool too_close() const {
+    return status_ == NavStatus::kAbortedUnreachable && follower_.blocked_by_scans();
+  }
 
   // One control step at simulated time `now_s`: `pose` is the estimated pose (map frame),
   // `free(x, y)` whether the robot fits there on the current map, `collided` whether the last
   // motion was stopped by an obstacle, `arc_free` the check of the arc a command would drive
   // (empty: `free`). Returns the velocity command.
+  // `scans` what the recent scans saw (see sim::PathFollower::Step).
   sim::Twist Step(const Pose2& pose, double now_s, const std::function<bool(double, double)>& free,
-                  bool collided, const std::function<bool(double, double)>& arc_free = nullptr);
+                  bool collided, const std::function<bool(double, double)>& arc_free = nullptr,
+                  const sim::ScanCheck* scans = nullptr);
 
  private:
   sim::PathFollower follower_;
@@ -61,6 +67,25 @@ class SimNavigation : public Navigation {
   bool turning_ = false;
   double goal_heading_ = 0.0, turn_start_s_ = 0.0;
   double now_s_ = 0.0;
+};
+
+// The obstacle layer of a robot's local costmap (as in ROS navigation and nav2): the endpoints
+// of the last few scans, kept in the odometry frame, which holds them where they are relative to
+// the robot over a few seconds whatever the error of the pose estimate in the map. The follower
+// keeps its arcs clear of them (a laser with less than 360 degrees of view sees beside and
+// behind the robot through the older scans).
+class ScanObstacles {
+ public:
+  // Keeps the hits of the last `scans` scans within `range_m` of the robot.
+  explicit ScanObstacles(int scans = 5, double range_m = 2.0);
+  void Add(const mapper::LaserScan& scan);  // at scan.odom, through scan.robot_T_laser
+  // Distance from a point (odometry frame) to the nearest kept hit; infinity without any.
+  double Clearance(const Eigen::Vector2d& p_odom) const;
+
+ private:
+  int scans_;
+  double range_m_;
+  std::vector<std::vector<Eigen::Vector2d>> kept_;  // oldest first
 };
 
 // The escape from a contact, planned on the latest scan rather than on the map: after a bump

@@ -25,9 +25,12 @@ ReachableArea ComputeReachable(const World& world, const Pose2& start);
 // (one beam through a cell, p = 0.4, or ending in it, p = 0.7, makes it known).
 constexpr double kKnownThreshold = 0.05;
 
-// world_T_map: the estimated map's frame in the world. The mapper's frame is its odometry frame,
-// which starts at the start pose, so aligning by the first pose gives
-// world_T_map = truth(0) * estimate(0)^-1.
+// world_T_map: the estimated map's frame in the world; the exploration loop uses the
+// least-squares rigid alignment of the best particle's path to the true one, the alignment of
+// its ATE (AlignRigid), so that a map that drifted as a whole is scored where it fits best.
+// A reachable cell counts as known when the estimate's cell under its centre is known or,
+// failing that, one of that cell's 8 neighbours is (the two grids are not aligned: a free cell
+// beside a wall falls onto the estimate's wall or unknown cell about half the time).
 struct MapScore {
   double coverage = 0.0;  // known reachable cells / reachable cells
   double accuracy = 0.0;  // correct / known among evaluated cells (reachable free + their walls)

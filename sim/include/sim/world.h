@@ -46,6 +46,7 @@ struct FollowerOptions {
   double stuck_progress_m = 0.1;
   double blocked_lookahead_m = 0.6;
   double arc_check_s = 1.0;
+  double scan_clearance_m = 0.03;
 };
 
 struct Landmark {
