@@ -274,7 +274,8 @@ ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
   const size_t k = std::min(est.size(), truth_at_update_.size());
   const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
   const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
-  return {sim::EvaluateTrajectory(t, e).ate_rmse_m, sim::AlignRigid(t, e)};
+  const sim::TrajectoryError err = sim::EvaluateTrajectory(t, e);
+  return {err.ate_rmse_m, err.world_T_estimate};
 }
 
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {

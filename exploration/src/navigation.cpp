@@ -82,15 +82,23 @@ sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
 
 ScanObstacles::ScanObstacles(int scans, double range_m) : scans_(scans), range_m_(range_m) {}
 
-void ScanObstacles::Add(const mapper::LaserScan& scan) {
+namespace {
+// The scan's hits (readings short of "no return") in the robot frame.
+std::vector<Eigen::Vector2d> RobotFrameHits(const mapper::LaserScan& scan) {
   std::vector<Eigen::Vector2d> hits;
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double a = scan.angles_rad[i], r = scan.ranges_m[i];
     if (!(r > 0.0) || (scan.max_range_m > 0.0 && r >= scan.max_range_m)) continue;
-    const Eigen::Vector2d in_robot =
-        scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
-    if (in_robot.norm() <= range_m_) hits.push_back(scan.odom * in_robot);
+    hits.push_back(scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
   }
+  return hits;
+}
+}  // namespace
+
+void ScanObstacles::Add(const mapper::LaserScan& scan) {
+  std::vector<Eigen::Vector2d> hits;
+  for (const Eigen::Vector2d& in_robot : RobotFrameHits(scan))
+    if (in_robot.norm() <= range_m_) hits.push_back(scan.odom * in_robot);
   if (static_cast<int>(kept_.size()) >= scans_) kept_.erase(kept_.begin());
   kept_.push_back(std::move(hits));
 }
@@ -129,15 +137,9 @@ void ContactRecovery::Start(const mapper::LaserScan& scan, const Pose2& odom) {
 }
 
 void ContactRecovery::Plan(const mapper::LaserScan& scan, const Pose2& odom) {
-  std::vector<Eigen::Vector2d> points;
+  const std::vector<Eigen::Vector2d> points = RobotFrameHits(scan);
   double lo = 0.0, hi = 0.0;
-  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
-    const double a = scan.angles_rad[i], r = scan.ranges_m[i];
-    lo = std::min(lo, a);
-    hi = std::max(hi, a);
-    if (r <= 0.0 || (scan.max_range_m > 0.0 && r >= scan.max_range_m)) continue;
-    points.push_back(scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
-  }
+  for (const float a : scan.angles_rad) lo = std::min(lo, double{a}), hi = std::max(hi, double{a});
   // Directions well inside the field of view, so that the swept corridor is seen.
   const double margin = 0.25;
   double best_phi = 0.0, best = -1.0;

@@ -48,16 +48,13 @@ Eigen::Vector2d PathFollower::PointAt(double s) const {
   return path_[i - 1] + t * (path_[i] - path_[i - 1]);
 }
 
-double PathFollower::NeededClearance(const Pose2& pose, const ScanCheck& scans) const {
-  // radius + scanClearance; from a pose already closer than that (a contact, a tight door),
-  // no closer than now.
-  return std::min(robot_.radius_m + options_.scan_clearance_m,
-                  scans.clearance(pose.x, pose.y) - 1e-3);
-}
+namespace {
+// 0, -1, +1, -2, +2, ...: the k-th offset of a search outward from a preferred value.
+double Outward(int k) { return (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2); }
+}  // namespace
 
 bool PathFollower::ArcKeepsClear(const Pose2& pose, double curvature, double length_m,
-                                 const ScanCheck& scans) const {
-  const double need = NeededClearance(pose, scans);
+                                 const ScanCheck& scans, double need) const {
   Pose2 q = pose;
   for (double s = check_step_m_; s <= length_m + 1e-9; s += check_step_m_) {
     q = IntegrateArc(q, 1.0, curvature, check_step_m_);
@@ -66,12 +63,12 @@ bool PathFollower::ArcKeepsClear(const Pose2& pose, double curvature, double len
   return true;
 }
 
-bool PathFollower::Admissible(const Pose2& pose, const Twist& cmd, const ScanCheck& scans) const {
+bool PathFollower::Admissible(const Pose2& pose, const Twist& cmd, const ScanCheck& scans,
+                              double need) const {
   // Fox, Burgard, Thrun, "The dynamic window approach to collision avoidance", IEEE RAM 1997,
   // sec. 4.2: the command held for one control period from the base's velocity (within the
   // acceleration limits, as the robot does), then braking at full deceleration, keeps the
   // clearance.
-  const double need = NeededClearance(pose, scans);
   const double period = 0.2;
   const double max_v = std::max({std::abs(cmd.v), std::abs(scans.velocity.v), 1e-3});
   const double dt = std::min(0.05, check_step_m_ / max_v);
@@ -102,16 +99,20 @@ Twist PathFollower::Step(const Pose2& pose, double now_s,
   // highest speed that is admissible (the dynamic window's choice, Fox et al. 1997, with the
   // pursuit command as the objective).
   const double length = std::max(0.5, cmd.v * options_.arc_check_s);
+  // radius + scanClearance; from a pose already closer than that (a contact, a tight door), no
+  // closer than now.
+  const double need = std::min(robot_.radius_m + options_.scan_clearance_m,
+                               scans->clearance(pose.x, pose.y) - 1e-3);
   const double kappa = cmd.w / cmd.v, max_kappa = 1.0 / 0.15;
   for (int k = 0; k <= 80; ++k) {
-    const double c = kappa + (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2) * (max_kappa / 20.0);
+    const double c = kappa + Outward(k) * (max_kappa / 20.0);
     if (k > 0 && std::abs(c) > max_kappa) continue;
-    if (!ArcKeepsClear(pose, c, length, *scans)) continue;
+    if (!ArcKeepsClear(pose, c, length, *scans, need)) continue;
     for (const double v : {cmd.v, 0.5 * cmd.v, 0.25 * cmd.v, 0.05}) {
       Twist t{v, c * v};
       if (std::abs(t.w) > robot_.max_turn_rate)
         t = {robot_.max_turn_rate / std::abs(c), std::copysign(robot_.max_turn_rate, c)};
-      if (t.v <= cmd.v + 1e-9 && Admissible(pose, t, *scans)) return t;
+      if (t.v <= cmd.v + 1e-9 && Admissible(pose, t, *scans, need)) return t;
     }
   }
   // No clear arc from this heading: turn in place (a disc touches nothing doing so) toward the
@@ -120,10 +121,9 @@ Twist PathFollower::Step(const Pose2& pose, double now_s,
   const Eigen::Vector2d near = PointAt(s_proj_ + 0.3) - Eigen::Vector2d(pose.x, pose.y);
   const double a = mapper::NormalizeAngle(std::atan2(near.y(), near.x()) - pose.theta);
   for (int k = 0; k <= 36; ++k) {
-    const double phi =
-        mapper::NormalizeAngle(a + (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2) * (M_PI / 18));
+    const double phi = mapper::NormalizeAngle(a + Outward(k) * (M_PI / 18));
     if (std::abs(phi) < 0.05) continue;  // this heading: no clear arc
-    if (!ArcKeepsClear({pose.x, pose.y, pose.theta + phi}, 0.0, length, *scans)) continue;
+    if (!ArcKeepsClear({pose.x, pose.y, pose.theta + phi}, 0.0, length, *scans, need)) continue;
     return {0.0, std::copysign(std::min(robot_.max_turn_rate, 2.0 * std::abs(phi) + 0.1), phi)};
   }
   status_ = FollowStatus::kBlocked;

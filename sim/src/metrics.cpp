@@ -193,7 +193,7 @@ TrajectoryError EvaluateTrajectory(const std::vector<Pose2>& truth,
   e.poses = n;
   e.rpe_segment_m = segment_m;
   if (n == 0) return e;
-  const Pose2 T = AlignRigid(truth, estimate);
+  const Pose2 T = e.world_T_estimate = AlignRigid(truth, estimate);
   const Pose2 T0 = truth[0] * estimate[0].inverse();
   double s2 = 0.0, s2f = 0.0;
   for (size_t i = 0; i < n; ++i) {

@@ -63,12 +63,12 @@ class PathFollower {
   Twist PursuitStep(const Pose2& pose, double now_s,
                     const std::function<bool(double, double)>& free, bool collided,
                     const std::function<bool(double, double)>& arc_free);
-  // The scan checks: the clearance to keep from here; whether the arc of `curvature` for
-  // `length_m` keeps it; whether `cmd`, held for a control period and then braking, does.
-  double NeededClearance(const Pose2& pose, const ScanCheck& scans) const;
-  bool ArcKeepsClear(const Pose2& pose, double curvature, double length_m,
-                     const ScanCheck& scans) const;
-  bool Admissible(const Pose2& pose, const Twist& cmd, const ScanCheck& scans) const;
+  // The scan checks, keeping clearance `need` from what the scans saw: whether the arc of
+  // `curvature` for `length_m` keeps it; whether `cmd`, held for a control period and then
+  // braking, does.
+  bool ArcKeepsClear(const Pose2& pose, double curvature, double length_m, const ScanCheck& scans,
+                     double need) const;
+  bool Admissible(const Pose2& pose, const Twist& cmd, const ScanCheck& scans, double need) const;
 
   FollowerOptions options_;
   RobotOptions robot_;

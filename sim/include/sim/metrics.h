@@ -59,6 +59,7 @@ struct TrajectoryError {
   double rpe_trans_per_m = 0.0;        // mean |relative translation error| per metre travelled
   double rpe_rot_deg_per_m = 0.0;      // mean |relative rotation error| (deg) per metre
   double rpe_segment_m = 1.0;          // the segment length the RPE used
+  Pose2 world_T_estimate;              // the least-squares alignment (AlignRigid)
 };
 
 // ATE (Sturm et al., IROS 2012) and RPE over poses paired by index. The RPE uses, from each
