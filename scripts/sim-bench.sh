@@ -12,7 +12,7 @@ out="$ROOT/out/sim-bench"
 mkdir -p "$out"
 echo "| world | seed | route [m] | scans | odometry ATE [m] | rbpf-slam ATE [m] | ratio | with surfaceGap 0.25: ATE [m] | ratio | exploration profile: ATE [m] | ratio | rbpf-slam wall [s] |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
-for w in office corridor-loop; do
+for w in office corridor-loop cave hall-poles; do
   for seed in "${seeds[@]}"; do
     d="$out/$w-$seed"
     "$BUILD_DIR/apps/rbpf-sim" --world "$ROOT/worlds/$w/world.yaml" --route "$ROOT/worlds/$w/route.yaml" \

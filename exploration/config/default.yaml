@@ -19,6 +19,8 @@ safetyMargin: 0.15       # planning inflates the map by the robot radius plus th
 
 planner:                 # OMPL RRT-Connect for the path actually driven (then shortcut)
   maxIterations: 20000   # per attempt; only exact solutions are accepted
+  guideTube: 1.0         # OMPL plans first within this distance of the wavefront's shortest grid
+                         # path (its way around the obstacles), then anywhere; 0: anywhere [m]
   attempts: 30           # candidates tried in rank order per decision
   setAsideWindow: 1.0    # a failed goal returns when the map this wide around it changes [m]
 

@@ -1,9 +1,9 @@
 # rbpf-explore's mapper profile: the mapper keys exploration runs with, over the mapper's
 # defaults (mapper/config/default.yaml, tuned for the real logs). Compiled into the library.
 # --mapper-config M.yaml overrides any of these (and any other mapper key), --set mapper.KEY=V
-# one key. Measured with scripts/sim-bench.sh (README, "Simulator"): on the office
-# and corridor-loop routes these settings cut rbpf-slam's ATE 1.3-6.5x against the defaults;
-# on FR079 they lose the loops (the real odometry is biased), hence not the mapper's defaults.
+# one key. Measured with scripts/sim-bench.sh (README, "Simulator"), against the defaults, on
+# the routes of office, corridor-loop, cave and hall-poles; on FR079 they lose the loops (the
+# real odometry is biased), hence not the mapper's defaults.
 
 odometryCorrection:
   enabled: false         # the simulator's odometry does not slip, and the laser odometry
@@ -14,5 +14,15 @@ proposal:
   xyRange: 0.01          # the sampled box around the mode; the likelihood is flat within a
   thetaRange: 0.005      # few cm, so the box bounds the noise each update adds to a particle
 lsigma: 0.02             # a sharper beam likelihood: the mode search climbs it
-unknownScore: 0.5        # endpoints in never-observed cells are half a hit, so that the search
-                         # is not drawn back into the mapped area (the lag along corridors)
+
+# The motion model calibrated to the simulated robot's odometry (sim/config/world_default.yaml,
+# `odometry`): rbpf-sim measures its drift on the shipped routes at 0.036 m per metre and 1.2 deg
+# (0.021 rad) per metre (odometry_rpe_*_per_m in its summary.json); these are about 1.4x that.
+# The mapper's defaults (srr 0.1, str 0.2 rad per metre) are a real robot's, ten times the
+# simulator's heading drift: where the scan is degenerate (the open hall of hall-poles, where the
+# 8 m laser sees little but poles) the proposal falls back to the motion model, and its spread
+# then decides the heading (route ATE 3.0-12.6 m with them, 0.08-0.27 m with these).
+srr: 0.05                # translation std per metre of translation
+srt: 0.02                # translation std per radian of rotation
+str: 0.03                # rotation std [rad] per metre of translation
+stt: 0.1                 # rotation std per radian of rotation

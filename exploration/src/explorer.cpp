@@ -121,6 +121,7 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   const int iterations = cfg.GetInt("planner.maxIterations");
   if (iterations < 1) throw InputError(cfg.Where("planner.maxIterations") + " must be >= 1");
   o.planner.path.max_iterations = static_cast<unsigned>(iterations);
+  o.planner.path.guide_tube_m = NonNegative(cfg, "planner.guideTube");
   o.planner.path_attempts = cfg.GetInt("planner.attempts");
   if (o.planner.path_attempts < 1)
     throw InputError(cfg.Where("planner.attempts") + " must be >= 1");
@@ -189,6 +190,9 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
   sim_ = std::make_unique<sim::Simulator>(world, seed);
   slam_ = std::make_unique<mapper::RbpfSlam>(m);
   options_.planner.robot_radius_m = world.options().robot.radius_m;
+  // The follower keeps this far from the scans' hits: nearer, the obstacle layer blocks.
+  options_.planner.obstacle_clearance_m =
+      world.options().robot.radius_m + world.options().follower.scan_clearance_m;
   options_.planner.path.seed = static_cast<std::uint32_t>(seed);
   planner_ = std::make_unique<ExplorationPlanner>(options_.planner, MakeStrategy(options_));
   reachable_ = sim::ComputeReachable(world, world.options().start);
@@ -245,6 +249,7 @@ void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, c
                   "\", \"status\": \"" + ToString(d.status) + "\", \"robot\": " + PoseJson(robot) +
                   ", \"frontiers\": " + std::to_string(d.frontiers) +
                   ", \"reachable_frontiers\": " + std::to_string(d.reachable_frontiers) +
+                  ", \"tried_frontiers\": " + std::to_string(d.frontiers_tried) +
                   ", \"chosen\": " + std::to_string(d.chosen) + ", \"candidates\": [";
   for (size_t i = 0; i < d.ranked.size(); ++i) {
     const Candidate& c = d.ranked[i].candidate;
@@ -448,6 +453,14 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     if (have_update) est_now = est_at_update * mapper::Between(odom_at_update, sim_->odometry());
     if (recovery.active()) continue;
     if (!have_update || (!need_decision && !need_check)) continue;
+    // The costmap's obstacle layer: the last scans' endpoints, from the odometry frame to the
+    // map through the current estimate.
+    {
+      const Pose2 map_T_odom = est_now * sim_->odometry().inverse();
+      std::vector<Eigen::Vector2d> seen = obstacles.Points();
+      for (Eigen::Vector2d& p : seen) p = map_T_odom * p;
+      planner_->SetObstacles(std::move(seen));
+    }
 
     if (need_decision) {
       const FilterState filter{ViewOf(*slam_), sensor, &slam_->options()};
@@ -471,7 +484,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         }
       } else {
         LogDecision(d, end_reason, est_now);
-        result.termination = ToString(d.status);
+        // After the escapes, frontiers whose goals were all tried and set aside while the map
+        // around them stays unchanged are not reachable by this robot: exploration is complete
+        // (as explore_lite ends when only blacklisted frontiers remain; the summary counts them).
+        // The robot standing where no plan can start is not.
+        const bool tried_all = d.status == DecisionStatus::kNoReachableGoal && d.placed;
+        result.termination = tried_all ? "complete" : ToString(d.status);
         break;
       }
       continue;
@@ -526,6 +544,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.decisions = decisions_count_;
   result.collisions = sim_->robot().collisions();
   result.escapes = escapes_;
+  result.frontiers_left = planner_->frontiers().size();
+  for (const auto& f : planner_->frontiers()) result.frontiers_tried += f.tried();
   const PathFit fit = BestPathFit();
   result.ate_rmse_m = fit.ate_rmse_m;
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, fit.world_T_map).accuracy;
@@ -587,6 +607,8 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
                   ", \"decisions\": " + std::to_string(r.decisions) +
                   ", \"collisions\": " + std::to_string(r.collisions) +
                   ", \"escapes\": " + std::to_string(r.escapes) +
+                  ", \"frontiers_left\": " + std::to_string(r.frontiers_left) +
+                  ", \"frontiers_tried\": " + std::to_string(r.frontiers_tried) +
                   ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) +
                   ", \"map_accuracy\": " + Num(r.map_accuracy) +
                   ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +

@@ -459,6 +459,11 @@ class InformationGainStrategy : public Strategy {
     for (size_t k = 0; k < actions.size(); ++k) {
       Candidate c = actions[k].c;
       const double utility = gain[k] + traj[k] - o_.alpha * c.path_m;
+      // A loop-closing or revisiting action must pay for its path (U > 0): the robot has to go
+      // to every frontier to finish exploring, whatever their utility, but not to these. Taking
+      // the least negative one instead keeps the robot closing loops worth nothing once the map
+      // is done (measured on cave: 230 m after full coverage).
+      if (c.type != "frontier" && tier[k] > 0 && !in.ranking_only && utility <= 0.0) continue;
       // Actions no tier reached (budget) rank below every evaluated one.
       c.score = tier[k] > 0 ? utility : -1e12 - c.path_m;
       if (in.ranking_only) c.score = -c.path_m;

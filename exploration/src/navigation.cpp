@@ -110,6 +110,12 @@ double ScanObstacles::Clearance(const Eigen::Vector2d& p) const {
   return std::sqrt(d2);
 }
 
+std::vector<Eigen::Vector2d> ScanObstacles::Points() const {
+  std::vector<Eigen::Vector2d> all;
+  for (const auto& hits : kept_) all.insert(all.end(), hits.begin(), hits.end());
+  return all;
+}
+
 ContactRecovery::ContactRecovery(double radius_m, double max_turn_rate, double drive_m)
     : radius_m_(radius_m), max_turn_rate_(max_turn_rate), drive_m_(drive_m) {}
 

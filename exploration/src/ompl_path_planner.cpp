@@ -5,9 +5,12 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "exploration/path_planner.h"
+#include "mapper/distance_transform.h"
 
 namespace rbpf::exploration {
 
@@ -40,27 +43,76 @@ struct QuietOmpl {
 
 bool SegmentFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                  bool tight_ok) {
+  // Every cell the segment passes through, in order (Amanatides, Woo, "A fast voxel traversal
+  // algorithm for ray tracing", Eurographics 1987), both side cells where it crosses a cell
+  // corner exactly: no point of the segment lies in an unchecked cell, so a follower sampling
+  // the path at any resolution finds it valid too (sampling every half cell can clip a corner).
   const MapSnapshot& m = *costmap.map;
-  const double len = (b - a).norm();
-  const int steps = 1 + static_cast<int>(std::ceil(len / (0.5 * m.resolution)));
-  for (int s = 0; s <= steps; ++s) {
-    const Eigen::Vector2i c = m.CellOf(a + (b - a) * (static_cast<double>(s) / steps));
-    if (tight_ok ? !costmap.Passable(c.x(), c.y()) : !costmap.Traversable(c.x(), c.y()))
-      return false;
+  auto ok = [&](int c, int r) {
+    return tight_ok ? costmap.Passable(c, r) : costmap.Traversable(c, r);
+  };
+  const Eigen::Vector2d p0 = (a - m.origin) / m.resolution, p1 = (b - m.origin) / m.resolution;
+  int c = static_cast<int>(std::floor(p0.x())), r = static_cast<int>(std::floor(p0.y()));
+  const int ec = static_cast<int>(std::floor(p1.x())), er = static_cast<int>(std::floor(p1.y()));
+  const Eigen::Vector2d d = p1 - p0;
+  const int sc = d.x() > 0 ? 1 : -1, sr = d.y() > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dtc = d.x() != 0.0 ? 1.0 / std::abs(d.x()) : inf;
+  const double dtr = d.y() != 0.0 ? 1.0 / std::abs(d.y()) : inf;
+  double tc = d.x() != 0.0 ? (sc > 0 ? c + 1 - p0.x() : p0.x() - c) * dtc : inf;
+  double tr = d.y() != 0.0 ? (sr > 0 ? r + 1 - p0.y() : p0.y() - r) * dtr : inf;
+  if (!ok(c, r)) return false;
+  for (int n = std::abs(ec - c) + std::abs(er - r); n > 0 && (c != ec || r != er); --n) {
+    if (tc < tr) {
+      c += sc, tc += dtc;
+    } else if (tr < tc) {
+      r += sr, tr += dtr;
+    } else {  // through a corner: both cells beside it, then the diagonal one
+      if (!ok(c + sc, r) || !ok(c, r + sr)) return false;
+      c += sc, r += sr, tc += dtc, tr += dtr;
+      --n;
+    }
+    if (!ok(c, r)) return false;
   }
-  return true;
+  return ok(ec, er);
 }
 
 namespace {
 
-std::optional<std::vector<Eigen::Vector2d>> PlanOnce(const Costmap& costmap,
-                                                     const Eigen::Vector2d& start,
-                                                     const Eigen::Vector2d& goal,
-                                                     const PathPlannerOptions& options,
-                                                     bool tight_ok) {
+// From each kept vertex, the farthest later vertex in straight-line sight.
+std::vector<Eigen::Vector2d> Shortcut(const Costmap& costmap,
+                                      const std::vector<Eigen::Vector2d>& raw, bool tight_ok) {
+  std::vector<Eigen::Vector2d> path{raw.front()};
+  std::size_t i = 0;
+  while (i + 1 < raw.size()) {
+    std::size_t j = raw.size() - 1;
+    while (j > i + 1 && !SegmentFree(costmap, raw[i], raw[j], tight_ok)) --j;
+    path.push_back(raw[j]);
+    i = j;
+  }
+  return path;
+}
+
+// The polyline with points at most `step` apart (its vertices kept).
+std::vector<Eigen::Vector2d> Resample(const std::vector<Eigen::Vector2d>& path, double step) {
+  std::vector<Eigen::Vector2d> out{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d d = path[i] - path[i - 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
+    for (int k = 1; k <= n; ++k) out.push_back(path[i - 1] + d * (static_cast<double>(k) / n));
+  }
+  return out;
+}
+
+std::optional<std::vector<Eigen::Vector2d>> PlanOnce(
+    const Costmap& costmap, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+    const PathPlannerOptions& options, bool tight_ok, const std::vector<float>* tube_d2 = nullptr,
+    float tube_limit = 0.0f) {
   const MapSnapshot& m = *costmap.map;
   auto valid_at = [&](double x, double y) {
     const Eigen::Vector2i c = m.CellOf({x, y});
+    if (tube_d2 && (!m.Inside(c.x(), c.y()) || (*tube_d2)[m.Index(c.x(), c.y())] > tube_limit))
+      return false;
     return tight_ok ? costmap.Passable(c.x(), c.y()) : costmap.Traversable(c.x(), c.y());
   };
   if (!valid_at(start.x(), start.y()) || !valid_at(goal.x(), goal.y())) return std::nullopt;
@@ -106,16 +158,25 @@ std::optional<std::vector<Eigen::Vector2d>> PlanOnce(const Costmap& costmap,
     raw.emplace_back(v->values[0], v->values[1]);
   }
   raw.back() = goal;
-  // Shortcut: from each kept vertex, jump to the farthest vertex in sight.
-  std::vector<Eigen::Vector2d> path{raw.front()};
-  std::size_t i = 0;
-  while (i + 1 < raw.size()) {
-    std::size_t j = raw.size() - 1;
-    while (j > i + 1 && !SegmentFree(costmap, raw[i], raw[j], tight_ok)) --j;
-    path.push_back(raw[j]);
-    i = j;
-  }
-  return path;
+  // Shortcut: from each kept vertex, jump to the farthest vertex in sight. The corners of that
+  // path are states the tree happened to visit; resampled every two cells, it is pulled taut:
+  // each inner point moves to the midpoint of its neighbours (or halfway there) when both its
+  // segments stay valid, as an elastic band contracts (Quinlan, Khatib, ICRA 1993), so that the
+  // path bends at the inflated obstacles' corners. Each move only shortens the path; a last
+  // shortcut drops the points that ended up in line.
+  std::vector<Eigen::Vector2d> path =
+      Resample(Shortcut(costmap, raw, tight_ok), 2.0 * m.resolution);
+  for (int pass = 0; pass < 30; ++pass)
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+      for (const double step : {1.0, 0.5}) {
+        const Eigen::Vector2d q = path[i] + step * (0.5 * (path[i - 1] + path[i + 1]) - path[i]);
+        if (SegmentFree(costmap, path[i - 1], q, tight_ok) &&
+            SegmentFree(costmap, q, path[i + 1], tight_ok)) {
+          path[i] = q;
+          break;
+        }
+      }
+  return Shortcut(costmap, path, tight_ok);
 }
 
 }  // namespace
@@ -123,9 +184,24 @@ std::optional<std::vector<Eigen::Vector2d>> PlanOnce(const Costmap& costmap,
 std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
                                                      const Eigen::Vector2d& start,
                                                      const Eigen::Vector2d& goal,
-                                                     const PathPlannerOptions& options) {
+                                                     const PathPlannerOptions& options,
+                                                     const std::vector<Eigen::Vector2d>& guide) {
   static const QuietOmpl quiet;
-  if (costmap.map->width == 0) return std::nullopt;
+  const MapSnapshot& m = *costmap.map;
+  if (m.width == 0) return std::nullopt;
+  if (!guide.empty() && options.guide_tube_m > 0.0) {
+    // The tube: cells within guide_tube_m of a guide cell (squared distance transform, cells).
+    std::vector<std::uint8_t> on_guide(m.state.size(), 0);
+    for (const Eigen::Vector2d& p : guide) {
+      const Eigen::Vector2i c = m.CellOf(p);
+      if (m.Inside(c.x(), c.y())) on_guide[m.Index(c.x(), c.y())] = 1;
+    }
+    const std::vector<float> d2 = mapper::SquaredDistanceTransform(on_guide, m.width, m.height);
+    const double cells = options.guide_tube_m / m.resolution;
+    const auto limit = static_cast<float>(cells * cells);
+    for (const bool tight_ok : {false, true})
+      if (auto path = PlanOnce(costmap, start, goal, options, tight_ok, &d2, limit)) return path;
+  }
   if (auto path = PlanOnce(costmap, start, goal, options, /*tight_ok=*/false)) return path;
   return PlanOnce(costmap, start, goal, options, /*tight_ok=*/true);
 }

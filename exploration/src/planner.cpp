@@ -49,7 +49,8 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
   ++decisions_;
   Decision d;
   snapshot_ = SnapshotOf(map);
-  costmap_ = InflatedCostmap(snapshot_, config_.robot_radius_m, config_.safety_margin_m);
+  costmap_ = InflatedCostmap(snapshot_, config_.robot_radius_m, config_.safety_margin_m, obstacles_,
+                             config_.obstacle_clearance_m);
   frontiers_.clear();
   bool source_ok = true;
   if (snapshot_.width > 0) {
@@ -89,7 +90,8 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
           po.seed = config_.path.seed * 7919u + decisions_ * 104729u +
                     static_cast<std::uint32_t>(attempts);
           const Eigen::Vector2d start = snapshot_.Center(source.x(), source.y());
-          auto path = PlanPath(costmap_, start, goal, po);
+          const Eigen::Vector2i gc = snapshot_.CellOf(goal);
+          auto path = PlanPath(costmap_, start, goal, po, wf.PathTo(gc.x(), gc.y()));
           if (path) {
             if ((start - rp).norm() > 1e-9) path->insert(path->begin(), rp);
             d.path = std::move(*path);
@@ -106,7 +108,11 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
   // Complete only when no frontier is left that a goal could serve: frontiers whose goals are
   // all set aside mean "no reachable goal now", not "explored".
   bool set_aside_only = false;
-  for (const auto& f : frontiers_) set_aside_only = set_aside_only || f.goals_set_aside;
+  for (const auto& f : frontiers_) {
+    set_aside_only = set_aside_only || f.goals_set_aside;
+    d.frontiers_tried += f.tried();
+  }
+  d.placed = snapshot_.width == 0 || source_ok;
   // No cell near the robot to start the wavefront from: nothing is reachable from here, which
   // says nothing about what is left to explore.
   if (snapshot_.width > 0 && !source_ok) set_aside_only = true;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -150,6 +151,95 @@ TEST(PathPlanner, OmplPathsAreCollisionFreeAtHalfCellResolution) {
     // Same seed, same path.
     EXPECT_EQ(PlanPath(cm, m.Center(20, 10), m.Center(80, 10), {20000, seed})->size(),
               path->size());
+  }
+}
+
+TEST(Costmap, ObstaclePointsBlockTheCellsWithinTheirClearance) {
+  // The obstacle layer against brute force: the map's costmap, with every cell whose centre is
+  // closer than the clearance to the centre of a point's cell blocked; clearances the map's.
+  std::mt19937 rng(12);
+  const MapSnapshot m = RandomMap(rng, 40, 30);
+  std::vector<Eigen::Vector2d> points;
+  std::uniform_real_distribution<double> x(-0.2, 2.2), y(-0.2, 1.7);  // some off the map
+  for (int i = 0; i < 25; ++i) points.emplace_back(x(rng), y(rng));
+  const double clearance = 0.21;
+  const Costmap with = InflatedCostmap(m, 0.1, 0.05, points, clearance);
+  Costmap ref = InflatedCostmap(m, 0.1, 0.05);
+  for (int r = 0; r < m.height; ++r)
+    for (int c = 0; c < m.width; ++c)
+      for (const Eigen::Vector2d& p : points) {
+        const Eigen::Vector2i q = m.CellOf(p);
+        if (m.Inside(q.x(), q.y()) && (m.Center(c, r) - m.Center(q.x(), q.y())).norm() < clearance)
+          ref.level[m.Index(c, r)] = 0;
+      }
+  EXPECT_EQ(with.level, ref.level);
+  EXPECT_EQ(with.clearance_m, ref.clearance_m);
+  EXPECT_NE(with.level, InflatedCostmap(m, 0.1, 0.05).level);
+}
+
+double PathLength(const std::vector<Eigen::Vector2d>& path) {
+  double len = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) len += (path[i] - path[i - 1]).norm();
+  return len;
+}
+
+TEST(PathPlanner, TheWavefrontGuideKeepsTheShortWayAroundAnObstacle) {
+  // A 2 x 2.25 m block in a 6 x 5 m room, start and goal level with its upper part: the way
+  // over it is about 5 m, the way under it about 9 m. RRT-Connect alone takes whichever way its
+  // trees meet first, and a shortcut cannot change the way round; with the wavefront's grid path
+  // as the guide, the path takes the short way (about the 8-connected grid path's length).
+  std::vector<std::string> rows;  // first row = top
+  for (int r = 0; r < 100; ++r) {
+    std::string row(120, '.');
+    row[0] = row[119] = '#';
+    if (r == 0 || r == 99) row = std::string(120, '#');
+    if (r >= 25 && r < 70) row.replace(40, 40, std::string(40, '#'));
+    rows.push_back(row);
+  }
+  const MapSnapshot m = Draw(rows);
+  const Costmap cm = InflatedCostmap(m, 0.18, 0.05);
+  const Eigen::Vector2i from(20, 66), to(100, 66);
+  const Wavefront wf = ComputeWavefront(cm, from);
+  const std::vector<Eigen::Vector2d> guide = wf.PathTo(to.x(), to.y());
+  ASSERT_FALSE(guide.empty());
+  const double shortest = wf.Cost(to.x(), to.y());
+  int long_way_unguided = 0;
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    PathPlannerOptions o{20000, seed};
+    const Eigen::Vector2d a = m.Center(from.x(), from.y()), b = m.Center(to.x(), to.y());
+    const auto guided = PlanPath(cm, a, b, o, guide);
+    ASSERT_TRUE(guided.has_value()) << seed;
+    EXPECT_LE(PathLength(*guided), 1.01 * shortest) << "seed " << seed;
+    const auto free = PlanPath(cm, a, b, o);
+    ASSERT_TRUE(free.has_value()) << seed;
+    long_way_unguided += PathLength(*free) > 1.3 * shortest;
+  }
+  std::printf("shortest %.2f m; unguided RRT-Connect took the long way in %d of 20 seeds\n",
+              shortest, long_way_unguided);
+}
+
+TEST(PathPlanner, SegmentFreeChecksEveryCellTheSegmentCrosses) {
+  // Against a brute-force dense sampling (200 points per cell of length) on random maps:
+  // the traversal finds a blocked cell exactly when some sample lies in one.
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 20; ++trial) {
+    MapSnapshot m = RandomMap(rng, 30, 25);
+    m.origin = {-0.3, 0.2};
+    const Costmap cm = InflatedCostmap(m, 0.0);
+    std::uniform_real_distribution<double> x(-0.3, 1.2), y(0.2, 1.45);
+    for (int s = 0; s < 200; ++s) {
+      const Eigen::Vector2d a(x(rng), y(rng));
+      Eigen::Vector2d b(x(rng), y(rng));
+      if (s % 4 == 0) b.y() = a.y();  // axis-parallel segments too
+      if (s % 4 == 1) b.x() = a.x();
+      const int samples = 1 + static_cast<int>(200.0 * (b - a).norm() / m.resolution);
+      bool free = true;
+      for (int k = 0; k <= samples && free; ++k) {
+        const Eigen::Vector2i c = m.CellOf(a + (b - a) * (static_cast<double>(k) / samples));
+        free = cm.Traversable(c.x(), c.y());
+      }
+      EXPECT_EQ(SegmentFree(cm, a, b), free) << "trial " << trial << " segment " << s;
+    }
   }
 }
 

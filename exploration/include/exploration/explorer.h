@@ -59,6 +59,9 @@ struct CoverageMilestone {
 
 struct ExplorationResult {
   std::string termination;  // complete | budget | stuck | no-reachable-goal
+  // At the end: frontiers left on the best particle's map, and how many of them were tried
+  // (every goal serving them set aside; `complete` then means "nothing left untried").
+  std::size_t frontiers_left = 0, frontiers_tried = 0;
   double coverage = 0.0, distance_m = 0.0, time_s = 0.0;
   long decisions = 0, collisions = 0;
   long escapes = 0;  // contact recoveries (ContactRecovery) run

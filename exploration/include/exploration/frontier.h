@@ -26,6 +26,8 @@ struct Frontier {
   double centroid_cost_m = std::numeric_limits<double>::infinity();
   bool goals_set_aside = false;  // it had goal cells, but all of them were excluded
   bool reachable() const { return nearest_goal.x() >= 0; }
+  // Unreachable only because every goal serving it was set aside (tried).
+  bool tried() const { return goals_set_aside && !reachable(); }
 };
 
 struct FrontierOptions {

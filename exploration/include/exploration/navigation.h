@@ -81,6 +81,8 @@ class ScanObstacles {
   void Add(const mapper::LaserScan& scan);  // at scan.odom, through scan.robot_T_laser
   // Distance from a point (odometry frame) to the nearest kept hit; infinity without any.
   double Clearance(const Eigen::Vector2d& p_odom) const;
+  // Every kept hit (odometry frame), oldest scan first.
+  std::vector<Eigen::Vector2d> Points() const;
 
  private:
   int scans_;

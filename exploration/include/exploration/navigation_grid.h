@@ -49,7 +49,12 @@ MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin = 3,
 // when it clears only radius + margin/2 + half a cell. Paths prefer safe cells (tight ones cost
 // tight_penalty times their length), so the robot still gets out of, and through, places where
 // only the robot itself fits. Unknown cells are never traversable: paths run through known free
-// space only.
+// space only. `obstacles` (map frame) are what the sensors see now, the obstacle layer of a
+// ROS/nav2 costmap: a cell whose centre is closer than `obstacle_clearance_m` to one (to the
+// centre of its cell) is blocked too, so that a path is not planned through a wall the map or
+// the pose estimate has a few centimetres off. They only block where the robot could not pass
+// them (the follower keeps that clearance from the scans' hits); the tiers and `clearance_m`
+// stay the map's, so the noise of single hits does not close a door the map holds open.
 struct Costmap {
   const MapSnapshot* map = nullptr;
   double radius_m = 0.18, margin_m = 0.0;
@@ -64,7 +69,9 @@ struct Costmap {
     return map->Inside(c, r) && level[map->Index(c, r)] != 0;
   }
 };
-Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m = 0.0);
+Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m = 0.0,
+                        const std::vector<Eigen::Vector2d>& obstacles = {},
+                        double obstacle_clearance_m = 0.0);
 
 // Exact shortest path costs on the 8-connected grid of passable cells (edge lengths res and
 // res * sqrt 2, times tight_penalty when entering a tight cell; a diagonal step needs both cells

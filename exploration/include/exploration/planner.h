@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "exploration/frontier.h"
@@ -29,6 +30,11 @@ struct Decision {
   int chosen = -1;                      // index into ranked, -1 if none
   std::vector<Eigen::Vector2d> path;    // OMPL path of the chosen one (robot -> goal)
   size_t frontiers = 0, reachable_frontiers = 0;
+  // Frontiers left unreachable only because every goal that serves them was tried and set aside
+  // (it failed, or was reached without resolving the frontier: a slot the laser cannot see
+  // into, a gap in a wall) while the map around it has not changed.
+  size_t frontiers_tried = 0;
+  bool placed = true;    // a traversable cell near the robot to plan from
   double seconds = 0.0;  // wall time of the decision
   const Candidate* best() const {
     return chosen >= 0 ? &ranked[static_cast<size_t>(chosen)].candidate : nullptr;
@@ -37,7 +43,8 @@ struct Decision {
 
 struct PlannerConfig {
   double robot_radius_m = 0.18;
-  double safety_margin_m = 0.15;  // extra inflation for planning
+  double safety_margin_m = 0.15;       // extra inflation for planning
+  double obstacle_clearance_m = 0.21;  // cells closer to what the sensors see are blocked
   FrontierOptions frontier;
   PathPlannerOptions path;
   int path_attempts = 30;           // candidates tried in rank order before giving up
@@ -57,6 +64,10 @@ class ExplorationPlanner {
   // sensor, for the information-gain strategies (the frontier strategies ignore it).
   Decision Decide(const mapper::OccupancyGrid& map, const Pose2& robot, bool plan_path = true,
                   const FilterState* filter = nullptr);
+
+  // What the robot's sensors see now (map frame, e.g. the last scans' endpoints at the current
+  // pose estimate): obstacles of the next decisions' costmap besides the map's occupied cells.
+  void SetObstacles(std::vector<Eigen::Vector2d> map_points) { obstacles_ = std::move(map_points); }
 
   // Sets a goal aside (after it failed), with the map of the last decision as its reference.
   void SetAside(const Eigen::Vector2d& goal, const std::string& why);
@@ -83,6 +94,7 @@ class ExplorationPlanner {
   Costmap costmap_;
   std::vector<Frontier> frontiers_;
   std::vector<SetAsideGoal> set_aside_;
+  std::vector<Eigen::Vector2d> obstacles_;
   std::uint32_t decisions_ = 0;
 };
 
