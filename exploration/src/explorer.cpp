@@ -316,6 +316,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   // the way out of the tight spot the goal was sent from: the path's first 0.6 m, or its first
   // leg (to where the wavefront started, up to 1 m away) and 0.2 m more.
   Eigen::Vector2d goal_start(0.0, 0.0);
+  Pose2 odom_at_send;  // where the current goal was sent from (odometry frame)
   double exempt_m = 0.6;
   // The costmap cell under (x, y), or -1 where there is no map to say (then anything goes).
   auto cell_at = [&](double x, double y) -> long {
@@ -355,6 +356,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     has_goal = true;
     collided = false;  // a contact before this goal is not this goal's failure
     goal_start = est_now.translation();
+    odom_at_send = sim_->odometry();
     exempt_m = d.path.size() > 1 ? std::max(0.6, (d.path[1] - d.path[0]).norm() + 0.2) : 0.6;
   };
   // What the recent scans saw, for the follower's arcs: a map point goes to the odometry frame
@@ -410,6 +412,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         set_aside = again;
         if (last_scan) recovery.Start(*last_scan, sim_->odometry());
       }
+      // Stuck without having got anywhere (the path leads into what the scans see, the follower
+      // turns away and back): the escape gets the robot out of the spot first, or the next goal
+      // would start there again.
+      if (nav.status() == NavStatus::kAbortedStuck && last_scan &&
+          (sim_->odometry().translation() - odom_at_send.translation()).norm() < 0.25)
+        recovery.Start(*last_scan, sim_->odometry());
       // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
       // cannot resolve from there is not chosen again until the map around it changes.
       if (set_aside) planner_->SetAside(current.goal.translation(), end_reason);

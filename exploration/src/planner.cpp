@@ -52,7 +52,7 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
   costmap_ = InflatedCostmap(snapshot_, config_.robot_radius_m, config_.safety_margin_m, obstacles_,
                              config_.obstacle_clearance_m);
   frontiers_.clear();
-  bool source_ok = true;
+  bool source_ok = true, boxed_in = false;
   if (snapshot_.width > 0) {
     const Eigen::Vector2d rp = robot.translation();
     const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
@@ -104,6 +104,19 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
       }
       d.ranked.push_back(std::move(rc));
     }
+    // Nothing to go to although frontiers remain: if the map alone, without what the scans see
+    // around the robot now, lets it reach one, the robot is boxed in by the obstacle layer where
+    // it stands (beside furniture, the hits' cells block every way out), which says nothing
+    // about what is left to explore.
+    if (d.chosen < 0 && !obstacles_.empty() && !frontiers_.empty()) {
+      const Costmap bare =
+          InflatedCostmap(snapshot_, config_.robot_radius_m, config_.safety_margin_m);
+      const Eigen::Vector2i from = NearestTraversable(bare, snapshot_.CellOf(rp), 10);
+      if (from.x() >= 0)
+        for (const auto& f :
+             FindFrontiers(ComputeWavefront(bare, from), rp, config_.frontier, excluded))
+          boxed_in = boxed_in || f.reachable();
+    }
   }
   // Complete only when no frontier is left that a goal could serve: frontiers whose goals are
   // all set aside mean "no reachable goal now", not "explored".
@@ -112,10 +125,10 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     set_aside_only = set_aside_only || f.goals_set_aside;
     d.frontiers_tried += f.tried();
   }
-  d.placed = snapshot_.width == 0 || source_ok;
-  // No cell near the robot to start the wavefront from: nothing is reachable from here, which
-  // says nothing about what is left to explore.
-  if (snapshot_.width > 0 && !source_ok) set_aside_only = true;
+  d.placed = (snapshot_.width == 0 || source_ok) && !boxed_in;
+  // No cell near the robot to start the wavefront from, or boxed in: nothing is reachable from
+  // here, which says nothing about what is left to explore.
+  if (!d.placed) set_aside_only = true;
   if (d.chosen >= 0)
     d.status = DecisionStatus::kGoal;
   else if (d.ranked.empty() && !set_aside_only)

@@ -34,7 +34,9 @@ struct Decision {
   // (it failed, or was reached without resolving the frontier: a slot the laser cannot see
   // into, a gap in a wall) while the map around it has not changed.
   size_t frontiers_tried = 0;
-  bool placed = true;    // a traversable cell near the robot to plan from
+  // A traversable cell near the robot to plan from, and not boxed in there by what the sensors
+  // see (the map alone would let the robot reach a frontier the costmap with them does not).
+  bool placed = true;
   double seconds = 0.0;  // wall time of the decision
   const Candidate* best() const {
     return chosen >= 0 ? &ranked[static_cast<size_t>(chosen)].candidate : nullptr;
