@@ -294,6 +294,62 @@ TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
     EXPECT_EQ(rc.rejected.find("aborted-unreachable"), std::string::npos);
 }
 
+TEST(Planner, EveryGoalOfAFrontierTriedMeansNoReachableGoalWithTheFrontierCounted) {
+  // The corridor of the test above: its goals set aside one by one as they are chosen.
+  mapper::GridParams gp;
+  mapper::OccupancyGrid grid(gp);
+  std::vector<Eigen::Vector2d> ends;
+  std::vector<bool> hit;
+  for (double y = -0.9; y <= 0.91; y += 0.05) {
+    ends.emplace_back(4.0, y);
+    hit.push_back(false);
+  }
+  grid.IntegrateScan({0.0, 0.0}, ends, hit);
+  PlannerConfig cfg;
+  cfg.robot_radius_m = 0.1;
+  cfg.safety_margin_m = 0.0;
+  ExplorationPlanner planner(cfg, MakeFrontierStrategy(15.0));
+  Decision d = planner.Decide(grid, Pose2{0.2, 0.0, 0.0});
+  for (int k = 0; k < 200 && d.status == DecisionStatus::kGoal; ++k) {
+    planner.SetAside(d.best()->goal.translation(), "aborted-unreachable");
+    d = planner.Decide(grid, Pose2{0.2, 0.0, 0.0});
+  }
+  EXPECT_EQ(d.status, DecisionStatus::kNoReachableGoal);
+  EXPECT_GE(d.frontiers_tried, 1u);
+  EXPECT_EQ(d.reachable_frontiers, 0u);
+  EXPECT_TRUE(d.placed);  // the explorer ends such a run `complete` after its escapes
+}
+
+TEST(Planner, BoxedInByTheObstacleLayerIsNotComplete) {
+  // A disc of known free space, 3 m in radius, its edge a frontier; the robot at its centre
+  // inside a ring of what the scans see (1 m away): nothing is reachable through the costmap,
+  // the map alone reaches the frontier, so the robot is boxed in, not done.
+  mapper::GridParams gp;
+  mapper::OccupancyGrid grid(gp);
+  std::vector<Eigen::Vector2d> ends;
+  std::vector<bool> hit;
+  for (int k = 0; k < 720; ++k) {
+    const double a = k * M_PI / 360.0;
+    ends.emplace_back(3.0 * std::cos(a), 3.0 * std::sin(a));
+    hit.push_back(false);
+  }
+  grid.IntegrateScan({0.0, 0.0}, ends, hit);
+  PlannerConfig cfg;
+  cfg.robot_radius_m = 0.1;
+  cfg.safety_margin_m = 0.0;
+  ExplorationPlanner planner(cfg, MakeFrontierStrategy(15.0));
+  std::vector<Eigen::Vector2d> ring;
+  for (int k = 0; k < 400; ++k)
+    ring.emplace_back(std::cos(k * M_PI / 200.0), std::sin(k * M_PI / 200.0));
+  planner.SetObstacles(ring);
+  const Decision boxed = planner.Decide(grid, Pose2{0.0, 0.0, 0.0});
+  EXPECT_EQ(boxed.status, DecisionStatus::kNoReachableGoal);
+  EXPECT_FALSE(boxed.placed);
+  EXPECT_GT(boxed.frontiers, 0u);
+  planner.SetObstacles({});
+  EXPECT_EQ(planner.Decide(grid, Pose2{0.0, 0.0, 0.0}).status, DecisionStatus::kGoal);
+}
+
 // Every strategy explores `tiny` completely, and the same seed gives the same run whatever the
 // thread count (the information-gain strategy evaluates its actions in parallel).
 class TinyExploration : public ::testing::TestWithParam<std::string> {};
