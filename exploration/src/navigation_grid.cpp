@@ -29,6 +29,18 @@ MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin, double kno
   return s;
 }
 
+std::vector<float> SquaredCellDistanceTo(const MapSnapshot& map,
+                                         const std::vector<Eigen::Vector2d>& points) {
+  std::vector<std::uint8_t> site(map.state.size(), 0);
+  bool any = false;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2i c = map.CellOf(p);
+    if (map.Inside(c.x(), c.y())) site[map.Index(c.x(), c.y())] = 1, any = true;
+  }
+  if (!any) return {};
+  return mapper::SquaredDistanceTransform(site, map.width, map.height);
+}
+
 Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m,
                         const std::vector<Eigen::Vector2d>& obstacles,
                         double obstacle_clearance_m) {
@@ -49,18 +61,10 @@ Costmap InflatedCostmap(const MapSnapshot& map, double radius_m, double margin_m
     if (map.state[i] != CellState::kFree) continue;
     cm.level[i] = cm.clearance_m[i] >= safe ? 2 : (cm.clearance_m[i] >= tight ? 1 : 0);
   }
-  std::vector<std::uint8_t> seen(n, 0);
-  bool any = false;
-  for (const Eigen::Vector2d& p : obstacles) {
-    const Eigen::Vector2i c = map.CellOf(p);
-    if (map.Inside(c.x(), c.y())) seen[map.Index(c.x(), c.y())] = 1, any = true;
-  }
-  if (any) {
-    const std::vector<float> o2 = mapper::SquaredDistanceTransform(seen, map.width, map.height);
-    const double limit = obstacle_clearance_m / map.resolution;
-    for (size_t i = 0; i < n; ++i)
-      if (static_cast<double>(o2[i]) < limit * limit) cm.level[i] = 0;
-  }
+  const std::vector<float> o2 = SquaredCellDistanceTo(map, obstacles);
+  const double limit = obstacle_clearance_m / map.resolution;
+  for (size_t i = 0; i < o2.size(); ++i)
+    if (static_cast<double>(o2[i]) < limit * limit) cm.level[i] = 0;
   return cm;
 }
 

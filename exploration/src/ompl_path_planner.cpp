@@ -10,7 +10,6 @@
 #include <limits>
 
 #include "exploration/path_planner.h"
-#include "mapper/distance_transform.h"
 
 namespace rbpf::exploration {
 
@@ -189,14 +188,10 @@ std::optional<std::vector<Eigen::Vector2d>> PlanPath(const Costmap& costmap,
   static const QuietOmpl quiet;
   const MapSnapshot& m = *costmap.map;
   if (m.width == 0) return std::nullopt;
-  if (!guide.empty() && options.guide_tube_m > 0.0) {
-    // The tube: cells within guide_tube_m of a guide cell (squared distance transform, cells).
-    std::vector<std::uint8_t> on_guide(m.state.size(), 0);
-    for (const Eigen::Vector2d& p : guide) {
-      const Eigen::Vector2i c = m.CellOf(p);
-      if (m.Inside(c.x(), c.y())) on_guide[m.Index(c.x(), c.y())] = 1;
-    }
-    const std::vector<float> d2 = mapper::SquaredDistanceTransform(on_guide, m.width, m.height);
+  // The tube: cells within guide_tube_m of a guide cell.
+  const std::vector<float> d2 =
+      options.guide_tube_m > 0.0 ? SquaredCellDistanceTo(m, guide) : std::vector<float>{};
+  if (!d2.empty()) {
     const double cells = options.guide_tube_m / m.resolution;
     const auto limit = static_cast<float>(cells * cells);
     for (const bool tight_ok : {false, true})

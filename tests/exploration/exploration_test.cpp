@@ -257,21 +257,40 @@ TEST(PathPlanner, NoApproximateSolutions) {
   EXPECT_FALSE(PlanPath(cm, m.Center(10, 10), m.Center(45, 15), {3000, 1}).has_value());
 }
 
-TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
-  // Drive the planner on a real mapper grid: a corridor whose far end is unknown.
-  mapper::GridParams gp;
-  mapper::OccupancyGrid grid(gp);
+// Free rays from the origin to `ends` (no hits) integrated into a mapper grid.
+void IntegrateFreeRays(mapper::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& ends) {
+  grid.IntegrateScan({0.0, 0.0}, ends, std::vector<bool>(ends.size(), false));
+}
+
+// Ray ends across a 2 m wide corridor along x, at distance `x`.
+std::vector<Eigen::Vector2d> CorridorEnds(double x) {
   std::vector<Eigen::Vector2d> ends;
-  std::vector<bool> hit;
-  for (double y = -0.9; y <= 0.91; y += 0.05) {  // free rays along a 2 m wide corridor
-    ends.emplace_back(4.0, y);
-    hit.push_back(false);
-  }
-  grid.IntegrateScan({0.0, 0.0}, ends, hit);
+  for (double y = -0.9; y <= 0.91; y += 0.05) ends.emplace_back(x, y);
+  return ends;
+}
+
+// `n` points evenly on a circle of `radius` about the origin.
+std::vector<Eigen::Vector2d> Circle(double radius, int n) {
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < n; ++k)
+    points.emplace_back(radius * std::cos(2.0 * M_PI * k / n),
+                        radius * std::sin(2.0 * M_PI * k / n));
+  return points;
+}
+
+// A planner configuration for a 0.1 m robot without safety margin.
+PlannerConfig SmallRobot() {
   PlannerConfig cfg;
   cfg.robot_radius_m = 0.1;
   cfg.safety_margin_m = 0.0;
-  ExplorationPlanner planner(cfg, MakeFrontierStrategy(15.0));
+  return cfg;
+}
+
+TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
+  // Drive the planner on a real mapper grid: a corridor whose far end is unknown.
+  mapper::OccupancyGrid grid{mapper::GridParams{}};
+  IntegrateFreeRays(grid, CorridorEnds(4.0));  // a 2 m wide corridor
+  ExplorationPlanner planner(SmallRobot(), MakeFrontierStrategy(15.0));
   Decision d = planner.Decide(grid, Pose2{0.2, 0.0, 0.0});
   ASSERT_EQ(d.status, DecisionStatus::kGoal);
   const Eigen::Vector2d goal = d.best()->goal.translation();
@@ -282,13 +301,7 @@ TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
     EXPECT_GT((d.best()->goal.translation() - goal).norm(), 0.49);
   }
   // The map around the goal changes: the goal is usable again.
-  std::vector<Eigen::Vector2d> more;
-  std::vector<bool> more_hit;
-  for (double y = -0.9; y <= 0.91; y += 0.05) {
-    more.emplace_back(6.0, y);
-    more_hit.push_back(false);
-  }
-  grid.IntegrateScan({0.0, 0.0}, more, more_hit);
+  IntegrateFreeRays(grid, CorridorEnds(6.0));
   d = planner.Decide(grid, Pose2{0.2, 0.0, 0.0});
   for (const auto& rc : d.ranked)
     EXPECT_EQ(rc.rejected.find("aborted-unreachable"), std::string::npos);
@@ -296,19 +309,9 @@ TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
 
 TEST(Planner, EveryGoalOfAFrontierTriedMeansNoReachableGoalWithTheFrontierCounted) {
   // The corridor of the test above: its goals set aside one by one as they are chosen.
-  mapper::GridParams gp;
-  mapper::OccupancyGrid grid(gp);
-  std::vector<Eigen::Vector2d> ends;
-  std::vector<bool> hit;
-  for (double y = -0.9; y <= 0.91; y += 0.05) {
-    ends.emplace_back(4.0, y);
-    hit.push_back(false);
-  }
-  grid.IntegrateScan({0.0, 0.0}, ends, hit);
-  PlannerConfig cfg;
-  cfg.robot_radius_m = 0.1;
-  cfg.safety_margin_m = 0.0;
-  ExplorationPlanner planner(cfg, MakeFrontierStrategy(15.0));
+  mapper::OccupancyGrid grid{mapper::GridParams{}};
+  IntegrateFreeRays(grid, CorridorEnds(4.0));
+  ExplorationPlanner planner(SmallRobot(), MakeFrontierStrategy(15.0));
   Decision d = planner.Decide(grid, Pose2{0.2, 0.0, 0.0});
   for (int k = 0; k < 200 && d.status == DecisionStatus::kGoal; ++k) {
     planner.SetAside(d.best()->goal.translation(), "aborted-unreachable");
@@ -324,24 +327,10 @@ TEST(Planner, BoxedInByTheObstacleLayerIsNotComplete) {
   // A disc of known free space, 3 m in radius, its edge a frontier; the robot at its centre
   // inside a ring of what the scans see (1 m away): nothing is reachable through the costmap,
   // the map alone reaches the frontier, so the robot is boxed in, not done.
-  mapper::GridParams gp;
-  mapper::OccupancyGrid grid(gp);
-  std::vector<Eigen::Vector2d> ends;
-  std::vector<bool> hit;
-  for (int k = 0; k < 720; ++k) {
-    const double a = k * M_PI / 360.0;
-    ends.emplace_back(3.0 * std::cos(a), 3.0 * std::sin(a));
-    hit.push_back(false);
-  }
-  grid.IntegrateScan({0.0, 0.0}, ends, hit);
-  PlannerConfig cfg;
-  cfg.robot_radius_m = 0.1;
-  cfg.safety_margin_m = 0.0;
-  ExplorationPlanner planner(cfg, MakeFrontierStrategy(15.0));
-  std::vector<Eigen::Vector2d> ring;
-  for (int k = 0; k < 400; ++k)
-    ring.emplace_back(std::cos(k * M_PI / 200.0), std::sin(k * M_PI / 200.0));
-  planner.SetObstacles(ring);
+  mapper::OccupancyGrid grid{mapper::GridParams{}};
+  IntegrateFreeRays(grid, Circle(3.0, 720));
+  ExplorationPlanner planner(SmallRobot(), MakeFrontierStrategy(15.0));
+  planner.SetObstacles(Circle(1.0, 400));
   const Decision boxed = planner.Decide(grid, Pose2{0.0, 0.0, 0.0});
   EXPECT_EQ(boxed.status, DecisionStatus::kNoReachableGoal);
   EXPECT_FALSE(boxed.placed);

@@ -39,6 +39,11 @@ struct MapSnapshot {
   }
 };
 
+// Squared distance [cells^2] from every cell's centre to the centre of the nearest cell that
+// holds one of `points` (map frame); empty when none lies on the map.
+std::vector<float> SquaredCellDistanceTo(const MapSnapshot& map,
+                                         const std::vector<Eigen::Vector2d>& points);
+
 // The observed part of `grid` plus `margin` cells of unknown around it.
 MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin = 3,
                        double known_threshold = 0.05);
