@@ -15,7 +15,7 @@ using namespace rbpf;
 constexpr const char* kUsage =
     "usage: rbpf-explore --world W.yaml [--config C.yaml] [--mapper-config M.yaml]\n"
     "                    [--set KEY=VALUE]... [--strategy S] [--seed N] [--max-distance M]\n"
-    "                    [--max-time T] [--frames] --out DIR\n"
+    "                    [--max-time T] [--frames] [--log] --out DIR\n"
     "Explores the world from an empty map until no reachable frontier is left (complete), the\n"
     "budget is spent, or the robot cannot move. Strategies: frontier, explore-lite, ig-map\n"
     "(expected map information gain), ig (map + trajectory gain, loop-closing actions).\n"
@@ -25,7 +25,8 @@ constexpr const char* kUsage =
     "(sim/config/world_default.yaml).\n"
     "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png and\n"
     "entropy.png (with gnuplot) into DIR; with --frames, DIR/frames/decision_NNNN.png per "
-    "decision.\n";
+    "decision; with --log, DIR/log.clf (the run's odometry and scans as a CARMEN log, for\n"
+    "rbpf-slam) and DIR/truth.txt (the true pose per scan, for rbpf-eval).\n";
 
 std::uint64_t ParseSeed(const std::string& s) {
   char* end = nullptr;
@@ -39,7 +40,7 @@ int Run(int argc, char** argv) {
   const apps::Args args(argc, argv,
                         {"--world", "--config", "--mapper-config", "--set", "--strategy", "--seed",
                          "--max-distance", "--max-time", "--out"},
-                        {"--frames", "--help", "-h"});
+                        {"--frames", "--log", "--help", "-h"});
   if (args.Has("--help") || args.Has("-h")) {
     std::cout << kUsage;
     return 0;
@@ -67,6 +68,9 @@ int Run(int argc, char** argv) {
     apps::MakeDirs(out + "/frames");
     run.SetFramesDir(out + "/frames");
   }
+  if (args.Has("--log"))
+    run.RecordLog({"written by rbpf-explore: world " + args.Get("--world") + ", strategy " +
+                   options.strategy + ", seed " + std::to_string(seed)});
   apps::Progress progress("rbpf-explore");
   const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
     char b[160];
@@ -84,8 +88,9 @@ int Run(int argc, char** argv) {
       "wall %.1f s\n",
       r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
       1e3 * r.decision_time_p95_s, r.wall_s);
-  std::printf("wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png%s}\n",
-              out.c_str(), plotted ? ",entropy.png" : "");
+  std::printf(
+      "wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png%s%s}\n",
+      out.c_str(), plotted ? ",entropy.png" : "", args.Has("--log") ? ",log.clf,truth.txt" : "");
   if (!plotted)
     std::printf(
         "(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");

@@ -29,6 +29,12 @@ replan:                  # a clearly better goal preempts the current one when i
   ratio: 0.5             # (score units: metres of path or of frontier)
 
 progressTimeout: 15.0    # frontier strategy: no progress toward the goal for this long = stuck [s]
+viewMargin: 30.0         # at a goal the robot turns in place toward the goal's heading (a frontier
+                         # goal faces the unknown) only until that heading is this far inside the
+                         # laser's field of view [deg]; a 360-degree laser never turns. Turning
+                         # all the way (a large margin) faces the walls beside a corridor, where
+                         # the 180-degree scan cannot tell how far along it the robot is: the
+                         # README's "Turning at the goal" measures the drift that causes
 
 exploreLite:             # explore_lite's parameters and defaults
   potentialScale: 0.001

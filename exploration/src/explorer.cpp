@@ -132,6 +132,7 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   if (o.hysteresis < 0.0 || o.ratio < 0.0)
     throw InputError(cfg.Where("replan.hysteresis") + " and replan.ratio must be >= 0");
   o.progress_timeout_s = Positive(cfg, "progressTimeout");
+  o.view_margin_rad = NonNegative(cfg, "viewMargin") * M_PI / 180.0;
   o.explore_lite.potential_scale = cfg.GetDouble("exploreLite.potentialScale");
   o.explore_lite.gain_scale = cfg.GetDouble("exploreLite.gainScale");
   o.explore_lite.progress_timeout_s = Positive(cfg, "exploreLite.progressTimeout");
@@ -194,6 +195,9 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
   options_.planner.obstacle_clearance_m =
       world.options().robot.radius_m + world.options().follower.scan_clearance_m;
   options_.planner.path.seed = static_cast<std::uint32_t>(seed);
+  const double fov = world.options().laser.fov_rad;
+  options_.ig.turn_tolerance_rad =
+      fov >= 2.0 * M_PI - 1e-9 ? M_PI : std::max(0.15, 0.5 * fov - options_.view_margin_rad);
   planner_ = std::make_unique<ExplorationPlanner>(options_.planner, MakeStrategy(options_));
   reachable_ = sim::ComputeReachable(world, world.options().start);
   // The region whose entropy is reported: the world's map, in the mapper's cells (the mapper's
@@ -300,7 +304,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   const auto wall0 = std::chrono::steady_clock::now();
   const sim::WorldOptions& wo = world_.options();
   SimNavigation nav(wo.follower, wo.robot, 0.5 * world_.resolution(),
-                    planner_->strategy().progress_timeout_s());
+                    planner_->strategy().progress_timeout_s(), options_.ig.turn_tolerance_rad);
   ExplorationResult result;
   result.seed = seed_;
   result.strategy = options_.strategy;
@@ -425,6 +429,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       need_decision = !recovery.active();
     }
     const sim::StepOutput out = sim_->Step(cmd);
+    if (log_ && out.odometry) log_->Odometry(*out.odometry);
+    if (log_ && out.scan) log_->Scan(*out.scan);
     collided = out.collided;
     fresh_scan = nullptr;
     if (out.scan) {
@@ -609,6 +615,10 @@ bool PlotEntropy(const std::string& dir, const std::string& title) {
 
 }  // namespace
 
+void ExplorationRun::RecordLog(const std::vector<std::string>& header) {
+  log_ = std::make_unique<sim::CarmenLogWriter>(world_.options().laser, header);
+}
+
 bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
   std::string s = "{\"termination\": \"" + r.termination + "\", \"coverage\": " + Num(r.coverage) +
                   ", \"distance_m\": " + Num(r.distance_m) + ", \"time_s\": " + Num(r.time_s) +
@@ -638,6 +648,10 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   mapper::WriteFileAtomic(dir + "/summary.json", s);
   mapper::WriteFileAtomic(dir + "/entropy.csv", entropy_);
   mapper::WriteFileAtomic(dir + "/decisions.jsonl", decisions_);
+  if (log_) {
+    mapper::WriteFileAtomic(dir + "/log.clf", log_->text());
+    mapper::WriteFileAtomic(dir + "/truth.txt", log_->truth_text());
+  }
   const mapper::Particle& best = slam_->best();
   const mapper::GridImage image = mapper::RasterizeTrinary(best.map, 10);
   mapper::WriteMapServer(image, dir, "map");

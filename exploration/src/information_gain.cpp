@@ -12,6 +12,8 @@
 #include <numeric>
 #include <optional>
 
+#include "exploration/navigation.h"
+
 namespace rbpf::exploration {
 
 namespace {
@@ -336,7 +338,8 @@ std::vector<Pose2> GoalTurnPoses(double arrival_heading, const Pose2& goal,
                                  const InformationGainOptions& options) {
   const Pose2 arrival{goal.x, goal.y, arrival_heading};
   std::vector<Pose2> poses{{goal.x, goal.y, arrival.theta}};
-  const double turn = mapper::NormalizeAngle(goal.theta - arrival.theta);
+  const double turn = mapper::NormalizeAngle(
+      TurnInPlaceTarget(arrival.theta, goal.theta, options.turn_tolerance_rad) - arrival.theta);
   const int steps = static_cast<int>(std::ceil(std::abs(turn) / options.turn_step_rad));
   for (int s = 1; s <= steps; ++s)
     poses.push_back({goal.x, goal.y, mapper::NormalizeAngle(arrival.theta + turn * s / steps)});

@@ -31,10 +31,18 @@ sim::FollowerOptions WithTimeout(sim::FollowerOptions f, double timeout) {
 }
 }  // namespace
 
+double TurnInPlaceTarget(double heading, double goal_heading, double tolerance) {
+  const double err = mapper::NormalizeAngle(goal_heading - heading);
+  if (std::abs(err) <= tolerance) return heading;
+  return mapper::NormalizeAngle(goal_heading - std::copysign(tolerance, err));
+}
+
 SimNavigation::SimNavigation(const sim::FollowerOptions& follower, const sim::RobotOptions& robot,
-                             double check_step_m, double progress_timeout_s)
+                             double check_step_m, double progress_timeout_s,
+                             double heading_tolerance)
     : follower_(WithTimeout(follower, progress_timeout_s), robot, check_step_m),
-      max_turn_rate_(robot.max_turn_rate) {}
+      max_turn_rate_(robot.max_turn_rate),
+      heading_tolerance_(std::max(0.15, heading_tolerance)) {}
 
 void SimNavigation::SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2d>& path) {
   follower_.SetPath(path, now_s_);
@@ -56,11 +64,12 @@ sim::Twist SimNavigation::Step(const Pose2& pose, double now_s,
   if (status_ != NavStatus::kActive) return {};
   if (turning_) {
     const double err = mapper::NormalizeAngle(goal_heading_ - pose.theta);
-    if (std::abs(err) < 0.15 || now_s - turn_start_s_ > 10.0) {
+    if (std::abs(err) < heading_tolerance_ || now_s - turn_start_s_ > 10.0) {
       status_ = NavStatus::kSucceeded;
       return {};
     }
-    return {0.0, std::copysign(std::min(max_turn_rate_, 2.0 * std::abs(err) + 0.1), err)};
+    const double rest = std::abs(err) - heading_tolerance_;  // the turn still to go
+    return {0.0, std::copysign(std::min(max_turn_rate_, 2.0 * rest + 0.1), err)};
   }
   const sim::Twist cmd = follower_.Step(pose, now_s, free, collided, arc_free, scans);
   switch (follower_.status()) {

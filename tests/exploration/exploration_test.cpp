@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <random>
 
@@ -10,6 +11,7 @@
 #include "exploration/navigation_grid.h"
 #include "exploration/path_planner.h"
 #include "exploration/planner.h"
+#include "mapper/carmen_log.h"
 #include "mapper/error.h"
 #include "mapper/options.h"
 #include "sim/world.h"
@@ -365,6 +367,38 @@ TEST_P(TinyExploration, IsCompleteAndReproducible) {
 
 INSTANTIATE_TEST_SUITE_P(Strategies, TinyExploration,
                          ::testing::Values("frontier", "explore-lite", "ig-map", "ig"));
+
+// --log records what the mapper was given: replaying log.clf in a fresh filter with the run's
+// options and seed gives the run's filter again (the ranges are written to 1 mm, the poses to
+// 1 um; on `tiny` that moves the final pose by less than a centimetre).
+TEST(Explorer, TheRecordedLogReplaysToTheSameFilter) {
+  const std::string worlds = std::string(RBPF_SOURCE_DIR) + "/worlds";
+  const sim::World world = sim::LoadWorld(worlds + "/tiny/world.yaml", {});
+  mapper::MapperOptions mo = LoadExplorationMapperOptions("", {"particles=10"});
+  const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=120", "strategy=frontier"});
+  ExplorationRun run(world, mo, eo, 3);
+  run.RecordLog({"test"});
+  const ExplorationResult r = run.Run();
+  const std::string dir = ::testing::TempDir() + "/explorer_log";
+  std::remove((dir + "/log.clf").c_str());
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  run.Write(dir, r);
+  mo.seed = 3;
+  mapper::RbpfSlam replay(mo);
+  mapper::CarmenReader reader(dir + "/log.clf", {mo.beam_angles, std::nullopt, true});
+  std::size_t scans = 0;
+  while (auto scan = reader.Next()) {
+    replay.AddScan(*scan);
+    ++scans;
+  }
+  EXPECT_EQ(reader.malformed(), 0u);
+  EXPECT_GT(scans, 100u);
+  EXPECT_EQ(replay.stats().updates, run.slam().stats().updates);
+  const Pose2 a = replay.best().pose, b = run.slam().best().pose;
+  EXPECT_NEAR(a.x, b.x, 0.01);
+  EXPECT_NEAR(a.y, b.y, 0.01);
+  EXPECT_NEAR(a.theta, b.theta, 0.005);
+}
 
 TEST(Explorer, BadOptionsAreInputErrors) {
   EXPECT_THROW(LoadExplorerOptions("", {"strategy=magic"}), mapper::InputError);

@@ -184,11 +184,30 @@ TEST(InformationGain, ScanPosesEveryPathStepThenTheTurnAtTheGoal) {
   EXPECT_NEAR(along[2].x, 2.5, 1e-12);
   EXPECT_NEAR(along[2].y, 0.5, 1e-12);
   EXPECT_NEAR(along[2].theta, M_PI / 2, 1e-12);
+  o.turn_tolerance_rad = 0.0;
   const auto turn = GoalTurnPoses(0.0, Pose2{1, 1, 1.2}, o);
   ASSERT_EQ(turn.size(), 4u);  // arrival, then 1.2 rad in three steps of 0.4
   EXPECT_NEAR(turn[0].theta, 0.0, 1e-12);
   EXPECT_NEAR(turn[1].theta, 0.4, 1e-12);
   EXPECT_NEAR(turn[3].theta, 1.2, 1e-12);
+  // As the navigation turns: only until the goal's heading is within the tolerance.
+  o.turn_tolerance_rad = 1.0;
+  const auto part = GoalTurnPoses(0.0, Pose2{1, 1, 1.2}, o);
+  ASSERT_EQ(part.size(), 2u);  // arrival, then 0.2 rad in one step
+  EXPECT_NEAR(part[1].theta, 0.2, 1e-12);
+  const auto right = GoalTurnPoses(0.0, Pose2{1, 1, -2.0}, o);
+  ASSERT_EQ(right.size(), 3u);  // 1.0 rad clockwise in two steps
+  EXPECT_NEAR(right[2].theta, -1.0, 1e-12);
+  EXPECT_EQ(GoalTurnPoses(0.0, Pose2{1, 1, 0.9}, o).size(), 1u);  // within: no turn
+}
+
+TEST(Navigation, TurnInPlaceTargetStopsAtTheToleranceOnTheNearSide) {
+  EXPECT_DOUBLE_EQ(TurnInPlaceTarget(0.3, 0.5, 0.5), 0.3);
+  EXPECT_NEAR(TurnInPlaceTarget(0.0, 2.0, 0.5), 1.5, 1e-12);
+  EXPECT_NEAR(TurnInPlaceTarget(0.0, -2.0, 0.5), -1.5, 1e-12);
+  // Across +-pi: from 3.0 to -3.0 is 0.28 rad counter-clockwise.
+  EXPECT_NEAR(TurnInPlaceTarget(3.0, -3.0, 0.1), mapper::NormalizeAngle(-3.0 - 0.1), 1e-12);
+  EXPECT_NEAR(TurnInPlaceTarget(0.0, 2.0, 0.0), 2.0, 1e-12);
 }
 
 // Two particles whose maps disagree on where a wall is (x = 3 or 3.5 m) and agree on another

@@ -112,6 +112,25 @@ TEST(PathFollower, TheArcCheckLetsAFreePathThroughANarrowCorner) {
   EXPECT_EQ(contacts[1], 0);
 }
 
+// At the goal the robot turns in place toward the goal's heading until it is within the
+// tolerance, no further (a frontier goal faces the unknown; the turn need only bring it into view).
+TEST(SimNavigation, TurnsAtTheGoalOnlyUntilItsHeadingIsWithinTheTolerance) {
+  const std::string dir = sim::testing::TempDir("turn");
+  sim::MapBuilder m(4.0, 4.0, 0.05, sim::MapBuilder::kFree);
+  const sim::World world = sim::testing::MakeWorld(dir, m, "start: {x: 2.0, y: 2.0, theta: 0.0}\n");
+  for (const double tolerance : {0.15, 1.05}) {
+    sim::Simulator s(world, 1);
+    SimNavigation nav(world.options().follower, world.options().robot, 0.025, 15.0, tolerance);
+    nav.SendGoal(Pose2{2.0, 2.0, 2.0}, {{2.0, 2.0}});
+    const auto free = [](double, double) { return true; };
+    for (int k = 0; k < 2000 && nav.status() == NavStatus::kActive; ++k)
+      s.Step(nav.Step(s.truth(), s.time(), free, false));
+    EXPECT_EQ(nav.status(), NavStatus::kSucceeded) << tolerance;
+    // Stopped within a few degrees past the tolerance's edge (the turn decelerates to it).
+    EXPECT_NEAR(s.truth().theta, 2.0 - tolerance, 0.08) << tolerance;
+  }
+}
+
 // The kept hits against brute force over the last five scans' endpoints (random scans at
 // random odometry poses; the oldest scan falls out).
 TEST(ScanObstacles, ClearanceMatchesBruteForceOverTheLastScans) {

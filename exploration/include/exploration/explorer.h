@@ -12,6 +12,7 @@
 #include "exploration/planner.h"
 #include "mapper/options.h"
 #include "mapper/rbpf.h"
+#include "sim/carmen_writer.h"
 #include "sim/metrics.h"
 #include "sim/simulator.h"
 #include "sim/world.h"
@@ -25,6 +26,10 @@ struct ExplorerOptions {
   PlannerConfig planner;
   double hysteresis = 2.0, ratio = 0.5;
   double progress_timeout_s = 15.0;
+  // At a goal the robot turns in place only until the goal's heading (a frontier goal faces the
+  // unknown) is this far inside the laser's field of view: fov/2 - view_margin_rad from its own
+  // (at least 0.15 rad); with a 360-degree laser it never turns.
+  double view_margin_rad = 30.0 * M_PI / 180.0;
   ExploreLiteParams explore_lite;
   InformationGainOptions ig;
 };
@@ -98,6 +103,10 @@ class ExplorationRun {
   // With a frames directory, one PNG per decision is written there: the map as the planner saw
   // it, every candidate (grey, set-aside ones red), the chosen goal and its path (blue).
   void SetFramesDir(const std::string& dir) { frames_dir_ = dir; }
+  // Records the sensor stream as a CARMEN log (ODOM, FLASER or ROBOTLASER1, TRUEPOS) that
+  // Write() saves as log.clf with truth.txt beside it: rbpf-slam replays the run's data with
+  // other mapper parameters, rbpf-eval scores it. `header`: comment lines for the log.
+  void RecordLog(const std::vector<std::string>& header);
 
   ExplorationResult Run(const std::function<void(const ProgressInfo&)>& progress = nullptr);
 
@@ -138,6 +147,7 @@ class ExplorationRun {
   FilterUncertainty last_uncertainty_;
   std::vector<std::pair<double, double>> gains_;  // (predicted, realized) map gain per goal
   std::string frames_dir_;
+  std::unique_ptr<sim::CarmenLogWriter> log_;
   double last_coverage_ = 0.0;
 };
 

@@ -19,6 +19,8 @@ struct InformationGainOptions {
   double path_step_m = 1.0;          // one simulated scan per this much path (the mapper's
                                      // linearUpdate), plus the goal and its turn in place
   double turn_step_rad = 0.5;        // scans during the turn at the goal (the angularUpdate)
+  double turn_tolerance_rad = 0.15;  // the turn at the goal stops this far from the goal's
+                                     // heading (the loop sets it: see TurnInPlaceTarget)
   double unknown_free_path_m = 3.0;  // mean distance a beam travels through unknown cells
   double particle_mass = 0.9;        // particles, heaviest first, until this weight is covered ...
   int max_particles = 10;            // ... but at most this many
@@ -108,7 +110,8 @@ std::vector<Pose2> ScanPosesAlong(const std::vector<Eigen::Vector2d>& path,
                                   const InformationGainOptions& options);
 
 // The scans at the goal: on arrival (heading `arrival_heading`), then through the turn in place
-// to the goal's heading, one per turn_step_rad (the mapper's angularUpdate).
+// toward the goal's heading (to TurnInPlaceTarget with turn_tolerance_rad, as the navigation
+// turns), one per turn_step_rad (the mapper's angularUpdate).
 std::vector<Pose2> GoalTurnPoses(double arrival_heading, const Pose2& goal,
                                  const InformationGainOptions& options);
 

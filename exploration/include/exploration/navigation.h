@@ -35,13 +35,19 @@ class Navigation {
   virtual NavStatus status() const = 0;
 };
 
+// The heading a robot at `heading` turns to in place at a goal facing `goal_heading`: none when
+// the goal's heading is within `tolerance` of its own, else the nearer heading at `tolerance`
+// from the goal's (the unknown it faces is then inside the laser's view by the margin that
+// `tolerance` leaves; see ExplorerOptions::view_margin_rad).
+double TurnInPlaceTarget(double heading, double goal_heading, double tolerance);
+
 // The simulator's implementation: the pure-pursuit follower on the estimated pose, then a turn in
-// place to the goal's heading (a frontier goal faces the unknown, which a laser with less than
-// 360 degrees of view must look at).
+// place toward the goal's heading until it is within `heading_tolerance` (a frontier goal faces
+// the unknown, which a laser with less than 360 degrees of view must look at).
 class SimNavigation : public Navigation {
  public:
   SimNavigation(const sim::FollowerOptions& follower, const sim::RobotOptions& robot,
-                double check_step_m, double progress_timeout_s);
+                double check_step_m, double progress_timeout_s, double heading_tolerance = 0.15);
 
   void SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2d>& path) override;
   void Cancel() override;
@@ -62,7 +68,7 @@ class SimNavigation : public Navigation {
 
  private:
   sim::PathFollower follower_;
-  double max_turn_rate_;
+  double max_turn_rate_, heading_tolerance_;
   NavStatus status_ = NavStatus::kIdle;
   bool turning_ = false;
   double goal_heading_ = 0.0, turn_start_s_ = 0.0;
