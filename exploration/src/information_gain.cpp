@@ -35,8 +35,6 @@ std::uint64_t Hash(std::int64_t k) {
   return x;
 }
 
-double LogOdds(double p) { return std::log(p / (1.0 - p)); }
-
 // Binary entropy [bits] of the cell whose log-odds is l, tabulated over [-8, 8] in 1/64 steps
 // and interpolated linearly (error below 1e-4 bits); and the same function at each stored int8
 // log-odds value, precomputed.
@@ -124,9 +122,12 @@ void CellOverlay::AddHashed(int i, int j, float hits, float misses) {
 }
 
 double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) const {
-  const mapper::GridParams& g = base.params();
-  const double lh = LogOdds(g.p_hit), lm = LogOdds(g.p_miss);
-  const double lmin = LogOdds(g.p_min), lmax = LogOdds(g.p_max);
+  // The mapper's own steps and bounds (quantized as its cells store them): with the unquantized
+  // ones a cell at a bound would move off it (l_min = -1.992 against a stored -2.0), and every
+  // clamped free cell a beam crosses would count an entropy increase.
+  const double s = 1.0 / mapper::kLogOddsScale;
+  const double lh = base.hit_step() * s, lm = base.miss_step() * s;
+  const double lmin = base.min_log_odds() * s, lmax = base.max_log_odds() * s;
   double sum = 0.0;
   for (const Touched& e : order_) {
     const int i = e.i, j = e.j;
@@ -223,6 +224,9 @@ long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& p
   const double res = map.resolution();
   const float q = static_cast<float>(std::min(1.0, res / options.unknown_free_path_m));
   const std::vector<double> angles = PickBeams(sensor, options.beams);
+  // A known cell gets only misses (free) or only hits (occupied, where the beam ends): one at the
+  // bound they push it to stays there, its entropy unchanged, so it is not stored.
+  const int at_min = map.min_log_odds(), at_max = map.max_log_odds();
   long cells = 0;
   for (const Pose2& pose : poses)
     for (double a : angles) {
@@ -232,10 +236,10 @@ long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& p
                          [&](int i, int j, const mapper::GridCell& c) {
                            if (c.known()) {
                              if (c.occupied()) {
-                               overlay->Add(i, j, survive, 0.0f);
+                               if (c.log_odds != at_max) overlay->Add(i, j, survive, 0.0f);
                                return false;
                              }
-                             overlay->Add(i, j, 0.0f, survive);
+                             if (c.log_odds != at_min) overlay->Add(i, j, 0.0f, survive);
                              return true;
                            }
                            overlay->Add(i, j, survive * q, survive * (1.0f - q));

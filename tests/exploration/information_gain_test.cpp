@@ -26,14 +26,18 @@ double L(double p) { return std::log(p / (1.0 - p)); }
 
 using Expected = std::map<std::pair<int, int>, std::pair<double, double>>;  // hits, misses
 
-// Sum over cells of H(l0) - H(clamp(l0 + hits l_hit + misses l_miss)), with exact entropies.
+// The mapper's update as its cells store it: log-odds rounded to 1/kLogOddsScale.
+double Lq(double p) { return std::lround(L(p) * mapper::kLogOddsScale) / mapper::kLogOddsScale; }
+
+// Sum over cells of H(l0) - H(clamp(l0 + hits l_hit + misses l_miss)), with exact entropies and
+// the mapper's steps and bounds.
 double Reduction(const mapper::OccupancyGrid& g, const Expected& e) {
   const auto& p = g.params();
   double sum = 0.0;
   for (const auto& [cell, hm] : e) {
     const double l0 = g.At(cell.first, cell.second).log_odds / mapper::kLogOddsScale;
-    const double l1 =
-        std::clamp(l0 + hm.first * L(p.p_hit) + hm.second * L(p.p_miss), L(p.p_min), L(p.p_max));
+    const double l1 = std::clamp(l0 + hm.first * Lq(p.p_hit) + hm.second * Lq(p.p_miss),
+                                 Lq(p.p_min), Lq(p.p_max));
     sum += H(l0) - H(l1);
   }
   return sum;
@@ -155,7 +159,26 @@ TEST(SimulateScans, OneBeamThroughKnownFreeCellsToAWall) {
   e[{i, 0}] = {1.0, 0.0};
   EXPECT_EQ(i, 100);  // the wall at x = 5 m
   EXPECT_NEAR(overlay.EntropyReductionBits(g), Reduction(g, e), 1e-3);
-  EXPECT_EQ(overlay.size(), e.size());
+  // Stored: the cells off the bounds (the beams of the one scan crossed those nearest the robot
+  // often enough to clamp them).
+  size_t off_bounds = 0;
+  for (const auto& [cell, hm] : e) {
+    const int l = g.At(cell.first, cell.second).log_odds;
+    off_bounds += l != g.min_log_odds() && l != g.max_log_odds();
+  }
+  EXPECT_GT(off_bounds, 50u);
+  EXPECT_EQ(overlay.size(), off_bounds);
+
+  // Seen eight times, the free cells sit at the lower bound and the wall at the upper one: the
+  // beam tells nothing new, and those cells are not even stored.
+  for (int k = 0; k < 7; ++k) testing::MapFromTruth(g, corridor, {Pose2{0.0, 0.0, 0.0}}, 30.0);
+  ASSERT_EQ(g.At(50, 0).log_odds, g.min_log_odds());
+  ASSERT_EQ(g.At(100, 0).log_odds, g.max_log_odds());
+  overlay.Clear();
+  SimulateScans(g, {at}, sensor, o, &overlay);
+  EXPECT_EQ(overlay.size(), 0u);
+  EXPECT_EQ(overlay.EntropyReductionBits(g), 0.0);
+  EXPECT_EQ(Reduction(g, e), 0.0);  // the closed form agrees: no change at the bounds
 }
 
 TEST(InformationGain, WeightOrderedSubsetCoversTheMassHeaviestFirst) {

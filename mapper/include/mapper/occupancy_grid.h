@@ -73,6 +73,12 @@ class OccupancyGrid {
 
   double resolution() const { return resolution_; }
   const GridParams& params() const { return params_; }
+  // The update as cells store it (log-odds * kLogOddsScale, rounded): a hit adds hit_step(), a
+  // miss adds miss_step(), and the result is clamped to [min_log_odds(), max_log_odds()].
+  int hit_step() const { return hit_; }
+  int miss_step() const { return miss_; }
+  int min_log_odds() const { return min_; }
+  int max_log_odds() const { return max_; }
 
   Eigen::Array2i WorldToCell(const Eigen::Vector2d& p) const {
     return {static_cast<int>(std::floor(p.x() * inv_resolution_)),
