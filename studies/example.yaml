@@ -1,8 +1,9 @@
 # The example study: every shipped world x the four strategies x 10 seeds, default noise and
-# parameters (30 particles), 600 m per run. `scripts/study.sh` runs it and draws the report
-# in docs/study/. Keys: study/config/default.yaml.
+# parameters (30 particles), 600 m per run (office: 1000 m, as scripts/explore.sh gives it; the
+# information-gain strategies and explore-lite need 650-900 m there). `scripts/study.sh` runs it
+# and draws the report in docs/study/. Keys: study/config/default.yaml.
 name: example
-worlds: [tiny, house, unreachable, corridor-loop, cave, office, hall-poles]
+worlds: [tiny, house, unreachable, corridor-loop, cave, hall-poles, {name: office, maxDistance: 1000}]
 strategies: [ig, ig-map, frontier, explore-lite]
 seeds: [1-10]
 maxDistance: 600

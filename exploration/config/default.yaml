@@ -42,7 +42,9 @@ exploreLite:             # explore_lite's parameters and defaults
   progressTimeout: 30.0
 
 ig:                      # information-gain planner (Stachniss, Grisetti, Burgard, RSS 2005)
-  alpha: 50.0            # utility = expected gain [bits] - alpha * path length [m]
+  alpha: 200.0           # utility = expected gain [bits] - alpha * path length [m]; 50 (until
+                         # session 7) drove across the map after larger gains: office seed 1
+                         # complete after 610 m with 50, 369 m with 200 (README, "Figures")
   beams: 61              # simulated beams per scan, evenly picked from the laser's
   pathStep: 1.0          # one simulated scan per this much path [m] (the mapper's linearUpdate)
   turnStep: 0.5          # ... and per this much turn at the goal [rad] (its angularUpdate)

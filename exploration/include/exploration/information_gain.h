@@ -14,7 +14,7 @@ namespace rbpf::exploration {
 
 // Options of the information-gain planner (exploration/config/default.yaml, "ig").
 struct InformationGainOptions {
-  double alpha = 50.0;               // utility = expected gain [bits] - alpha * path length [m]
+  double alpha = 200.0;              // utility = expected gain [bits] - alpha * path length [m]
   int beams = 61;                    // simulated beams per scan (evenly picked from the laser's)
   double path_step_m = 1.0;          // one simulated scan per this much path (the mapper's
                                      // linearUpdate), plus the goal and its turn in place
