@@ -1,8 +1,8 @@
 // Decision time of the information-gain planner (issue: 30 particles, <= 64 candidates, 0.05 m
 // grid, 8 m laser, p95 <= 1 s on 2 cores) and how it grows with particles and candidates. The
-// filter state is made once, reproducibly: the office explored with ig-map for 370 simulated
-// seconds (seed 1, rbpf-explore's mapper profile, 30 particles), when its map offers 64
-// candidate goals.
+// filter state is made once, reproducibly: the office explored with ig-map for 450 simulated
+// seconds (seed 1, rbpf-explore's mapper profile, 30 particles, alpha 50: the default until
+// session 7, whose route leaves many frontiers open), when its map offers 64 candidate goals.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -26,7 +26,8 @@ struct SavedState {
   std::unique_ptr<ExplorationRun> run;
   SensorModel sensor;
   SavedState() {
-    const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=370", "strategy=ig-map"});
+    const ExplorerOptions eo =
+        LoadExplorerOptions("", {"maxTime=450", "strategy=ig-map", "ig.alpha=50"});
     run = std::make_unique<ExplorationRun>(world, LoadExplorationMapperOptions("", {}), eo, 1);
     run->Run();
     const auto& laser = world.options().laser;
