@@ -29,6 +29,9 @@ replan:                  # a clearly better goal preempts the current one when i
   ratio: 0.5             # (score units: metres of path or of frontier)
 
 progressTimeout: 15.0    # frontier strategy: no progress toward the goal for this long = stuck [s]
+retryFailed: 1           # when every remaining frontier was tried, the goals set aside after failures
+                         # (no exact path, stuck, blocked, contact) come back for this many more
+                         # rounds, whatever the map around them, before the run ends `complete`
 viewMargin: 30.0         # at a goal the robot turns in place toward the goal's heading (a frontier
                          # goal faces the unknown) only until that heading is this far inside the
                          # laser's field of view [deg]; a 360-degree laser never turns. Turning

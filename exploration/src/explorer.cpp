@@ -133,6 +133,8 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
     throw InputError(cfg.Where("replan.hysteresis") + " and replan.ratio must be >= 0");
   o.progress_timeout_s = Positive(cfg, "progressTimeout");
   o.view_margin_rad = NonNegative(cfg, "viewMargin") * M_PI / 180.0;
+  o.retry_rounds = cfg.GetInt("retryFailed");
+  if (o.retry_rounds < 0) throw InputError(cfg.Where("retryFailed") + " must be >= 0");
   o.explore_lite.potential_scale = cfg.GetDouble("exploreLite.potentialScale");
   o.explore_lite.gain_scale = cfg.GetDouble("exploreLite.gainScale");
   o.explore_lite.progress_timeout_s = Positive(cfg, "exploreLite.progressTimeout");
@@ -377,6 +379,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   const mapper::LaserScan* fresh_scan = nullptr;
   Eigen::Vector2d contact_goal(1e9, 1e9);
   int failed_escapes = 0, no_goal_escapes = 0;
+  int retry_rounds = options_.retry_rounds;
   SensorModel sensor;  // the laser, from its first scan
   while (true) {
     if (sim_->time() >= options_.max_time_s ||
@@ -503,6 +506,16 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         // (as explore_lite ends when only blacklisted frontiers remain; the summary counts them).
         // The robot standing where no plan can start is not.
         const bool tried_all = d.status == DecisionStatus::kNoReachableGoal && d.placed;
+        // Before that, the goals that failed get another chance from where the robot is now (a
+        // door that a path from the other side could not pass, a follower stuck on a corner).
+        if (tried_all && retry_rounds > 0 && planner_->ForgetFailures() > 0) {
+          --retry_rounds;
+          ++decisions_count_;
+          no_goal_escapes = 0;
+          end_reason = "retry-failed-goals";
+          need_decision = true;
+          continue;
+        }
         result.termination = tried_all ? "complete" : ToString(d.status);
         break;
       }

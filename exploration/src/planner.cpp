@@ -43,6 +43,14 @@ void ExplorationPlanner::SetAside(const Eigen::Vector2d& goal, const std::string
   set_aside_.push_back({goal, KnownAround(goal), why});
 }
 
+size_t ExplorationPlanner::ForgetFailures() {
+  const size_t before = set_aside_.size();
+  set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
+                                  [](const SetAsideGoal& g) { return g.why != "succeeded"; }),
+                   set_aside_.end());
+  return before - set_aside_.size();
+}
+
 Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose2& robot,
                                     bool plan_path, const FilterState* filter) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -309,6 +309,21 @@ TEST(Planner, SetAsideGoalsComeBackWhenTheMapAroundThemChanges) {
     EXPECT_EQ(rc.rejected.find("aborted-unreachable"), std::string::npos);
 }
 
+// The explorer's last round: goals that failed come back whatever the map around them; a goal
+// reached without resolving its frontier stays aside.
+TEST(Planner, ForgetFailuresBringsBackTheFailedGoalsOnly) {
+  mapper::OccupancyGrid grid{mapper::GridParams{}};
+  IntegrateFreeRays(grid, CorridorEnds(4.0));
+  ExplorationPlanner planner(SmallRobot(), MakeFrontierStrategy(15.0));
+  ASSERT_EQ(planner.Decide(grid, Pose2{0.2, 0.0, 0.0}).status, DecisionStatus::kGoal);
+  planner.SetAside({1.0, 0.0}, "succeeded");
+  planner.SetAside({2.0, 0.0}, "aborted-stuck");
+  planner.SetAside({3.0, 0.0}, "no-exact-path");
+  EXPECT_EQ(planner.ForgetFailures(), 2u);
+  EXPECT_EQ(planner.set_aside_count(), 1u);
+  EXPECT_EQ(planner.ForgetFailures(), 0u);
+}
+
 TEST(Planner, EveryGoalOfAFrontierTriedMeansNoReachableGoalWithTheFrontierCounted) {
   // The corridor of the test above: its goals set aside one by one as they are chosen.
   mapper::OccupancyGrid grid{mapper::GridParams{}};

@@ -30,6 +30,9 @@ struct ExplorerOptions {
   // unknown) is this far inside the laser's field of view: fov/2 - view_margin_rad from its own
   // (at least 0.15 rad); with a 360-degree laser it never turns.
   double view_margin_rad = 30.0 * M_PI / 180.0;
+  // When every remaining frontier was tried, the goals set aside after failures get this many
+  // more rounds (from wherever the robot is then) before the run ends `complete`.
+  int retry_rounds = 1;
   ExploreLiteParams explore_lite;
   InformationGainOptions ig;
 };

@@ -74,6 +74,9 @@ class ExplorationPlanner {
   // Sets a goal aside (after it failed), with the map of the last decision as its reference.
   void SetAside(const Eigen::Vector2d& goal, const std::string& why);
   size_t set_aside_count() const { return set_aside_.size(); }
+  // Brings back every goal set aside after a failure (all but those reached without resolving
+  // their frontier), whether or not the map around it changed; returns how many.
+  size_t ForgetFailures();
 
   const Strategy& strategy() const { return *strategy_; }
   const PlannerConfig& config() const { return config_; }
