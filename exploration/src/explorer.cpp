@@ -380,6 +380,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   Eigen::Vector2d contact_goal(1e9, 1e9);
   int failed_escapes = 0, no_goal_escapes = 0;
   int retry_rounds = options_.retry_rounds;
+  // Every remaining frontier was tried while the robot stood where plans start, in this run of
+  // no-goal decisions (the escapes that follow may leave it in a pocket: that does not undo it).
+  bool tried_all_seen = false;
   SensorModel sensor;  // the laser, from its first scan
   while (true) {
     if (sim_->time() >= options_.max_time_s ||
@@ -487,7 +490,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       if (d.status == DecisionStatus::kGoal) {
         send(d, end_reason);
         no_goal_escapes = 0;
+        tried_all_seen = false;
       } else if (d.status == DecisionStatus::kNoReachableGoal && no_goal_escapes < 3 && last_scan) {
+        tried_all_seen = tried_all_seen || d.placed;
         // Nothing reachable from here (the robot may stand where the map has no room for it,
         // or every goal failed from this spot): move on the scan, then ask again.
         LogDecision(d, end_reason, est_now);
@@ -505,13 +510,15 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         // around them stays unchanged are not reachable by this robot: exploration is complete
         // (as explore_lite ends when only blacklisted frontiers remain; the summary counts them).
         // The robot standing where no plan can start is not.
-        const bool tried_all = d.status == DecisionStatus::kNoReachableGoal && d.placed;
+        const bool tried_all =
+            d.status == DecisionStatus::kNoReachableGoal && (d.placed || tried_all_seen);
         // Before that, the goals that failed get another chance from where the robot is now (a
         // door that a path from the other side could not pass, a follower stuck on a corner).
         if (tried_all && retry_rounds > 0 && planner_->ForgetFailures() > 0) {
           --retry_rounds;
           ++decisions_count_;
           no_goal_escapes = 0;
+          tried_all_seen = false;
           end_reason = "retry-failed-goals";
           need_decision = true;
           continue;
