@@ -3,7 +3,7 @@
 # information-gain strategies and explore-lite need 650-900 m there). `scripts/study.sh` runs it
 # and draws the report in docs/study/. Keys: study/config/default.yaml.
 name: example
-worlds: [tiny, house, unreachable, corridor-loop, cave, hall-poles, {name: office, maxDistance: 1000}]
+worlds: [tiny, house, unreachable, corridor-loop, cave, {name: office, maxDistance: 1000}, hall-poles]
 strategies: [ig, ig-map, frontier, explore-lite]
 seeds: [1-10]
 maxDistance: 600
