@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <random>
 
@@ -14,6 +13,7 @@
 #include "mapper/carmen_log.h"
 #include "mapper/error.h"
 #include "mapper/options.h"
+#include "sim/sim_test_util.h"
 #include "sim/world.h"
 
 namespace rbpf::exploration {
@@ -394,9 +394,7 @@ TEST(Explorer, TheRecordedLogReplaysToTheSameFilter) {
   ExplorationRun run(world, mo, eo, 3);
   run.RecordLog({"test"});
   const ExplorationResult r = run.Run();
-  const std::string dir = ::testing::TempDir() + "/explorer_log";
-  std::remove((dir + "/log.clf").c_str());
-  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  const std::string dir = sim::testing::TempDir("log");
   run.Write(dir, r);
   mo.seed = 3;
   mapper::RbpfSlam replay(mo);
