@@ -74,13 +74,39 @@ std::string LastLine(const std::string& text) {
                      end - (start == std::string::npos ? 0 : start + 1) + 1);
 }
 
-// True when OUT/runs/<id>/ holds a finished run with the same parameters.
-bool Finished(const fs::path& dir, const StudyRun& run) {
+// True when OUT/runs/<id>/ holds a finished run with the same parameters. A run of the same
+// parameters under another budget counts too when it ended on its own (not at its budget) short
+// of the new budget: the loop checks the budget only to stop, so the run would be the same
+// byte for byte. Its run.json then gets the new budget (and the old one under "ran_under").
+bool Finished(const fs::path& dir, const Study& study, const StudyRun& run) {
   const fs::path json = dir / "run.json";
   if (!fs::is_regular_file(json) || !fs::is_regular_file(dir / "summary.json")) return false;
   try {
     const YAML::Node n = YAML::LoadFile(json.string());
-    return n["fingerprint"] && n["fingerprint"].Scalar() == RunFingerprint(run);
+    if (!n["fingerprint"]) return false;
+    if (n["fingerprint"].Scalar() == RunFingerprint(run)) return true;
+    if (!n["max_distance_m"] || !n["max_time_s"]) return false;
+    StudyRun old = run;
+    old.max_distance_m = n["max_distance_m"].as<double>();
+    old.max_time_s = n["max_time_s"].as<double>();
+    if (n["fingerprint"].Scalar() != RunFingerprint(old)) return false;
+    const YAML::Node s = YAML::LoadFile((dir / "summary.json").string());
+    if (!s["termination"] || !s["distance_m"] || !s["time_s"]) return false;
+    if (s["termination"].Scalar() == "budget" ||
+        !(s["distance_m"].as<double>() < run.max_distance_m) ||
+        !(s["time_s"].as<double>() < run.max_time_s))
+      return false;
+    RunOutcome o;
+    o.exit_code = n["exit_code"] ? n["exit_code"].as<int>() : 0;
+    o.wall_s = n["wall_s"] ? n["wall_s"].as<double>() : 0.0;
+    std::string text = RunJson(study, run, o, n["machine"] ? n["machine"].Scalar() : "",
+                               n["version"] ? n["version"].Scalar() : "");
+    const YAML::Node under = n["ran_under"] ? n["ran_under"] : n;  // the budget it ran under
+    text.insert(text.rfind('}'),
+                ", \"ran_under\": {\"max_distance_m\": " + under["max_distance_m"].Scalar() +
+                    ", \"max_time_s\": " + under["max_time_s"].Scalar() + "}");
+    mapper::WriteFileAtomic(json.string(), text);
+    return true;
   } catch (const YAML::Exception&) {
     return false;
   }
@@ -226,7 +252,7 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
   st.total = runs.size();
   std::vector<StudyRun> pending;
   for (const auto& r : runs) {
-    if (Finished(runs_dir / r.id, r))
+    if (Finished(runs_dir / r.id, study, r))
       ++st.skipped;
     else
       pending.push_back(r);

@@ -44,8 +44,9 @@ if [ -f "$here/hang.$seed" ]; then exec sleep 60; fi
 if [ -f "$here/fail.$seed" ]; then echo "fake: failing on purpose" >&2; exit 3; fi
 extra=0; [ "$strategy" = frontier ] || extra=$seed
 d95=$((5 * seed + extra)); [ "$seed" = 2 ] && d95=null
-printf '{"termination": "complete", "coverage": 0.9%d, "distance_m": %d.5, "collisions": 0, "ate_rmse_m": 0.0%d%d, "map_accuracy": 0.9%d, "joint_entropy_bits": %d, "decision_time_p95_s": 0.01, "strategy": "%s", "seed": %s, "distance_to_95_m": %s, "budget": %s}\n' \
-  "$seed" "$((10 * seed + extra))" "$seed" "$extra" "$extra" "$((1000 - seed))" "$strategy" "$seed" "$d95" "$maxd" > "$out/summary.json"
+termination=complete; [ -f "$here/budget.$seed" ] && termination=budget
+printf '{"termination": "%s", "time_s": 9, "coverage": 0.9%d, "distance_m": %d.5, "collisions": 0, "ate_rmse_m": 0.0%d%d, "map_accuracy": 0.9%d, "joint_entropy_bits": %d, "decision_time_p95_s": 0.01, "strategy": "%s", "seed": %s, "distance_to_95_m": %s, "budget": %s}\n' \
+  "$termination" "$seed" "$((10 * seed + extra))" "$seed" "$extra" "$extra" "$((1000 - seed))" "$strategy" "$seed" "$d95" "$maxd" > "$out/summary.json"
 printf 'time_s,distance_m,map_entropy_bits,coverage,ate_m,trajectory_entropy_bits,joint_entropy_bits\n0,0,2000,0.1,0,-3,1997\n5,%d,1500,0.5,0,-4,1496\n9,%d,1000,0.9,0,-5,995\n' \
   "$((5 * seed))" "$((10 * seed + extra))" > "$out/entropy.csv"
 echo "fake run done"
@@ -199,18 +200,47 @@ TEST(Runner, ChangedParametersAreRedoneAndAMissingExplorerIsAnInputError) {
   const auto dir = TempDir("changed");
   const std::string explorer = FakeExplorer(dir);
   const fs::path out = dir / "out";
-  const Study a = LoadStudy(
-      StudyFile(dir, "worlds: [tiny]\nstrategies: [frontier]\nseeds: [1-2]\nmaxDistance: 100\n"));
-  EXPECT_EQ(RunStudy(a, a.runs, Options(out, explorer, 2), nullptr, nullptr).done, 2u);
-  EXPECT_EQ(RunStudy(a, a.runs, Options(out, explorer, 2), nullptr, nullptr).skipped, 2u);
-  const Study b = LoadStudy(
-      StudyFile(dir, "worlds: [tiny]\nstrategies: [frontier]\nseeds: [1-2]\nmaxDistance: 200\n"));
-  const RunnerStatus st = RunStudy(b, b.runs, Options(out, explorer, 2), nullptr, nullptr);
+  auto study = [&](const std::string& extra) {
+    return LoadStudy(
+        StudyFile(dir, "worlds: [tiny]\nstrategies: [frontier]\nseeds: [1-2]\n" + extra));
+  };
+  auto run = [&](const Study& s) {
+    fs::remove(dir / "started.txt");
+    return RunStudy(s, s.runs, Options(out, explorer, 1), nullptr, nullptr);
+  };
+  WriteText(dir / "budget.2", "");  // seed 2 ends at its budget, seed 1 complete at 10.5 m
+  const Study a = study("maxDistance: 100\n");
+  EXPECT_EQ(run(a).done, 2u);
+  EXPECT_EQ(run(a).skipped, 2u);
+  // Other parameters: redone.
+  const Study b = study("maxDistance: 100\nset: [explore.ig.alpha=3]\n");
+  RunnerStatus st = run(b);
   EXPECT_EQ(st.skipped, 0u);
   EXPECT_EQ(st.done, 2u);
-  EXPECT_NE(ReadText(out / "runs/tiny.frontier.s1/summary.json").find("\"budget\": 200"),
+  // A larger budget: the run that ended on its own short of it is kept (its run.json gets the
+  // new budget and the one it ran under), the run that ended at its budget is redone.
+  const Study c = study("maxDistance: 200\nset: [explore.ig.alpha=3]\n");
+  st = run(c);
+  EXPECT_EQ(st.skipped, 1u);
+  EXPECT_EQ(st.done, 1u);
+  EXPECT_EQ(ReadText(dir / "started.txt"), "frontier.2\n");
+  EXPECT_NE(ReadText(out / "runs/tiny.frontier.s2/summary.json").find("\"budget\": 200"),
             std::string::npos);
-  EXPECT_THROW(RunStudy(b, b.runs, Options(out, (dir / "nothing").string(), 1), nullptr, nullptr),
+  const Study d = study("maxDistance: 400\nmaxTime: 50\nset: [explore.ig.alpha=3]\n");
+  st = run(d);
+  EXPECT_EQ(st.skipped, 1u);
+  EXPECT_EQ(ReadText(dir / "started.txt"), "frontier.2\n");
+  const std::string run1 = ReadText(out / "runs/tiny.frontier.s1/run.json");
+  EXPECT_NE(run1.find("\"max_distance_m\": 400, \"max_time_s\": 50"), std::string::npos) << run1;
+  EXPECT_NE(run1.find("\"ran_under\": {\"max_distance_m\": 100, \"max_time_s\": 3600}"),
+            std::string::npos)
+      << run1;
+  EXPECT_EQ(ReadText(out / "runs/tiny.frontier.s1/summary.json").find("\"budget\": 400"),
+            std::string::npos);  // not rerun
+  // A budget the run does not fit in (seed 1 took 9 s): redone.
+  const Study e = study("maxDistance: 400\nmaxTime: 9\nset: [explore.ig.alpha=3]\n");
+  EXPECT_EQ(run(e).done, 2u);
+  EXPECT_THROW(RunStudy(e, e.runs, Options(out, (dir / "nothing").string(), 1), nullptr, nullptr),
                mapper::InputError);
 }
 
