@@ -256,6 +256,7 @@ void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, c
                   ", \"frontiers\": " + std::to_string(d.frontiers) +
                   ", \"reachable_frontiers\": " + std::to_string(d.reachable_frontiers) +
                   ", \"tried_frontiers\": " + std::to_string(d.frontiers_tried) +
+                  (d.cut_off ? ", \"cut_off\": true" : "") +
                   ", \"chosen\": " + std::to_string(d.chosen) + ", \"candidates\": [";
   for (size_t i = 0; i < d.ranked.size(); ++i) {
     const Candidate& c = d.ranked[i].candidate;
@@ -384,6 +385,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   // no-goal decisions (the escapes that follow may leave it in a pocket: that does not undo it).
   bool tried_all_seen = false;
   SensorModel sensor;  // the laser, from its first scan
+  OdometryTrail trail;
   while (true) {
     if (sim_->time() >= options_.max_time_s ||
         sim_->robot().distance() >= options_.max_distance_m) {
@@ -435,6 +437,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       need_decision = !recovery.active();
     }
     const sim::StepOutput out = sim_->Step(cmd);
+    trail.Add(sim_->odometry().translation());
     if (log_ && out.odometry) log_->Odometry(*out.odometry);
     if (log_ && out.scan) log_->Scan(*out.scan);
     collided = out.collided;
@@ -494,11 +497,14 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       } else if (d.status == DecisionStatus::kNoReachableGoal && no_goal_escapes < 3 && last_scan) {
         tried_all_seen = tried_all_seen || d.placed;
         // Nothing reachable from here (the robot may stand where the map has no room for it,
-        // or every goal failed from this spot): move on the scan, then ask again.
+        // or every goal failed from this spot): move on the scan, then ask again. Not placed
+        // (boxed in, cut off, no room on the map): back the way it came, along its track.
         LogDecision(d, end_reason, est_now);
         ++decisions_count_;
         ++no_goal_escapes;
-        recovery.Start(*last_scan, sim_->odometry());
+        recovery.Start(*last_scan, sim_->odometry(),
+                       d.placed ? std::numeric_limits<double>::quiet_NaN()
+                                : trail.HeadingBack(sim_->odometry().translation(), 1.0));
         end_reason = "no-reachable-goal";
         if (!recovery.active()) {
           result.termination = ToString(d.status);

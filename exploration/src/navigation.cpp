@@ -125,6 +125,19 @@ std::vector<Eigen::Vector2d> ScanObstacles::Points() const {
   return all;
 }
 
+void OdometryTrail::Add(const Eigen::Vector2d& p) {
+  if (!points_.empty() && (p - points_.back()).norm() < 0.1) return;
+  if (points_.size() >= 500) points_.erase(points_.begin(), points_.begin() + 100);
+  points_.push_back(p);
+}
+
+double OdometryTrail::HeadingBack(const Eigen::Vector2d& from, double distance_m) const {
+  for (auto it = points_.rbegin(); it != points_.rend(); ++it)
+    if ((*it - from).norm() >= distance_m)
+      return std::atan2(it->y() - from.y(), it->x() - from.x());
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 ContactRecovery::ContactRecovery(double radius_m, double max_turn_rate, double drive_m)
     : radius_m_(radius_m), max_turn_rate_(max_turn_rate), drive_m_(drive_m) {}
 
@@ -145,9 +158,10 @@ double ContactRecovery::Clearance(const std::vector<Eigen::Vector2d>& points, do
   return d;
 }
 
-void ContactRecovery::Start(const mapper::LaserScan& scan, const Pose2& odom) {
+void ContactRecovery::Start(const mapper::LaserScan& scan, const Pose2& odom, double toward) {
   looks_ = 0;
   succeeded_ = false;
+  toward_ = toward;
   Plan(scan, odom);
 }
 
@@ -157,10 +171,20 @@ void ContactRecovery::Plan(const mapper::LaserScan& scan, const Pose2& odom) {
   for (const float a : scan.angles_rad) lo = std::min(lo, double{a}), hi = std::max(hi, double{a});
   // Directions well inside the field of view, so that the swept corridor is seen.
   const double margin = 0.25;
+  // The preferred heading out of view: turn until it is in view first.
+  const bool prefer = std::isfinite(toward_);
+  const double pref_phi = prefer ? mapper::NormalizeAngle(toward_ - odom.theta) : 0.0;
+  if (prefer && (pref_phi < lo + margin || pref_phi > hi - margin) && looks_ < 4) {
+    ++looks_;
+    phase_ = Phase::kLooking;
+    target_heading_ = toward_;
+    return;
+  }
   double best_phi = 0.0, best = -1.0;
   for (double phi = lo + margin; phi <= hi - margin + 1e-9; phi += 0.0873) {  // 5 degrees
     const double c = Clearance(points, phi, radius_m_, drive_m_ + 0.1);
-    const double value = std::min(c, drive_m_) - 0.05 * std::abs(phi);  // prefer less turning
+    // Prefer less turning, or the preferred heading.
+    const double value = std::min(c, drive_m_) - 0.05 * std::abs(phi - pref_phi);
     if (value > best) best = value, best_phi = phi;
   }
   const double clear = best >= 0.0 ? Clearance(points, best_phi, radius_m_, drive_m_ + 0.1) : 0.0;

@@ -66,6 +66,7 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
     source_ok = source.x() >= 0;
     const Wavefront wf = ComputeWavefront(costmap_, source);
+    if (visited_.empty() || (visited_.back() - rp).norm() >= 1.0) visited_.push_back(rp);
     // Goals set aside come back when the map around them has changed.
     set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
                                     [&](const SetAsideGoal& g) {
@@ -125,6 +126,19 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
              FindFrontiers(ComputeWavefront(bare, from), rp, config_.frontier, excluded))
           boxed_in = boxed_in || f.reachable();
     }
+    // Cut off from where it came from: fewer than half of the earlier positions (with a
+    // traversable cell within 0.2 m) are reachable.
+    if (d.chosen < 0 && !frontiers_.empty() && !boxed_in) {
+      size_t considered = 0, reached = 0;
+      for (const Eigen::Vector2d& p : visited_) {
+        if ((p - rp).norm() < 1.0) continue;
+        const Eigen::Vector2i c = NearestTraversable(costmap_, snapshot_.CellOf(p), 4);
+        if (c.x() < 0) continue;
+        ++considered;
+        reached += std::isfinite(wf.Cost(c.x(), c.y()));
+      }
+      d.cut_off = considered >= 5 && 2 * reached < considered;
+    }
   }
   // Complete only when no frontier is left that a goal could serve: frontiers whose goals are
   // all set aside mean "no reachable goal now", not "explored".
@@ -133,9 +147,9 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     set_aside_only = set_aside_only || f.goals_set_aside;
     d.frontiers_tried += f.tried();
   }
-  d.placed = (snapshot_.width == 0 || source_ok) && !boxed_in;
-  // No cell near the robot to start the wavefront from, or boxed in: nothing is reachable from
-  // here, which says nothing about what is left to explore.
+  d.placed = (snapshot_.width == 0 || source_ok) && !boxed_in && !d.cut_off;
+  // No cell near the robot to start the wavefront from, boxed in or cut off: nothing is
+  // reachable from here, which says nothing about what is left to explore.
   if (!d.placed) set_aside_only = true;
   if (d.chosen >= 0)
     d.status = DecisionStatus::kGoal;

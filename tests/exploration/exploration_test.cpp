@@ -356,6 +356,33 @@ TEST(Planner, BoxedInByTheObstacleLayerIsNotComplete) {
   EXPECT_EQ(planner.Decide(grid, Pose2{0.0, 0.0, 0.0}).status, DecisionStatus::kGoal);
 }
 
+TEST(Planner, CutOffFromWhereItHasBeenIsNotComplete) {
+  // A disc of known free space, 3 m in radius, its edge a frontier, with a wall ring 1 m
+  // around the centre. From inside the ring nothing is left to explore on the map; but the
+  // robot stood outside it at earlier decisions, so the map (not the world) shuts it in.
+  auto ring_map = [] {
+    mapper::OccupancyGrid grid{mapper::GridParams{}};
+    IntegrateFreeRays(grid, Circle(3.0, 720));
+    for (int k = 0; k < 5; ++k) grid.IntegrateHits(Circle(1.0, 400));
+    return grid;
+  };
+  const mapper::OccupancyGrid grid = ring_map();
+  {
+    ExplorationPlanner fresh(SmallRobot(), MakeFrontierStrategy(15.0));
+    const Decision d = fresh.Decide(grid, Pose2{0.0, 0.0, 0.0}, false);
+    EXPECT_EQ(d.status, DecisionStatus::kComplete);  // no history: nothing says otherwise
+    EXPECT_FALSE(d.cut_off);
+  }
+  ExplorationPlanner planner(SmallRobot(), MakeFrontierStrategy(15.0));
+  for (const Eigen::Vector2d& p : Circle(2.0, 6))
+    ASSERT_EQ(planner.Decide(grid, Pose2{p.x(), p.y(), 0.0}, false).status, DecisionStatus::kGoal);
+  const Decision d = planner.Decide(grid, Pose2{0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(d.status, DecisionStatus::kNoReachableGoal);
+  EXPECT_TRUE(d.cut_off);
+  EXPECT_FALSE(d.placed);
+  EXPECT_EQ(d.reachable_frontiers, 0u);
+}
+
 // Every strategy explores `tiny` completely, and the same seed gives the same run whatever the
 // thread count (the information-gain strategy evaluates its actions in parallel).
 class TinyExploration : public ::testing::TestWithParam<std::string> {};

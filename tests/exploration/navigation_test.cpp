@@ -79,6 +79,51 @@ TEST(ContactRecovery, EscapesFromAWallAndACornerWithoutTouching) {
   }
 }
 
+// With a preferred heading behind it (the way back along its track), the escape turns until that
+// heading is in view and drives that way; without one it drives ahead (least turning).
+TEST(ContactRecovery, APreferredHeadingOutOfViewIsTurnedToAndTaken) {
+  const std::string dir = sim::testing::TempDir("room-back");
+  const sim::World world = sim::testing::MakeWorld(dir, sim::testing::SquareRoom(3.0),
+                                                   "start: {x: 2.5, y: 2.5, theta: 0.0}\n");
+  for (const double toward : {std::numeric_limits<double>::quiet_NaN(), M_PI}) {
+    sim::Simulator s(world, 1);
+    std::optional<mapper::LaserScan> scan;
+    for (int k = 0; k < 50 && !scan; ++k)
+      if (const sim::StepOutput out = s.Step({0.0, 0.0}); out.scan) scan = out.scan->scan;
+    ASSERT_TRUE(scan.has_value());
+    ContactRecovery recovery(world.options().robot.radius_m, world.options().robot.max_turn_rate);
+    recovery.Start(*scan, s.odometry(), toward);
+    bool collided = false;
+    for (int k = 0; k < 6000 && recovery.active(); ++k) {
+      const sim::Twist cmd = recovery.Step(s.odometry(), scan ? &*scan : nullptr, collided);
+      const sim::StepOutput out = s.Step(cmd);
+      scan.reset();
+      if (out.scan) scan = out.scan->scan;
+      collided = out.collided;
+    }
+    EXPECT_TRUE(recovery.succeeded());
+    const double dx = s.truth().x - 2.5;
+    if (std::isnan(toward))
+      EXPECT_GT(dx, 0.2);
+    else
+      EXPECT_LT(dx, -0.2);
+    EXPECT_NEAR(s.truth().y, 2.5, 0.1);
+  }
+}
+
+TEST(OdometryTrail, HeadsBackToTheNewestPointFarEnough) {
+  OdometryTrail trail;
+  EXPECT_TRUE(std::isnan(trail.HeadingBack({0.0, 0.0}, 1.0)));
+  for (const double x : {0.0, 0.05, 0.25, 0.5}) trail.Add({x, 0.0});  // 0.05: under 0.1 m on
+  EXPECT_EQ(trail.size(), 3u);
+  for (int k = 1; k <= 8; ++k) trail.Add({0.5, 0.25 * k});  // then 2 m up along y
+  // From (0.5, 2.0): the newest point >= 1 m away is (0.5, 1.0), straight back down.
+  EXPECT_NEAR(trail.HeadingBack({0.5, 2.0}, 1.0), -M_PI / 2.0, 1e-12);
+  // 2.01 m: (0.5, 0) is 2.0 m away, (0.25, 0) 2.0156 m.
+  EXPECT_NEAR(trail.HeadingBack({0.5, 2.0}, 2.01), std::atan2(-2.0, -0.25), 1e-12);
+  EXPECT_TRUE(std::isnan(trail.HeadingBack({0.5, 2.0}, 5.0)));
+}
+
 // Through the corner of a 0.55 m wide L-shaped corridor (the robot is 0.36 m wide), with and
 // without the arc check: the follower reaches the end without a contact either way (the check
 // must not block a path that is free).

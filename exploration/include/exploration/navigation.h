@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "mapper/laser_scan.h"
@@ -96,6 +97,20 @@ class ScanObstacles {
   std::vector<std::vector<Eigen::Vector2d>> kept_;  // oldest first
 };
 
+// The robot's own track in the odometry frame (a point every 0.1 m, the last 50 m): the way
+// back out of a pocket it drove into is one it has driven.
+class OdometryTrail {
+ public:
+  void Add(const Eigen::Vector2d& p);
+  // The heading from `from` to the newest track point at least `distance_m` away from it, NaN
+  // if there is none.
+  double HeadingBack(const Eigen::Vector2d& from, double distance_m) const;
+  size_t size() const { return points_.size(); }
+
+ private:
+  std::vector<Eigen::Vector2d> points_;  // oldest first
+};
+
 // The escape from a contact, planned on the latest scan rather than on the map: after a bump
 // the estimated pose is off by at least the gap that was not there, so the map cannot be
 // trusted this close to a wall, while the scan shows the obstacles where they truly are (as
@@ -103,12 +118,17 @@ class ScanObstacles {
 // place without touching anything, so the escape turns to face the beam direction that the scan
 // shows clear for the longest straight drive, then drives that far (at most `drive_m`, slowly).
 // With no clear direction in view it turns a quarter turn to look elsewhere, up to four times.
+// Given a preferred heading (the way back along the robot's own track, out of a pocket it drove
+// into), it first turns until that heading is in view, then prefers the clear direction closest
+// to it.
 class ContactRecovery {
  public:
   ContactRecovery(double radius_m, double max_turn_rate, double drive_m = 0.3);
 
-  // Starts an escape from the latest scan (robot frame) at odometry pose `odom`.
-  void Start(const mapper::LaserScan& scan, const Pose2& odom);
+  // Starts an escape from the latest scan (robot frame) at odometry pose `odom`; `toward`: a
+  // preferred heading in the odometry frame, or NaN for none.
+  void Start(const mapper::LaserScan& scan, const Pose2& odom,
+             double toward = std::numeric_limits<double>::quiet_NaN());
   bool active() const { return phase_ != Phase::kIdle; }
   // True when the last escape ended with the robot clear of the contact.
   bool succeeded() const { return succeeded_; }
@@ -130,6 +150,7 @@ class ContactRecovery {
   bool succeeded_ = false;
   int looks_ = 0;
   double target_heading_ = 0.0, drive_len_ = 0.0;
+  double toward_ = std::numeric_limits<double>::quiet_NaN();
   Pose2 drive_start_;
 };
 

@@ -34,9 +34,15 @@ struct Decision {
   // (it failed, or was reached without resolving the frontier: a slot the laser cannot see
   // into, a gap in a wall) while the map around it has not changed.
   size_t frontiers_tried = 0;
-  // A traversable cell near the robot to plan from, and not boxed in there by what the sensors
-  // see (the map alone would let the robot reach a frontier the costmap with them does not).
+  // A traversable cell near the robot to plan from, not boxed in there by what the sensors see
+  // (the map alone would let the robot reach a frontier the costmap with them does not), and
+  // not cut off from where it has been (see cut_off).
   bool placed = true;
+  // Most of the places the robot stood at earlier decisions are unreachable from where it is:
+  // it drove from there, so the costmap is what shuts it in (a gap between furniture and a
+  // wall that the inflation closes, walls the map shows twice where it stands). Checked only
+  // when no goal was found; such a decision says nothing about what is left to explore.
+  bool cut_off = false;
   double seconds = 0.0;  // wall time of the decision
   const Candidate* best() const {
     return chosen >= 0 ? &ranked[static_cast<size_t>(chosen)].candidate : nullptr;
@@ -100,6 +106,7 @@ class ExplorationPlanner {
   std::vector<Frontier> frontiers_;
   std::vector<SetAsideGoal> set_aside_;
   std::vector<Eigen::Vector2d> obstacles_;
+  std::vector<Eigen::Vector2d> visited_;  // robot positions at the decisions, >= 1 m apart
   std::uint32_t decisions_ = 0;
 };
 
