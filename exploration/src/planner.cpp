@@ -66,7 +66,10 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
     source_ok = source.x() >= 0;
     const Wavefront wf = ComputeWavefront(costmap_, source);
-    if (visited_.empty() || (visited_.back() - rp).norm() >= 1.0) visited_.push_back(rp);
+    if (visited_.empty() || (visited_.back() - rp).norm() >= 1.0) {
+      if (visited_.size() >= 4000) visited_.erase(visited_.begin(), visited_.begin() + 2000);
+      visited_.push_back(rp);
+    }
     // Goals set aside come back when the map around them has changed.
     set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
                                     [&](const SetAsideGoal& g) {
@@ -127,10 +130,24 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
           boxed_in = boxed_in || f.reachable();
     }
     // Cut off from where it came from: fewer than half of the earlier positions (with a
-    // traversable cell within 0.2 m) are reachable.
+    // traversable cell within 0.2 m) are reachable. The positions: the path of the particle
+    // whose map this is (in that map's own frame), one per metre; without the filter, the
+    // robot positions of the decisions.
     if (d.chosen < 0 && !frontiers_.empty() && !boxed_in) {
+      std::vector<Eigen::Vector2d> been;
+      const ParticleView* own = nullptr;
+      if (filter)
+        for (const ParticleView& pv : filter->particles)
+          if (pv.map == &map) own = &pv;
+      if (own && own->node) {
+        for (const mapper::TrajectoryNode* n = own->node; n; n = n->parent().get())
+          if (been.empty() || (been.back() - n->pose().translation()).norm() >= 1.0)
+            been.push_back(n->pose().translation());
+      } else {
+        been = visited_;
+      }
       size_t considered = 0, reached = 0;
-      for (const Eigen::Vector2d& p : visited_) {
+      for (const Eigen::Vector2d& p : been) {
         if ((p - rp).norm() < 1.0) continue;
         const Eigen::Vector2i c = NearestTraversable(costmap_, snapshot_.CellOf(p), 4);
         if (c.x() < 0) continue;

@@ -381,6 +381,22 @@ TEST(Planner, CutOffFromWhereItHasBeenIsNotComplete) {
   EXPECT_TRUE(d.cut_off);
   EXPECT_FALSE(d.placed);
   EXPECT_EQ(d.reachable_frontiers, 0u);
+  // With the filter: the path of the particle whose map it is says where the robot has been,
+  // on a planner without history. A particle of another map says nothing.
+  mapper::TrajectoryNodePtr node;
+  int step = 0;
+  for (const Eigen::Vector2d& p : Circle(2.0, 12))
+    node = std::make_shared<mapper::TrajectoryNode>(Pose2{p.x(), p.y(), 0.0}, step++, node);
+  node = std::make_shared<mapper::TrajectoryNode>(Pose2{0.0, 0.0, 0.0}, step++, node);
+  const mapper::OccupancyGrid other = ring_map();
+  for (const mapper::OccupancyGrid* m : {&grid, &other}) {
+    FilterState filter;
+    filter.particles.push_back(ParticleView{m, 1.0, Pose2{0.0, 0.0, 0.0}, node.get()});
+    ExplorationPlanner fresh(SmallRobot(), MakeFrontierStrategy(15.0));
+    const Decision f = fresh.Decide(grid, Pose2{0.0, 0.0, 0.0}, false, &filter);
+    EXPECT_EQ(f.cut_off, m == &grid);
+    EXPECT_EQ(f.status, m == &grid ? DecisionStatus::kNoReachableGoal : DecisionStatus::kComplete);
+  }
 }
 
 // Every strategy explores `tiny` completely, and the same seed gives the same run whatever the

@@ -38,7 +38,8 @@ struct Decision {
   // (the map alone would let the robot reach a frontier the costmap with them does not), and
   // not cut off from where it has been (see cut_off).
   bool placed = true;
-  // Most of the places the robot stood at earlier decisions are unreachable from where it is:
+  // Most of the places the robot has been (the path of the particle whose map was given, else
+  // its positions at earlier decisions) are unreachable from where it is:
   // it drove from there, so the costmap is what shuts it in (a gap between furniture and a
   // wall that the inflation closes, walls the map shows twice where it stands). Checked only
   // when no goal was found; such a decision says nothing about what is left to explore.
@@ -106,7 +107,8 @@ class ExplorationPlanner {
   std::vector<Frontier> frontiers_;
   std::vector<SetAsideGoal> set_aside_;
   std::vector<Eigen::Vector2d> obstacles_;
-  std::vector<Eigen::Vector2d> visited_;  // robot positions at the decisions, >= 1 m apart
+  // Robot positions at the decisions, >= 1 m apart (the last 2000-4000).
+  std::vector<Eigen::Vector2d> visited_;
   std::uint32_t decisions_ = 0;
 };
 
