@@ -10,6 +10,26 @@ namespace {
 // A set-aside goal returns when at least this many cells around it changed from unknown to
 // known (or back): a single new cell is noise, not a new view.
 constexpr long kChangedCells = 20;
+
+// Appends p when it is at least 1 m from the last point kept.
+void AppendSpaced(std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p) {
+  if (points.empty() || (points.back() - p).norm() >= 1.0) points.push_back(p);
+}
+
+// Fewer than half of the places the robot has been (those more than 1 m from it, with a
+// traversable cell within 0.2 m; at least 5 of them) are reachable from where it stands.
+bool CutOff(const Costmap& costmap, const MapSnapshot& snapshot, const Wavefront& wf,
+            const std::vector<Eigen::Vector2d>& been, const Eigen::Vector2d& robot) {
+  size_t considered = 0, reached = 0;
+  for (const Eigen::Vector2d& p : been) {
+    if ((p - robot).norm() < 1.0) continue;
+    const Eigen::Vector2i c = NearestTraversable(costmap, snapshot.CellOf(p), 4);
+    if (c.x() < 0) continue;
+    ++considered;
+    reached += std::isfinite(wf.Cost(c.x(), c.y()));
+  }
+  return considered >= 5 && 2 * reached < considered;
+}
 }  // namespace
 
 const char* ToString(DecisionStatus s) {
@@ -66,10 +86,8 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     const Eigen::Vector2i source = NearestTraversable(costmap_, snapshot_.CellOf(rp), 10);
     source_ok = source.x() >= 0;
     const Wavefront wf = ComputeWavefront(costmap_, source);
-    if (visited_.empty() || (visited_.back() - rp).norm() >= 1.0) {
-      if (visited_.size() >= 4000) visited_.erase(visited_.begin(), visited_.begin() + 2000);
-      visited_.push_back(rp);
-    }
+    AppendSpaced(visited_, rp);
+    if (visited_.size() > 4000) visited_.erase(visited_.begin(), visited_.begin() + 2000);
     // Goals set aside come back when the map around them has changed.
     set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
                                     [&](const SetAsideGoal& g) {
@@ -129,32 +147,21 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
              FindFrontiers(ComputeWavefront(bare, from), rp, config_.frontier, excluded))
           boxed_in = boxed_in || f.reachable();
     }
-    // Cut off from where it came from: fewer than half of the earlier positions (with a
-    // traversable cell within 0.2 m) are reachable. The positions: the path of the particle
-    // whose map this is (in that map's own frame), one per metre; without the filter, the
-    // robot positions of the decisions.
+    // Cut off from where it came from: the path of the particle whose map this is (in that
+    // map's own frame); without the filter, the robot positions of the decisions.
     if (d.chosen < 0 && !frontiers_.empty() && !boxed_in) {
-      std::vector<Eigen::Vector2d> been;
       const ParticleView* own = nullptr;
       if (filter)
         for (const ParticleView& pv : filter->particles)
           if (pv.map == &map) own = &pv;
+      std::vector<Eigen::Vector2d> been;
       if (own && own->node) {
         for (const mapper::TrajectoryNode* n = own->node; n; n = n->parent().get())
-          if (been.empty() || (been.back() - n->pose().translation()).norm() >= 1.0)
-            been.push_back(n->pose().translation());
+          AppendSpaced(been, n->pose().translation());
       } else {
         been = visited_;
       }
-      size_t considered = 0, reached = 0;
-      for (const Eigen::Vector2d& p : been) {
-        if ((p - rp).norm() < 1.0) continue;
-        const Eigen::Vector2i c = NearestTraversable(costmap_, snapshot_.CellOf(p), 4);
-        if (c.x() < 0) continue;
-        ++considered;
-        reached += std::isfinite(wf.Cost(c.x(), c.y()));
-      }
-      d.cut_off = considered >= 5 && 2 * reached < considered;
+      d.cut_off = CutOff(costmap_, snapshot_, wf, been, rp);
     }
   }
   // Complete only when no frontier is left that a goal could serve: frontiers whose goals are

@@ -38,6 +38,20 @@ TEST(ContactRecovery, ClearanceMatchesBruteForce) {
   }
 }
 
+// Steps the simulator with the escape's commands until it ends (at most 6000 steps); `scan`: the
+// latest scan, handed to the escape until a new one comes.
+void DriveEscape(sim::Simulator& s, ContactRecovery& recovery,
+                 std::optional<mapper::LaserScan> scan) {
+  bool collided = false;
+  for (int k = 0; k < 6000 && recovery.active(); ++k) {
+    const sim::Twist cmd = recovery.Step(s.odometry(), scan ? &*scan : nullptr, collided);
+    const sim::StepOutput out = s.Step(cmd);
+    scan.reset();
+    if (out.scan) scan = out.scan->scan;
+    collided = out.collided;
+  }
+}
+
 // A robot that drove into a wall (and, in a second case, into a corner) escapes on its scans:
 // it ends clear of the wall, without touching anything on the way.
 TEST(ContactRecovery, EscapesFromAWallAndACornerWithoutTouching) {
@@ -61,14 +75,7 @@ TEST(ContactRecovery, EscapesFromAWallAndACornerWithoutTouching) {
     const long contacts = s.robot().collisions();
     ContactRecovery recovery(world.options().robot.radius_m, world.options().robot.max_turn_rate);
     recovery.Start(*scan, s.odometry());
-    collided = false;
-    for (int k = 0; k < 6000 && recovery.active(); ++k) {
-      const sim::Twist cmd = recovery.Step(s.odometry(), scan ? &*scan : nullptr, collided);
-      const sim::StepOutput out = s.Step(cmd);
-      scan.reset();
-      if (out.scan) scan = out.scan->scan;
-      collided = out.collided;
-    }
+    DriveEscape(s, recovery, std::move(scan));
     EXPECT_FALSE(recovery.active());
     EXPECT_TRUE(recovery.succeeded());
     EXPECT_EQ(s.robot().collisions(), contacts);  // no new contact
@@ -93,14 +100,7 @@ TEST(ContactRecovery, APreferredHeadingOutOfViewIsTurnedToAndTaken) {
     ASSERT_TRUE(scan.has_value());
     ContactRecovery recovery(world.options().robot.radius_m, world.options().robot.max_turn_rate);
     recovery.Start(*scan, s.odometry(), toward);
-    bool collided = false;
-    for (int k = 0; k < 6000 && recovery.active(); ++k) {
-      const sim::Twist cmd = recovery.Step(s.odometry(), scan ? &*scan : nullptr, collided);
-      const sim::StepOutput out = s.Step(cmd);
-      scan.reset();
-      if (out.scan) scan = out.scan->scan;
-      collided = out.collided;
-    }
+    DriveEscape(s, recovery, std::move(scan));
     EXPECT_TRUE(recovery.succeeded());
     const double dx = s.truth().x - 2.5;
     if (std::isnan(toward))
