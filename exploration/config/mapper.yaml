@@ -13,6 +13,11 @@ proposal:
                          # is degenerate along it, and the odometry then holds the pose
   xyRange: 0.01          # the sampled box around the mode; the likelihood is flat within a
   thetaRange: 0.005      # few cm, so the box bounds the noise each update adds to a particle
+  minBeams: 6            # the open hall of hall-poles: the laser sees a few poles (2-4 beams each);
+                         # with 20 every particle fell back there for tens of metres
+  outsideMass: true      # ... and a particle that matched them must weigh as much as one that fell
+                         # back would: with the box alone it weighed e^4-e^5 less, and resampling
+                         # kept the particles that matched worst
 lsigma: 0.02             # a sharper beam likelihood: the mode search climbs it
 
 # The motion model calibrated to the simulated robot's odometry (sim/config/world_default.yaml,

@@ -56,6 +56,13 @@ proposal:
                          # std scaled by this (0: all start at the prediction)
   modePrior: 0.0         # the mode search climbs log-likelihood / ogain + modePrior x log motion
                          # prior; 0 = GMapping's search on the scan score alone
+  outsideMass: false     # the weight factor eta also counts the motion prior's mass outside the
+                         # sampled box (estimated from `samples` draws of the prior) when the
+                         # likelihood's floor (every beam "no hit") makes it count, i.e. when few
+                         # beams hit: then a particle that matched is weighed on the same scale as
+                         # one that fell back. Off: eta is the box's integral alone (the paper's);
+                         # with the real logs' biased odometry the prior's draws mislead (Intel
+                         # loses its loops on 3-4 of 10 seeds with it)
 
 # --- Laser-corrected odometry (Haehnel, Burgard, Fox, Thrun, IROS 2003) ---
 odometryCorrection:      # every incoming scan is matched once against a local map of the recent

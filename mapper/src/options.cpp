@@ -120,7 +120,8 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.stt = cfg.GetDouble("stt");
   o.proposal = {cfg.GetInt("proposal.samples"),        cfg.GetDouble("proposal.xyRange"),
                 cfg.GetDouble("proposal.thetaRange"),  cfg.GetInt("proposal.minBeams"),
-                cfg.GetDouble("proposal.startSpread"), cfg.GetDouble("proposal.modePrior")};
+                cfg.GetDouble("proposal.startSpread"), cfg.GetDouble("proposal.modePrior"),
+                cfg.GetBool("proposal.outsideMass")};
   o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
                            cfg.GetDouble("odometryCorrection.minSigmaXy"),
                            cfg.GetDouble("odometryCorrection.minSigmaTheta"),

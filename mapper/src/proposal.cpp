@@ -10,6 +10,15 @@
 namespace rbpf::mapper {
 namespace {
 
+// Terms below e^-kNegligibleLog of the box's integral are left out of η.
+constexpr double kNegligibleLog = 20.0;
+
+double LogAddExp(double a, double b) {
+  if (a < b) std::swap(a, b);
+  if (b == -std::numeric_limits<double>::infinity()) return a;
+  return a + std::log1p(std::exp(b - a));
+}
+
 double RadicalInverse(int index, int base) {
   double f = 1.0, r = 0.0;
   while (index > 0) {
@@ -55,14 +64,32 @@ ImprovedProposal::ImprovedProposal(const MapperOptions& options, const ScanMatch
   log_volume_per_sample_ = std::log(volume / p.samples);
 }
 
+double ImprovedProposal::LogPriorMean(const OccupancyGrid& map, const Pose2& prev, const Pose2& u,
+                                      const std::vector<Eigen::Vector2f>& points,
+                                      std::mt19937_64& rng, const Pose2* box_centre,
+                                      Pose2* first) const {
+  const int m = options_.proposal.samples;
+  double log_sum = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < m; ++k) {
+    const Pose2 x = motion_.Sample(prev, u, rng);
+    if (k == 0 && first) *first = x;
+    if (box_centre && std::abs(x.x - box_centre->x) <= options_.proposal.xy_range_m &&
+        std::abs(x.y - box_centre->y) <= options_.proposal.xy_range_m &&
+        std::abs(NormalizeAngle(x.theta - box_centre->theta)) <= options_.proposal.theta_range_rad)
+      continue;  // inside the box: counted by the K samples
+    const double l = matcher_.Evaluate(map, x, points).log_likelihood / options_.ogain;
+    log_sum = LogAddExp(log_sum, l);
+  }
+  return log_sum - std::log(static_cast<double>(m));
+}
+
 ProposalDraw ImprovedProposal::Fallback(const OccupancyGrid& map, const Pose2& prev, const Pose2& u,
                                         const std::vector<Eigen::Vector2f>& points,
                                         std::mt19937_64& rng) const {
   ProposalDraw d;
   d.fallback = true;
-  d.pose = motion_.Sample(prev, u, rng);
+  d.log_weight_increment = LogPriorMean(map, prev, u, points, rng, nullptr, &d.pose);
   d.mode = d.pose;
-  d.log_weight_increment = matcher_.Evaluate(map, d.pose, points).log_likelihood / options_.ogain;
   return d;
 }
 
@@ -116,6 +143,20 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   const Eigen::Vector3d x = d.fit.mean + llt.matrixL() * z;
   d.pose = {mode.x + x.x(), mode.y + x.y(), NormalizeAngle(mode.theta + x.z())};
   d.log_weight_increment = d.fit.log_eta + log_volume_per_sample_;
+  // (V/K) Σ τ_j integrates τ over the box only. The likelihood never falls below its floor
+  // (every beam at kMinBeamLogLikelihood), so the prior's mass outside the box adds at least
+  // floor · (1 − P(box)) to η. With many beams the floor is negligible; with few (an open hall
+  // where the laser sees a few poles) it dominates, and a particle that matched would weigh far
+  // less than one that fell back (whose weight estimates the whole integral): resampling then
+  // keeps the particles that match worst. With proposal.outsideMass, whenever the floor is within
+  // e^kNegligibleLog of the box's integral, the outside part is estimated from K draws of the
+  // motion prior (those inside the box left out) and added.
+  const double log_floor =
+      static_cast<double>(points.size()) * ScanMatcher::kMinBeamLogLikelihood / options_.ogain;
+  if (options_.proposal.outside_mass && log_floor > d.log_weight_increment - kNegligibleLog)
+    d.log_weight_increment =
+        LogAddExp(d.log_weight_increment,
+                  LogPriorMean(map, prev, odom_increment, points, rng, &mode, nullptr));
   return d;
 }
 

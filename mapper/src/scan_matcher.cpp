@@ -10,7 +10,7 @@
 namespace rbpf::mapper {
 
 namespace {
-constexpr float kNullLikelihood = -0.5f;  // GMapping's nullLikelihood
+constexpr float kNullLikelihood = static_cast<float>(ScanMatcher::kMinBeamLogLikelihood);
 }
 
 ScanMatcher::ScanMatcher(const MapperOptions& options)

@@ -30,6 +30,7 @@ struct ProposalOptions {
   int min_beams;        // degenerate-match threshold on valid beams at the mode
   double start_spread;  // scale of the motion-model spread of each particle's search start
   double mode_prior;    // weight of the motion prior in the mode search (0: GMapping's, none)
+  bool outside_mass;    // add the motion prior's mass outside the box to η (outsideMass)
 };
 
 // Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field

@@ -39,7 +39,9 @@ struct ProposalDraw {
 // η ≈ ∫ p(z|x) p(x|x_{t−1},u) dx ≈ (V/K) Σ τ_j (eq. 19-20; V the volume of the box).
 // Degenerate matches (fewer than minBeams valid beams at the mode, score ≤ minimumScore, or a
 // likelihood flat over all K samples, or a covariance that is not positive definite) fall back
-// to sampling the motion model and weighting by p(z | m, x_t), an estimate of the same integral.
+// to sampling the motion model and weighting by the mean of p(z | m, x_k) over K draws of it, an
+// estimate of the same integral. With proposal.outsideMass, η also gets the prior's mass outside
+// the box when few beams hit (proposal.cpp).
 class ImprovedProposal {
  public:
   ImprovedProposal(const MapperOptions& options, const ScanMatcher& matcher,
@@ -54,6 +56,12 @@ class ImprovedProposal {
   const std::vector<Eigen::Vector3d>& offsets() const { return offsets_; }
 
  private:
+  // log of (1/K) Σ_k p(z | m, x_k)^(1/ogain) over K draws x_k of the motion prior, leaving out
+  // (as zero) the draws inside the sampled box around *box_centre when one is given; *first
+  // receives the first draw.
+  double LogPriorMean(const OccupancyGrid& map, const Pose2& prev, const Pose2& u,
+                      const std::vector<Eigen::Vector2f>& points, std::mt19937_64& rng,
+                      const Pose2* box_centre, Pose2* first) const;
   ProposalDraw Fallback(const OccupancyGrid& map, const Pose2& prev, const Pose2& u,
                         const std::vector<Eigen::Vector2f>& points, std::mt19937_64& rng) const;
 

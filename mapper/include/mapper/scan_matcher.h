@@ -25,6 +25,10 @@ struct MatchScore {
 // pose), no exp (lookup tables over the integer squared distances), four cell reads.
 class ScanMatcher {
  public:
+  // The least log-likelihood one beam can contribute (GMapping's nullLikelihood: no hit in
+  // reach; a far hit is never scored below it): n beams never score below n times this.
+  static constexpr double kMinBeamLogLikelihood = -0.5;
+
   explicit ScanMatcher(const MapperOptions& options);
 
   // Robot-frame endpoints of the beams used for matching: r < maxUrange, every (skip+1)-th
