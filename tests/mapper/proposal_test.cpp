@@ -105,6 +105,73 @@ TEST(ImprovedProposal, ModePriorHoldsTheOdometryAlongADegenerateCorridor) {
   EXPECT_LT(std::abs(along[1] - truth.x), 0.04);  // the prior: back at the odometry
 }
 
+// Where the laser sees only a few poles, the likelihood is nearly flat (its floor, every beam
+// "no hit", is a few nats below a perfect match) and η = ∫ p(z|x)^(1/ogain) p(x|prev,u) dx is
+// mostly the prior's mass outside the sampled box. Against a brute-force Monte Carlo integral:
+// with proposal.outsideMass the weight estimates it, as a fallback's does; the box alone falls
+// short by orders of magnitude (which made the particles that matched lose to those that fell
+// back, in the open hall of hall-poles).
+TEST(ImprovedProposal, FewBeamsOutsideMassMatchesTheBruteForceIntegral) {
+  std::vector<testing::Segment> poles;
+  for (const auto& [px, py] :
+       std::vector<std::pair<double, double>>{{4, 1}, {3, -2}, {5.5, -0.5}}) {
+    const double h = 0.1;
+    poles.push_back({px - h, py - h, px + h, py - h});
+    poles.push_back({px + h, py - h, px + h, py + h});
+    poles.push_back({px + h, py + h, px - h, py + h});
+    poles.push_back({px - h, py + h, px - h, py - h});
+  }
+  const std::vector<std::string> profile = {"lsigma=0.02",
+                                            "proposal.xyRange=0.01",
+                                            "proposal.thetaRange=0.005",
+                                            "proposal.minBeams=4",
+                                            "srr=0.05",
+                                            "srt=0.02",
+                                            "str=0.03",
+                                            "stt=0.1"};
+  MapperOptions o = LoadMapperOptions("", profile);
+  OccupancyGrid map(GridParamsFrom(o));
+  testing::MapFromTruth(map, poles, {Pose2{0, 0, 0}, Pose2{0.5, 0.5, 0.2}, Pose2{1, -0.5, -0.2}},
+                        8.0);
+  const Pose2 prev{0.2, 0.0, 0.05}, u{0.5, 0.02, 0.1};
+  const Pose2 truth = prev * u;
+  LaserScan scan = testing::MakeScan(poles, truth, truth, 0.0, 8.0);
+  scan.max_range_m = 8.0;
+  const ScanMatcher matcher(o);
+  const auto pts = matcher.MatchPoints(scan);
+  ASSERT_GE(pts.size(), 6u);
+  ASSERT_LE(pts.size(), 20u);
+  const MotionModel motion(o.srr, o.srt, o.str, o.stt);
+
+  std::mt19937_64 brute_rng(5);
+  double sum = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k)
+    sum += std::exp(matcher.Evaluate(map, motion.Sample(prev, u, brute_rng), pts).log_likelihood /
+                    o.ogain);
+  const double log_integral = std::log(sum / n);
+
+  // log of the mean of η over draws (η itself is estimated without bias, its log is not).
+  auto log_mean_eta = [&](const MapperOptions& opt, bool expect_fallback) {
+    const ImprovedProposal proposal(opt, matcher, motion);
+    std::mt19937_64 rng(7);
+    double s = 0.0;
+    const int draws = 40;
+    for (int k = 0; k < draws; ++k) {
+      const ProposalDraw d = proposal.Draw(map, prev, u, prev * u, pts, rng);
+      EXPECT_EQ(d.fallback, expect_fallback);
+      s += std::exp(d.log_weight_increment);
+    }
+    return std::log(s / draws);
+  };
+  o.proposal.outside_mass = true;
+  EXPECT_NEAR(log_mean_eta(o, false), log_integral, 0.1);
+  o.proposal.outside_mass = false;
+  EXPECT_LT(log_mean_eta(o, false), log_integral - 2.0);
+  o.proposal.min_beams = 1000;  // every draw falls back: the mean over K prior draws
+  EXPECT_NEAR(log_mean_eta(o, true), log_integral, 0.1);
+}
+
 TEST(ImprovedProposal, FallsBackOnAnEmptyMap) {
   const MapperOptions o = LoadMapperOptions("", {});
   const OccupancyGrid empty(GridParamsFrom(o));
