@@ -62,7 +62,7 @@ proposal:
                          # beams hit: then a particle that matched is weighed on the same scale as
                          # one that fell back. Off: eta is the box's integral alone (the paper's);
                          # with the real logs' biased odometry the prior's draws mislead (Intel
-                         # loses its loops on 3-4 of 10 seeds with it)
+                         # scores 0.046-0.051 m instead of 0.045-0.047 m on seeds 1-5; README)
 
 # --- Laser-corrected odometry (Haehnel, Burgard, Fox, Thrun, IROS 2003) ---
 odometryCorrection:      # every incoming scan is matched once against a local map of the recent

@@ -259,6 +259,9 @@ TEST(ExplorationMapperProfile, AppliesOverTheDefaultsAndUnderTheUser) {
   EXPECT_EQ(d.proposal.mode_prior, 0.0);
   EXPECT_EQ(e.proposal.mode_prior, 1.0);
   EXPECT_FALSE(e.odometry_correction.enabled);
+  EXPECT_FALSE(d.proposal.outside_mass);
+  EXPECT_TRUE(e.proposal.outside_mass);
+  EXPECT_EQ(e.proposal.min_beams, 6);
   EXPECT_EQ(e.particles, d.particles);
   const mapper::MapperOptions u = LoadExplorationMapperOptions("", {"proposal.modePrior=0.25"});
   EXPECT_EQ(u.proposal.mode_prior, 0.25);
