@@ -8,6 +8,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -306,20 +307,78 @@ TrajectoryGain::TrajectoryGain(const std::vector<ParticleView>& subset, const Po
   before_ = MeanPoseEntropyBits(clouds_, weights_, PoseEntropyFloor{});
 }
 
+size_t TrajectoryGain::PoseHash::operator()(const Pose2& p) const {
+  std::uint64_t h = 0;
+  for (double v : {p.x, p.y, p.theta}) {
+    std::uint64_t b;
+    v = v == 0.0 ? 0.0 : v;  // -0.0 == 0.0: one hash for both
+    std::memcpy(&b, &v, sizeof b);
+    h = Hash(static_cast<std::int64_t>(h ^ b));
+  }
+  return static_cast<size_t>(h);
+}
+
+bool TrajectoryGain::PoseEqual::operator()(const Pose2& a, const Pose2& b) const {
+  return a.x == b.x && a.y == b.y && a.theta == b.theta;
+}
+
+TrajectoryGain::PoseTerms TrajectoryGain::Evaluate(const Pose2& pose) const {
+  const size_t n = subset_.size();
+  PoseTerms t{std::vector<char>(n, 0), std::vector<double>(n * n, 0.0)};
+  for (size_t j = 0; j < n; ++j) {  // the scan particle j's map would give
+    const std::vector<Eigen::Vector2f> z =
+        SimulatedHits(*subset_[j].map, frames_[j] * pose, angles_, max_range_m_);
+    if (z.empty()) continue;
+    t.hits[j] = 1;
+    for (size_t i = 0; i < n; ++i)
+      t.ll[i * n + j] = matcher_.Evaluate(*subset_[i].map, frames_[i] * pose, z).log_likelihood;
+  }
+  return t;
+}
+
+void TrajectoryGain::Prepare(const std::vector<const std::vector<Pose2>*>& pose_lists,
+                             const std::chrono::steady_clock::time_point* deadline) {
+  if (subset_.size() < 2) return;
+  const size_t base = terms_.size();  // poses of an earlier call stay
+  std::vector<Pose2> distinct;
+  for (const auto* list : pose_lists)
+    for (const Pose2& p : *list)
+      if (prepared_.emplace(p, base + distinct.size()).second) distinct.push_back(p);
+  terms_.resize(base + distinct.size());
+  std::vector<char> done(distinct.size(), 0);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (size_t k = 0; k < distinct.size(); ++k) {
+    if (deadline && std::chrono::steady_clock::now() > *deadline) continue;
+    terms_[base + k] = Evaluate(distinct[k]);
+    done[k] = 1;
+  }
+  for (size_t k = 0; k < distinct.size(); ++k)  // left to Bits
+    if (!done[k]) prepared_.erase(distinct[k]);
+}
+
 double TrajectoryGain::Bits(const std::vector<Pose2>& poses) const {
   if (subset_.size() < 2 || poses.empty()) return 0.0;
+  const size_t n = subset_.size();
+  std::vector<const PoseTerms*> at(poses.size());
+  std::vector<PoseTerms> own;  // poses Prepare did not see
+  own.reserve(poses.size());
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const auto it = prepared_.find(poses[k]);
+    if (it != prepared_.end()) {
+      at[k] = &terms_[it->second];
+    } else {
+      own.push_back(Evaluate(poses[k]));
+      at[k] = &own.back();
+    }
+  }
   double after = 0.0;
-  for (size_t j = 0; j < subset_.size(); ++j) {
-    std::vector<std::vector<Eigen::Vector2f>> z;  // the scans particle j's map would give
-    for (const Pose2& x : poses)
-      z.push_back(SimulatedHits(*subset_[j].map, frames_[j] * x, angles_, max_range_m_));
-    std::vector<double> lw(subset_.size(), 0.0);
+  for (size_t j = 0; j < n; ++j) {
+    std::vector<double> lw(n, 0.0);
     double max_lw = -std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < subset_.size(); ++i) {
+    for (size_t i = 0; i < n; ++i) {
       double ll = 0.0;
       for (size_t k = 0; k < poses.size(); ++k)
-        if (!z[k].empty())
-          ll += matcher_.Evaluate(*subset_[i].map, frames_[i] * poses[k], z[k]).log_likelihood;
+        if (at[k]->hits[j]) ll += at[k]->ll[i * n + j];
       lw[i] = std::log(weights_[i]) + ll / ogain_;
       max_lw = std::max(max_lw, lw[i]);
     }
@@ -433,6 +492,16 @@ class InformationGainStrategy : public Strategy {
     // Tier 1 (the goal's scans) is the fallback a budget may stop at; without a budget tier 2,
     // which contains those scans, is computed for every action anyway.
     for (int t = budget > 0.0 ? 1 : 2; t <= tiers && !particles.empty(); ++t) {
+      if (t == 2 && trajectory) {  // the trajectory term's per-pose work, once per pose
+        std::vector<const std::vector<Pose2>*> lists;
+        for (const Action& a : actions) {
+          lists.push_back(&a.path_poses);
+          lists.push_back(&a.goal_poses);
+        }
+        const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(budget));
+        trajectory->Prepare(lists, budget > 0.0 ? &deadline : nullptr);
+      }
 #pragma omp parallel
       {
         CellOverlay overlay;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <random>
@@ -262,6 +263,49 @@ TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
   EXPECT_NEAR(agreed, 0.0, 0.05);
   // One particle: nothing to tell apart.
   EXPECT_EQ(TrajectoryGainBits({subset[0]}, na->pose(), {Pose2{0.5, 0, 0}}, sensor, mo, o), 0.0);
+}
+
+// Prepare evaluates each distinct pose once for all actions; Bits must give the same number, bit
+// for bit, with every pose prepared, with none (a deadline already past), and with some.
+TEST(TrajectoryGain, PreparedPosesGiveTheSameBitsAsUnprepared) {
+  const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {});
+  auto world = [](double x) {
+    return std::vector<testing::Segment>{{x, -3, x, 3}, {-2, -3, -2, 3}, {-2, 2.5, 3.5, 2.5}};
+  };
+  std::vector<mapper::OccupancyGrid> maps;
+  for (int k = 0; k < 3; ++k) maps.emplace_back(mapper::GridParamsFrom(mo));
+  std::vector<std::shared_ptr<const mapper::TrajectoryNode>> nodes;
+  std::vector<ParticleView> subset;
+  for (int k = 0; k < 3; ++k) {
+    testing::MapFromTruth(maps[k], world(3.0 + 0.2 * k), {Pose2{0, 0, 0}, Pose2{0, 0, M_PI}}, 30.0);
+    auto n0 = std::make_shared<const mapper::TrajectoryNode>(Pose2{0, 0.05 * k, 0}, 0, nullptr);
+    nodes.push_back(
+        std::make_shared<const mapper::TrajectoryNode>(Pose2{0.5, 0.05 * k, 0.01 * k}, 1, n0));
+    subset.push_back({&maps[k], k == 0 ? 0.5 : 0.25, nodes.back()->pose(), nodes.back().get()});
+  }
+  SensorModel sensor;
+  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
+  sensor.max_range_m = 8.0;
+  const InformationGainOptions o;
+  // Two actions sharing their first two poses, and a third pose list prepared on its own.
+  const std::vector<Pose2> a = {{0.5, 0, 0}, {1.0, 0.1, 0.2}, {1.5, 0.3, 0.4}};
+  const std::vector<Pose2> b = {{0.5, 0, 0}, {1.0, 0.1, 0.2}, {1.2, -0.6, -1.0}, {1.2, -0.6, 2.0}};
+  const std::vector<Pose2> c = {{0.2, 1.0, 1.5}};
+  const Pose2 on = subset[0].pose;
+  TrajectoryGain plain(subset, on, sensor, mo, o), all(subset, on, sensor, mo, o),
+      none(subset, on, sensor, mo, o), some(subset, on, sensor, mo, o);
+  all.Prepare({&a, &b, &c});
+  const auto past = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  none.Prepare({&a, &b, &c}, &past);
+  some.Prepare({&a});
+  some.Prepare({&a, &c});  // a second call keeps the first's poses
+  for (const auto* poses : {&a, &b, &c}) {
+    const double expected = plain.Bits(*poses);
+    EXPECT_EQ(all.Bits(*poses), expected);
+    EXPECT_EQ(none.Bits(*poses), expected);
+    EXPECT_EQ(some.Bits(*poses), expected);
+  }
+  EXPECT_GT(std::abs(plain.Bits(a)), 1e-6);  // not vacuous: the maps disagree where a looks
 }
 
 // Without a budget the decision evaluates the full scans (path and goal) of every action at once;

@@ -1,8 +1,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "exploration/entropy.h"
@@ -148,9 +150,29 @@ class TrajectoryGain {
   TrajectoryGain(const std::vector<ParticleView>& subset, const Pose2& planned_on,
                  const SensorModel& sensor, const mapper::MapperOptions& mapper,
                  const InformationGainOptions& options);
+  // Evaluates, once for every distinct pose of `pose_lists` (actions' paths share their first
+  // stretch, and their scan poses there are the same numbers), what Bits needs of it: the
+  // scan each particle's map gives there and its log-likelihood in every particle's map. Runs
+  // on all threads; past `deadline` (if set) it leaves the remaining poses to Bits. Optional:
+  // Bits gives the same result (bit for bit) with or without it.
+  void Prepare(const std::vector<const std::vector<Pose2>*>& pose_lists,
+               const std::chrono::steady_clock::time_point* deadline = nullptr);
   double Bits(const std::vector<Pose2>& poses) const;
 
  private:
+  struct PoseTerms {         // of one scan pose
+    std::vector<char> hits;  // [j]: particle j's map gives a scan with a hit there
+    std::vector<double> ll;  // [i * n + j]: log-likelihood of j's scan in i's map
+  };
+  PoseTerms Evaluate(const Pose2& pose) const;
+  struct PoseHash {
+    size_t operator()(const Pose2& p) const;
+  };
+  struct PoseEqual {
+    bool operator()(const Pose2& a, const Pose2& b) const;
+  };
+  std::unordered_map<Pose2, size_t, PoseHash, PoseEqual> prepared_;  // pose -> terms_ index
+  std::vector<PoseTerms> terms_;
   std::vector<ParticleView> subset_;
   std::vector<double> weights_, angles_;
   std::vector<Pose2> frames_;
