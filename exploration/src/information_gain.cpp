@@ -502,33 +502,66 @@ class InformationGainStrategy : public Strategy {
                                        std::chrono::duration<double>(budget));
         trajectory->Prepare(lists, budget > 0.0 ? &deadline : nullptr);
       }
+      // One task per (action, particle), and the trajectory term one per action, handed out
+      // longest path first (actions are sorted shortest first), so that the threads finish
+      // together; each result lands in its own slot and is summed in particle order as before.
+      const size_t np = particles.size(), pairs = actions.size() * np;
+      std::vector<double> pair_gain(pairs, 0.0), bits(actions.size(), 0.0);
+      std::vector<long> pair_cells(pairs, 0);
+      std::vector<char> pair_done(pairs, 0), bits_done(actions.size(), 0);
+      const bool with_bits = trajectory && t == 2;
+      auto over_budget = [&] {
+        return budget > 0.0 &&
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+                   budget;
+      };
+      auto scan_poses = [&](size_t k) {
+        std::vector<Pose2> poses = actions[k].goal_poses;
+        if (t == 2)
+          poses.insert(poses.begin(), actions[k].path_poses.begin(), actions[k].path_poses.end());
+        return poses;
+      };
 #pragma omp parallel
       {
         CellOverlay overlay;
         overlay.SetWindow(window);
-#pragma omp for schedule(dynamic, 1)
-        for (size_t k = 0; k < actions.size(); ++k) {
-          if (budget > 0.0 &&
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > budget)
-            continue;
-          std::vector<Pose2> poses = actions[k].goal_poses;
-          if (t == 2)
-            poses.insert(poses.begin(), actions[k].path_poses.begin(), actions[k].path_poses.end());
-          double g = 0.0;
-          long c = 0;
-          for (const ParticleView& p : particles) {
-            const Pose2 frame = p.pose * planned_on.inverse();
-            std::vector<Pose2> local(poses.size());
-            for (size_t m = 0; m < poses.size(); ++m) local[m] = frame * poses[m];
-            overlay.Clear();
-            c += SimulateScans(*p.map, local, sensor, o_, &overlay);
-            g += p.weight * overlay.EntropyReductionBits(*p.map);
-          }
-          if (trajectory && t == 2) traj[k] = trajectory->Bits(poses);
-          gain[k] = g;
-          cells[k] = c;
-          tier[k] = t;
+#pragma omp for schedule(dynamic, 1) nowait
+        for (size_t r = 0; r < pairs; ++r) {
+          const size_t q = pairs - 1 - r, k = q / np;
+          if (over_budget()) continue;
+          const ParticleView& p = particles[q % np];
+          const Pose2 frame = p.pose * planned_on.inverse();
+          std::vector<Pose2> local = scan_poses(k);
+          for (Pose2& x : local) x = frame * x;
+          overlay.Clear();
+          pair_cells[q] = SimulateScans(*p.map, local, sensor, o_, &overlay);
+          pair_gain[q] = p.weight * overlay.EntropyReductionBits(*p.map);
+          pair_done[q] = 1;
         }
+        if (with_bits) {
+#pragma omp for schedule(dynamic, 1)
+          for (size_t r = 0; r < actions.size(); ++r) {
+            const size_t k = actions.size() - 1 - r;
+            if (over_budget()) continue;
+            bits[k] = trajectory->Bits(scan_poses(k));
+            bits_done[k] = 1;
+          }
+        }
+      }
+      for (size_t k = 0; k < actions.size(); ++k) {  // actions this tier finished
+        bool done = !with_bits || bits_done[k];
+        for (size_t n = 0; n < np; ++n) done = done && pair_done[k * np + n];
+        if (!done) continue;
+        double g = 0.0;
+        long c = 0;
+        for (size_t n = 0; n < np; ++n) {
+          g += pair_gain[k * np + n];
+          c += pair_cells[k * np + n];
+        }
+        if (with_bits) traj[k] = bits[k];
+        gain[k] = g;
+        cells[k] = c;
+        tier[k] = t;
       }
     }
     std::vector<Candidate> out;
