@@ -129,6 +129,7 @@ TEST(World, BadWorldFilesNameTheFileAndKey) {
             "map: map.yaml\nstart: {x: 3, y: 3, theta: 0}\nlandmarks:\n  - {x: 1, y: 2, r: 1}\n");
   ExpectWorldError(f, {}, "unknown landmark key 'r'");
   ExpectWorldError(dir + "/missing.yaml", {}, "missing.yaml: cannot open config file");
+  ExpectWorldError(dir, {}, ": is a directory, not a YAML file");
 }
 
 TEST(World, SetOverridesAnyKeyIncludingLists) {
