@@ -476,6 +476,8 @@ class InformationGainStrategy : public Strategy {
     std::vector<int> tier(actions.size(), 0);
     std::vector<long> cells(actions.size(), 0);
     const double budget = o_.budget_s;
+    const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(budget));
     // The overlay's dense window (when gains are computed): every evaluated map's known cells
     // and a laser range around.
     mapper::CellBox window;
@@ -498,8 +500,6 @@ class InformationGainStrategy : public Strategy {
           lists.push_back(&a.path_poses);
           lists.push_back(&a.goal_poses);
         }
-        const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                       std::chrono::duration<double>(budget));
         trajectory->Prepare(lists, budget > 0.0 ? &deadline : nullptr);
       }
       // One task per (action, particle), and the trajectory term one per action, handed out
@@ -511,16 +511,14 @@ class InformationGainStrategy : public Strategy {
       std::vector<char> pair_done(pairs, 0), bits_done(actions.size(), 0);
       const bool with_bits = trajectory && t == 2;
       auto over_budget = [&] {
-        return budget > 0.0 &&
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-                   budget;
+        return budget > 0.0 && std::chrono::steady_clock::now() > deadline;
       };
-      auto scan_poses = [&](size_t k) {
-        std::vector<Pose2> poses = actions[k].goal_poses;
-        if (t == 2)
-          poses.insert(poses.begin(), actions[k].path_poses.begin(), actions[k].path_poses.end());
-        return poses;
-      };
+      std::vector<std::vector<Pose2>> scan_poses(actions.size());  // this tier's, per action
+      for (size_t k = 0; k < actions.size(); ++k) {
+        if (t == 2) scan_poses[k] = actions[k].path_poses;
+        scan_poses[k].insert(scan_poses[k].end(), actions[k].goal_poses.begin(),
+                             actions[k].goal_poses.end());
+      }
 #pragma omp parallel
       {
         CellOverlay overlay;
@@ -531,7 +529,7 @@ class InformationGainStrategy : public Strategy {
           if (over_budget()) continue;
           const ParticleView& p = particles[q % np];
           const Pose2 frame = p.pose * planned_on.inverse();
-          std::vector<Pose2> local = scan_poses(k);
+          std::vector<Pose2> local = scan_poses[k];
           for (Pose2& x : local) x = frame * x;
           overlay.Clear();
           pair_cells[q] = SimulateScans(*p.map, local, sensor, o_, &overlay);
@@ -543,7 +541,7 @@ class InformationGainStrategy : public Strategy {
           for (size_t r = 0; r < actions.size(); ++r) {
             const size_t k = actions.size() - 1 - r;
             if (over_budget()) continue;
-            bits[k] = trajectory->Bits(scan_poses(k));
+            bits[k] = trajectory->Bits(scan_poses[k]);
             bits_done[k] = 1;
           }
         }
