@@ -23,8 +23,10 @@ constexpr const char* kUsage =
     "mapper key (mapper/config/default.yaml; rbpf-explore runs the profile\n"
     "exploration/config/mapper.yaml over it, then --mapper-config), --set KEY=V a world key\n"
     "(sim/config/world_default.yaml).\n"
-    "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png and\n"
-    "entropy.png (with gnuplot) into DIR; with --frames, DIR/frames/decision_NNNN.png per "
+    "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png,\n"
+    "entropy.png (with gnuplot), trajectory.tum (the best particle's path per mapper update, map\n"
+    "frame) and truth.tum (the true poses then, world frame) into DIR; with --frames, "
+    "DIR/frames/decision_NNNN.png per "
     "decision; with --log, DIR/log.clf (the run's odometry and scans as a CARMEN log, for\n"
     "rbpf-slam) and DIR/truth.txt (the true pose per scan, for rbpf-eval).\n";
 
@@ -89,7 +91,8 @@ int Run(int argc, char** argv) {
       r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
       1e3 * r.decision_time_p95_s, r.wall_s);
   std::printf(
-      "wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png%s%s}\n",
+      "wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png,"
+      "trajectory.tum,truth.tum%s%s}\n",
       out.c_str(), plotted ? ",entropy.png" : "", args.Has("--log") ? ",log.clf,truth.txt" : "");
   if (!plotted)
     std::printf(

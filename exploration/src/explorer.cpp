@@ -292,6 +292,7 @@ ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
 
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
+  update_times_.push_back(sim_->time());
   const mapper::Particle& best = slam_->best();
   last_uncertainty_ = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
   const PathFit fit = BestPathFit();
@@ -674,6 +675,29 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   mapper::WriteFileAtomic(dir + "/summary.json", s);
   mapper::WriteFileAtomic(dir + "/entropy.csv", entropy_);
   mapper::WriteFileAtomic(dir + "/decisions.jsonl", decisions_);
+  // trajectory.tum: the best particle's path, one pose per mapper update, in the frame of its
+  // map (map.yaml's); truth.tum: the true poses at the same updates, in the world's frame
+  // (TUM: timestamp tx ty tz qx qy qz qw, ../shared/docs/FORMATS.md §5). `evo_ape tum truth.tum
+  // trajectory.tum -a` aligns them as summary.json's ate_rmse_m does.
+  {
+    const std::vector<Pose2> est = BestPath();
+    const size_t k = std::min({est.size(), truth_at_update_.size(), update_times_.size()});
+    std::string est_text = "# timestamp tx ty tz qx qy qz qw (best particle, map frame)\n";
+    std::string truth_text = "# timestamp tx ty tz qx qy qz qw (true pose, world frame)\n";
+    auto tum = [](double t, const Pose2& p) {
+      char line[200];
+      std::snprintf(line, sizeof line, "%.3f %.6f %.6f 0 0 0 %.9f %.9f\n", t, p.x, p.y,
+                    std::sin(0.5 * p.theta), std::cos(0.5 * p.theta));
+      return std::string(line);
+    };
+    for (size_t i = 0; i < k; ++i) {
+      const double t = update_times_[update_times_.size() - k + i];
+      est_text += tum(t, est[est.size() - k + i]);
+      truth_text += tum(t, truth_at_update_[truth_at_update_.size() - k + i]);
+    }
+    mapper::WriteFileAtomic(dir + "/trajectory.tum", est_text);
+    mapper::WriteFileAtomic(dir + "/truth.tum", truth_text);
+  }
   if (log_) {
     mapper::WriteFileAtomic(dir + "/log.clf", log_->text());
     mapper::WriteFileAtomic(dir + "/truth.txt", log_->truth_text());

@@ -63,6 +63,8 @@ proposal:
                          # one that fell back. Off: eta is the box's integral alone (the paper's);
                          # with the real logs' biased odometry the prior's draws mislead (Intel
                          # scores 0.046-0.051 m instead of 0.045-0.047 m on seeds 1-5; README)
+  outsideMassMargin: 20.0  # ... "makes it count": the floor is within e^outsideMassMargin of the
+                         # box's integral
 
 # --- Laser-corrected odometry (Haehnel, Burgard, Fox, Thrun, IROS 2003) ---
 odometryCorrection:      # every incoming scan is matched once against a local map of the recent

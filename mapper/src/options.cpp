@@ -55,6 +55,8 @@ void MapperOptions::Validate() const {
           "must be in [0, 10]");
   Require(unknown_score >= 0.0 && unknown_score <= 1.0, "unknownScore", "must be in [0, 1]");
   Require(proposal.mode_prior >= 0.0, "proposal.modePrior", "must be >= 0");
+  Require(proposal.outside_mass_margin > 0.0 && proposal.outside_mass_margin <= 700.0,
+          "proposal.outsideMassMargin", "must be in (0, 700]");
   Require(odometry_correction.min_sigma_xy_m > 0.0, "odometryCorrection.minSigmaXy", "must be > 0");
   Require(odometry_correction.min_sigma_theta_rad > 0.0, "odometryCorrection.minSigmaTheta",
           "must be > 0");
@@ -121,7 +123,7 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.proposal = {cfg.GetInt("proposal.samples"),        cfg.GetDouble("proposal.xyRange"),
                 cfg.GetDouble("proposal.thetaRange"),  cfg.GetInt("proposal.minBeams"),
                 cfg.GetDouble("proposal.startSpread"), cfg.GetDouble("proposal.modePrior"),
-                cfg.GetBool("proposal.outsideMass")};
+                cfg.GetBool("proposal.outsideMass"),   cfg.GetDouble("proposal.outsideMassMargin")};
   o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
                            cfg.GetDouble("odometryCorrection.minSigmaXy"),
                            cfg.GetDouble("odometryCorrection.minSigmaTheta"),

@@ -10,9 +10,6 @@
 namespace rbpf::mapper {
 namespace {
 
-// Terms below e^-kNegligibleLog of the box's integral are left out of η.
-constexpr double kNegligibleLog = 20.0;
-
 double LogAddExp(double a, double b) {
   if (a < b) std::swap(a, b);
   if (b == -std::numeric_limits<double>::infinity()) return a;
@@ -149,11 +146,12 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   // where the laser sees a few poles) it dominates, and a particle that matched would weigh far
   // less than one that fell back (whose weight estimates the whole integral): resampling then
   // keeps the particles that match worst. With proposal.outsideMass, whenever the floor is within
-  // e^kNegligibleLog of the box's integral, the outside part is estimated from K draws of the
+  // e^outsideMassMargin of the box's integral, the outside part is estimated from K draws of the
   // motion prior (those inside the box left out) and added.
   const double log_floor =
       static_cast<double>(points.size()) * ScanMatcher::kMinBeamLogLikelihood / options_.ogain;
-  if (options_.proposal.outside_mass && log_floor > d.log_weight_increment - kNegligibleLog)
+  if (options_.proposal.outside_mass &&
+      log_floor > d.log_weight_increment - options_.proposal.outside_mass_margin)
     d.log_weight_increment =
         LogAddExp(d.log_weight_increment,
                   LogPriorMean(map, prev, odom_increment, points, rng, &mode, nullptr));

@@ -454,6 +454,32 @@ TEST(Explorer, TheRecordedLogReplaysToTheSameFilter) {
   EXPECT_NEAR(a.x, b.x, 0.01);
   EXPECT_NEAR(a.y, b.y, 0.01);
   EXPECT_NEAR(a.theta, b.theta, 0.005);
+
+  // trajectory.tum and truth.tum: one pose per update each, and aligned they give the run's ATE.
+  auto read_tum = [](const std::string& path) {
+    std::vector<Pose2> poses;
+    std::FILE* f = std::fopen(path.c_str(), "r");
+    EXPECT_NE(f, nullptr) << path;
+    if (!f) return poses;
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+      double t, x, y, z, qx, qy, qz, qw;
+      if (line[0] == '#') continue;
+      EXPECT_EQ(
+          std::sscanf(line, "%lf %lf %lf %lf %lf %lf %lf %lf", &t, &x, &y, &z, &qx, &qy, &qz, &qw),
+          8)
+          << line;
+      EXPECT_NEAR(qz * qz + qw * qw, 1.0, 1e-6);
+      poses.push_back({x, y, 2.0 * std::atan2(qz, qw)});
+    }
+    std::fclose(f);
+    return poses;
+  };
+  const std::vector<Pose2> est = read_tum(dir + "/trajectory.tum");
+  const std::vector<Pose2> truth = read_tum(dir + "/truth.tum");
+  ASSERT_EQ(est.size(), truth.size());
+  EXPECT_EQ(est.size(), run.slam().stats().updates);
+  EXPECT_NEAR(sim::EvaluateTrajectory(truth, est).ate_rmse_m, r.ate_rmse_m, 1e-5);
 }
 
 TEST(Explorer, BadOptionsAreInputErrors) {

@@ -31,6 +31,8 @@ struct ProposalOptions {
   double start_spread;  // scale of the motion-model spread of each particle's search start
   double mode_prior;    // weight of the motion prior in the mode search (0: GMapping's, none)
   bool outside_mass;    // add the motion prior's mass outside the box to η (outsideMass)
+  double outside_mass_margin;  // outsideMass counts when the floor is within e^this
+                               // (outsideMassMargin)
 };
 
 // Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field
