@@ -14,4 +14,4 @@ if [ ! -f "$world" ]; then
 fi
 out="$ROOT/out/explore-$name"
 "$BUILD_DIR/apps/rbpf-explore" --world "$world" --strategy ig-map --seed 1 --out "$out" "$@"
-echo "Pictures and logs: $out/final.png, $out/entropy.png, $out/map.pgm, $out/summary.json, $out/entropy.csv, $out/decisions.jsonl"
+echo "Pictures and logs: $out/final.png, $out/entropy.png, $out/map.pgm, $out/summary.json, $out/entropy.csv, $out/decisions.jsonl, $out/trajectory.tum, $out/truth.tum"
