@@ -281,12 +281,17 @@ std::vector<Pose2> ExplorationRun::BestPath() const {
   return path;
 }
 
-ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
+ExplorationRun::PathPairs ExplorationRun::BestPathWithTruth() const {
   const std::vector<Pose2> est = BestPath();
-  const size_t k = std::min(est.size(), truth_at_update_.size());
-  const std::vector<Pose2> t(truth_at_update_.end() - static_cast<long>(k), truth_at_update_.end());
-  const std::vector<Pose2> e(est.end() - static_cast<long>(k), est.end());
-  const sim::TrajectoryError err = sim::EvaluateTrajectory(t, e);
+  const long k = static_cast<long>(std::min(est.size(), truth_at_update_.size()));
+  return {{truth_at_update_.end() - k, truth_at_update_.end()},
+          {est.end() - k, est.end()},
+          {update_times_.end() - k, update_times_.end()}};
+}
+
+ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
+  const PathPairs p = BestPathWithTruth();
+  const sim::TrajectoryError err = sim::EvaluateTrajectory(p.truth, p.estimate);
   return {err.ate_rmse_m, err.world_T_estimate};
 }
 
@@ -680,20 +685,18 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   // (TUM: timestamp tx ty tz qx qy qz qw, ../shared/docs/FORMATS.md §5). `evo_ape tum truth.tum
   // trajectory.tum -a` aligns them as summary.json's ate_rmse_m does.
   {
-    const std::vector<Pose2> est = BestPath();
-    const size_t k = std::min({est.size(), truth_at_update_.size(), update_times_.size()});
+    const PathPairs p = BestPathWithTruth();
     std::string est_text = "# timestamp tx ty tz qx qy qz qw (best particle, map frame)\n";
     std::string truth_text = "# timestamp tx ty tz qx qy qz qw (true pose, world frame)\n";
-    auto tum = [](double t, const Pose2& p) {
+    auto tum = [](double t, const Pose2& x) {
       char line[200];
-      std::snprintf(line, sizeof line, "%.3f %.6f %.6f 0 0 0 %.9f %.9f\n", t, p.x, p.y,
-                    std::sin(0.5 * p.theta), std::cos(0.5 * p.theta));
+      std::snprintf(line, sizeof line, "%.3f %.6f %.6f 0 0 0 %.9f %.9f\n", t, x.x, x.y,
+                    std::sin(0.5 * x.theta), std::cos(0.5 * x.theta));
       return std::string(line);
     };
-    for (size_t i = 0; i < k; ++i) {
-      const double t = update_times_[update_times_.size() - k + i];
-      est_text += tum(t, est[est.size() - k + i]);
-      truth_text += tum(t, truth_at_update_[truth_at_update_.size() - k + i]);
+    for (size_t i = 0; i < p.times_s.size(); ++i) {
+      est_text += tum(p.times_s[i], p.estimate[i]);
+      truth_text += tum(p.times_s[i], p.truth[i]);
     }
     mapper::WriteFileAtomic(dir + "/trajectory.tum", est_text);
     mapper::WriteFileAtomic(dir + "/truth.tum", truth_text);

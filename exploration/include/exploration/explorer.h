@@ -126,6 +126,12 @@ class ExplorationRun {
   void WriteFrame(const Decision& d, const Pose2& robot) const;
   void RecordUpdate(const sim::SimScan& scan);
   std::vector<Pose2> BestPath() const;  // the best particle's path, one pose per update
+  // That path and the truth at the same updates: the last k of each, k the shorter's length.
+  struct PathPairs {
+    std::vector<Pose2> truth, estimate;
+    std::vector<double> times_s;  // simulated time of each pair's update
+  };
+  PathPairs BestPathWithTruth() const;
   // Its ATE against the truth at the updates, and the alignment of that ATE (the estimated
   // map's frame in the world, in which coverage and map accuracy are scored).
   struct PathFit {
@@ -144,7 +150,8 @@ class ExplorationRun {
   mapper::CellBox region_;
   std::string decisions_, entropy_;
   std::vector<Pose2> truth_at_update_, true_path_;
-  std::vector<double> update_times_;  // simulated time of each mapper update [s]
+  std::vector<double>
+      update_times_;  // simulated time of each mapper update [s], as truth_at_update_
   std::vector<double> decision_times_;
   long decisions_count_ = 0;
   long escapes_ = 0;
