@@ -15,10 +15,11 @@ add_library(rbpf_mapper
   src/resampling.cpp
   src/scan_matcher.cpp
   src/trajectory_tree.cpp
+  src/worker_pool.cpp
   src/yaml_config.cpp
   ${default_yaml_cpp})
 add_library(rbpf::mapper ALIAS rbpf_mapper)
 target_include_directories(rbpf_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_mapper
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp
-  PRIVATE rbpf_warnings octomap::octomap PNG::PNG OpenMP::OpenMP_CXX)
+  PRIVATE rbpf_warnings octomap::octomap PNG::PNG Threads::Threads)

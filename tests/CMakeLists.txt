@@ -11,7 +11,8 @@ add_executable(mapper_tests
   mapper/relations_test.cpp
   mapper/resampling_test.cpp
   mapper/scan_matcher_test.cpp
-  mapper/trajectory_tree_test.cpp)
+  mapper/trajectory_tree_test.cpp
+  mapper/worker_pool_test.cpp)
 target_include_directories(mapper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mapper_tests PRIVATE
   RBPF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

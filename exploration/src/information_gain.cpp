@@ -331,7 +331,7 @@ TrajectoryGain::PoseTerms TrajectoryGain::Evaluate(const Pose2& pose) const {
     if (z.empty()) continue;
     t.hits[j] = 1;
     for (size_t i = 0; i < n; ++i)
-      t.ll[i * n + j] = matcher_.Evaluate(*subset_[i].map, frames_[i] * pose, z).log_likelihood;
+      t.ll[i * n + j] = matcher_.LogLikelihood(*subset_[i].map, frames_[i] * pose, z);
   }
   return t;
 }

@@ -79,8 +79,7 @@ Pose2 LaserOdometry::Track(const LaserScan& scan) {
   points.resize(kept);
   if (matcher_.Evaluate(active_, pose_, points).valid_beams >= options_.proposal.min_beams) {
     pose_ = matcher_.Climb(pose_, [&](const Pose2& x) {
-      return matcher_.Evaluate(active_, x, points).log_likelihood +
-             prior_.LogDensity(before, odom_step, x);
+      return matcher_.LogLikelihood(active_, x, points) + prior_.LogDensity(before, odom_step, x);
     });
   }
   Insert(scan);

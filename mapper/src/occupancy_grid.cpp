@@ -21,14 +21,16 @@ int QuantizedLogit(double p) {
   return static_cast<int>(std::lround(std::log(p / (1.0 - p)) * kLogOddsScale));
 }
 
-// Calls f(i, j) for each cell of the 8-connected digital line from a to b, both included.
+// Calls f(i, j) for each cell of the 8-connected digital line from a to b, both included, or
+// with b left out when `skip_last` (b is always the line's last cell).
 template <class F>
-void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f) {
+void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f, bool skip_last = false) {
   const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
   const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  const int end = skip_last ? 0 : 1;
   if (dx >= dy) {
     int err = 2 * dy - dx;
-    for (int k = 0; k <= dx; ++k) {
+    for (int k = 0; k < dx + end; ++k) {
       f(x0, y0);
       if (err > 0) {
         y0 += sy;
@@ -39,7 +41,7 @@ void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f) {
     }
   } else {
     int err = 2 * dx - dy;
-    for (int k = 0; k <= dy; ++k) {
+    for (int k = 0; k < dy + end; ++k) {
       f(x0, y0);
       if (err > 0) {
         x0 += sx;
@@ -164,17 +166,20 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
 
   std::vector<Eigen::Array2i> flipped;
   TileCursor cursor(*this);
+  const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
   for (size_t k = 0; k < ends.size(); ++k) {
     const Eigen::Array2i& e = ends[k];
     const bool is_hit = hit[k];
-    ForEachLineCell(o.x(), o.y(), e.x(), e.y(), [&](int i, int j) {
-      if (is_hit && i == e.x() && j == e.y()) return;
-      GridCell& c = cursor.At(i, j);
-      const int before = c.log_odds;
-      c.log_odds = static_cast<std::int8_t>(std::max(before + miss_, min_));
-      c.field |= GridCell::kKnownBit;
-      if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
-    });
+    ForEachLineCell(
+        o.x(), o.y(), e.x(), e.y(),
+        [&](int i, int j) {
+          GridCell& c = cursor.At(i, j);
+          const int before = c.log_odds;
+          c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
+          c.field |= GridCell::kKnownBit;
+          if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
+        },
+        is_hit);  // a hit's endpoint is updated below, not as free
     if (is_hit && ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
   }
   RepairField(flipped);

@@ -74,7 +74,7 @@ double ImprovedProposal::LogPriorMean(const OccupancyGrid& map, const Pose2& pre
         std::abs(x.y - box_centre->y) <= options_.proposal.xy_range_m &&
         std::abs(NormalizeAngle(x.theta - box_centre->theta)) <= options_.proposal.theta_range_rad)
       continue;  // inside the box: counted by the K samples
-    const double l = matcher_.Evaluate(map, x, points).log_likelihood / options_.ogain;
+    const double l = matcher_.LogLikelihood(map, x, points) / options_.ogain;
     log_sum = LogAddExp(log_sum, l);
   }
   return log_sum - std::log(static_cast<double>(m));
@@ -103,7 +103,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   Pose2 mode;
   if (options_.proposal.mode_prior > 0.0) {
     mode = matcher_.Climb(predicted, [&](const Pose2& x) {
-      return matcher_.Evaluate(map, x, points).log_likelihood / options_.ogain +
+      return matcher_.LogLikelihood(map, x, points) / options_.ogain +
              options_.proposal.mode_prior * motion_.LogDensity(prev, odom_increment, x);
     });
     at_mode = matcher_.Evaluate(map, mode, points);
@@ -121,7 +121,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   for (size_t j = 0; j < offsets_.size(); ++j) {
     const Eigen::Vector3d& o = offsets_[j];
     const Pose2 xj{mode.x + o.x(), mode.y + o.y(), NormalizeAngle(mode.theta + o.z())};
-    const double l = matcher_.Evaluate(map, xj, points).log_likelihood;
+    const double l = matcher_.LogLikelihood(map, xj, points);
     lmin = std::min(lmin, l);
     lmax = std::max(lmax, l);
     log_tau[j] = l / options_.ogain + motion_.LogDensity(prev, odom_increment, xj);

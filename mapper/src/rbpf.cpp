@@ -3,8 +3,6 @@
 // Table I (the algorithm), eq. (19)-(20) (weights), Sec. IV-B (selective resampling).
 #include "mapper/rbpf.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -41,7 +39,7 @@ GridParams GridParamsFrom(const MapperOptions& o) {
 
 RbpfSlam::RbpfSlam(const MapperOptions& options)
     : options_(options),
-      threads_(options.threads > 0 ? options.threads : omp_get_num_procs()),
+      pool_(std::make_unique<WorkerPool>(ResolveThreads(options.threads))),
       matcher_(options),
       motion_(options.srr, options.srt, options.str, options.stt),
       start_spread_(options.srr * options.proposal.start_spread,
@@ -110,8 +108,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
                               : u;
     const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
     std::vector<char> fell_back(static_cast<size_t>(n), 0);
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
-    for (int i = 0; i < n; ++i) {
+    pool_->ParallelFor(n, [&](int i) {
       Particle& p = particles_[static_cast<size_t>(i)];
       std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(i)));
       // Each particle starts its search from its own draw of a narrowed motion model around the
@@ -122,7 +119,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       p.pose = d.pose;
       p.log_weight += d.log_weight_increment;
       fell_back[static_cast<size_t>(i)] = d.fallback;
-    }
+    });
     stats_.proposals += static_cast<size_t>(n);
     stats_.fallbacks += static_cast<size_t>(std::count(fell_back.begin(), fell_back.end(), 1));
 
@@ -153,12 +150,11 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       for (Particle& p : particles_) p.log_weight -= m;
     }
 
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
-    for (int i = 0; i < n; ++i) {
+    pool_->ParallelFor(n, [&](int i) {
       Particle& p = particles_[static_cast<size_t>(i)];
       Integrate(p, scan);
       p.node = std::make_shared<TrajectoryNode>(p.pose, step_index, p.node);
-    }
+    });
   }
   last_processed_odom_ = scan.odom;
   laser_odometry_at_update_ = laser_odometry_pose;

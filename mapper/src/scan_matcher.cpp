@@ -68,7 +68,7 @@ inline int FastFloor(float x) {
 
 }  // namespace
 
-template <bool kWithLikelihood>
+template <bool kWithScore, bool kWithLikelihood>
 MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
                                      const std::vector<Eigen::Vector2f>& points) const {
   const float inv = static_cast<float>(1.0 / grid.resolution());
@@ -80,50 +80,93 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
   const float cs = c * inv, ss = s * inv;
   float score = 0.0f, ll = 0.0f;
   int valid = 0;
-  for (const Eigen::Vector2f& p : points) {
-    const float gx = ox + cs * p.x() - ss * p.y();
-    const float gy = oy + ss * p.x() + cs * p.y();
-    const int i = FastFloor(gx), j = FastFloor(gy);
-    const float fx = gx - static_cast<float>(i), fy = gy - static_cast<float>(j);
-    std::uint8_t d00, d10, d01, d11;
-    if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
-      // All four corners in one tile: one lookup.
-      const Tile* t = grid.TileAt(i, j);
-      if (!t) {  // nothing mapped here
-        score += unknown_score_;
-        if (kWithLikelihood) ll += unknown_ll_;
-        continue;
+  // The beams go in chunks through three passes: the arithmetic of the first and the last has no
+  // memory lookups and compiles to SIMD; the middle one does the cell and table reads. Each
+  // beam's value is computed by the same operations in the same order as one scalar loop would,
+  // and the sums are taken in beam order, so the result is bit for bit that loop's.
+  constexpr int kChunk = 64;
+  alignas(16) int ci[kChunk], cj[kChunk], unknown[kChunk];
+  alignas(16) float fx[kChunk], fy[kChunk];
+  alignas(16) float sv[4][kChunk], lv[4][kChunk], value[kChunk];
+  const Eigen::Vector2f* pts = points.data();
+  for (size_t base = 0; base < points.size(); base += kChunk) {
+    const int m = static_cast<int>(std::min<size_t>(kChunk, points.size() - base));
+    for (int k = 0; k < m; ++k) {  // world -> grid; vectorized
+      const float px = pts[base + k].x(), py = pts[base + k].y();
+      const float gx = ox + cs * px - ss * py;
+      const float gy = oy + ss * px + cs * py;
+      const int i = FastFloor(gx), j = FastFloor(gy);
+      ci[k] = i;
+      cj[k] = j;
+      fx[k] = gx - static_cast<float>(i);
+      fy[k] = gy - static_cast<float>(j);
+    }
+    for (int k = 0; k < m; ++k) {  // the four field values around each endpoint
+      const int i = ci[k], j = cj[k];
+      std::uint8_t d00, d10, d01, d11;
+      unknown[k] = 0;
+      if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
+        // All four corners in one tile: one lookup.
+        const Tile* t = grid.TileAt(i, j);
+        if (!t) {  // nothing mapped here
+          unknown[k] = -1;
+          d00 = d10 = d01 = d11 = GridCell::kFar;
+        } else {
+          const GridCell* cell = &t->At(i, j);
+          d00 = cell[0].field;
+          d10 = cell[1].field;
+          d01 = cell[kTileSize].field;
+          d11 = cell[kTileSize + 1].field;
+        }
+      } else {
+        d00 = grid.At(i, j).field;
+        d10 = grid.At(i + 1, j).field;
+        d01 = grid.At(i, j + 1).field;
+        d11 = grid.At(i + 1, j + 1).field;
       }
-      const GridCell* cell = &t->At(i, j);
-      d00 = cell[0].field;
-      d10 = cell[1].field;
-      d01 = cell[kTileSize].field;
-      d11 = cell[kTileSize + 1].field;
-    } else {
-      d00 = grid.At(i, j).field;
-      d10 = grid.At(i + 1, j).field;
-      d01 = grid.At(i, j + 1).field;
-      d11 = grid.At(i + 1, j + 1).field;
+      if (kWithScore) {
+        sv[0][k] = score_lut_[d00];
+        sv[1][k] = score_lut_[d10];
+        sv[2][k] = score_lut_[d01];
+        sv[3][k] = score_lut_[d11];
+      }
+      if (kWithLikelihood) {
+        lv[0][k] = ll_lut_[d00];
+        lv[1][k] = ll_lut_[d10];
+        lv[2][k] = ll_lut_[d01];
+        lv[3][k] = ll_lut_[d11];
+        valid += !unknown[k] && ((d00 & d10 & d01 & d11) & 0x7f) != GridCell::kFar;
+      }
     }
-    const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-    score += w00 * score_lut_[d00] + w10 * score_lut_[d10] + w01 * score_lut_[d01] +
-             w11 * score_lut_[d11];
-    if (kWithLikelihood) {
-      ll += w00 * ll_lut_[d00] + w10 * ll_lut_[d10] + w01 * ll_lut_[d01] + w11 * ll_lut_[d11];
-      valid += ((d00 & d10 & d01 & d11) & 0x7f) != GridCell::kFar;
-    }
+    // Bilinear interpolation (vectorized), then the sums in beam order.
+    const auto interpolate = [&](const float(*v)[kChunk], float fill, float& sum) {
+      for (int k = 0; k < m; ++k) {
+        const float w00 = (1 - fx[k]) * (1 - fy[k]), w10 = fx[k] * (1 - fy[k]);
+        const float w01 = (1 - fx[k]) * fy[k], w11 = fx[k] * fy[k];
+        const float x = w00 * v[0][k] + w10 * v[1][k] + w01 * v[2][k] + w11 * v[3][k];
+        value[k] = unknown[k] ? fill : x;
+      }
+      for (int k = 0; k < m; ++k) sum += value[k];
+    };
+    if (kWithScore) interpolate(sv, unknown_score_, score);
+    if (kWithLikelihood) interpolate(lv, unknown_ll_, ll);
   }
   return {score, ll, valid};
 }
 
 MatchScore ScanMatcher::Evaluate(const OccupancyGrid& grid, const Pose2& pose,
                                  const std::vector<Eigen::Vector2f>& points) const {
-  return EvaluateImpl<true>(grid, pose, points);
+  return EvaluateImpl<true, true>(grid, pose, points);
+}
+
+double ScanMatcher::LogLikelihood(const OccupancyGrid& grid, const Pose2& pose,
+                                  const std::vector<Eigen::Vector2f>& points) const {
+  return EvaluateImpl<false, true>(grid, pose, points).log_likelihood;
 }
 
 double ScanMatcher::Score(const OccupancyGrid& grid, const Pose2& pose,
                           const std::vector<Eigen::Vector2f>& points) const {
-  return EvaluateImpl<false>(grid, pose, points).score;
+  return EvaluateImpl<true, false>(grid, pose, points).score;
 }
 
 Pose2 ScanMatcher::Optimize(const OccupancyGrid& grid, const Pose2& start,

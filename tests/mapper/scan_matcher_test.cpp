@@ -97,7 +97,11 @@ TEST_P(FastLikelihood, MatchesBruteForce) {
     EXPECT_NEAR(fast.score, score, 1e-3 * std::abs(score) + 1e-3);
     EXPECT_NEAR(fast.log_likelihood, ll, 1e-3 * std::abs(ll) + 1e-3);
     EXPECT_EQ(fast.valid_beams, valid);
+    // The partial evaluations give the same values bit for bit.
+    EXPECT_EQ(m.Score(g, p, pts), fast.score);
+    EXPECT_EQ(m.LogLikelihood(g, p, pts), fast.log_likelihood);
   }
+  EXPECT_GT(pts.size(), 128u);    // beams in three chunks of the evaluation
   EXPECT_GT(unknown_corners, 0);  // the shifted poses put endpoints where nothing was observed
 }
 

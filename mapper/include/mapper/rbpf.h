@@ -12,6 +12,7 @@
 #include "mapper/proposal.h"
 #include "mapper/scan_matcher.h"
 #include "mapper/trajectory_tree.h"
+#include "mapper/worker_pool.h"
 
 namespace rbpf::mapper {
 
@@ -67,7 +68,7 @@ class RbpfSlam {
   void Integrate(Particle& p, const LaserScan& scan) const;
 
   MapperOptions options_;
-  int threads_;
+  std::unique_ptr<WorkerPool> pool_;  // the loops over particles
   ScanMatcher matcher_;
   MotionModel motion_;
   MotionModel start_spread_;  // the motion model narrowed by proposal.startSpread

@@ -40,6 +40,9 @@ class ScanMatcher {
   // Evaluate(...).score alone (what the hill climbing needs), cheaper.
   double Score(const OccupancyGrid& grid, const Pose2& pose,
                const std::vector<Eigen::Vector2f>& points) const;
+  // Evaluate(...).log_likelihood alone (the proposal's samples), cheaper; the same value.
+  double LogLikelihood(const OccupancyGrid& grid, const Pose2& pose,
+                       const std::vector<Eigen::Vector2f>& points) const;
 
   // Hill climbing of the score from `start` (GMapping ScanMatcher::optimize): six moves
   // (±x, ±y in the world frame, ±θ); steps lstep/astep are halved when no move improves, until
@@ -53,7 +56,7 @@ class ScanMatcher {
   Pose2 Climb(const Pose2& start, Objective&& f) const;
 
  private:
-  template <bool kWithLikelihood>
+  template <bool kWithScore, bool kWithLikelihood>
   MatchScore EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
                           const std::vector<Eigen::Vector2f>& points) const;
 
