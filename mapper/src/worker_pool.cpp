@@ -1,9 +1,15 @@
 #include "mapper/worker_pool.h"
 
+#include <sched.h>
+
 namespace rbpf::mapper {
 
 int ResolveThreads(int threads) {
   if (threads > 0) return threads;
+  // The cores this process may run on (a container's or taskset's share, as OpenMP counts
+  // them), else the machine's.
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
   const unsigned n = std::thread::hardware_concurrency();
   return n > 0 ? static_cast<int>(n) : 1;
 }

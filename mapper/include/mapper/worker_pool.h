@@ -47,7 +47,8 @@ class WorkerPool {
   std::exception_ptr error_;
 };
 
-// The number of threads `threads` asks for: itself when > 0, else the machine's (at least 1).
+// The number of threads `threads` asks for: itself when > 0, else the cores this process may
+// use (at least 1).
 int ResolveThreads(int threads);
 
 }  // namespace rbpf::mapper
