@@ -61,37 +61,47 @@ bool ApplyHit(GridCell& c, int hit, int max) {
   return before <= 0 && c.log_odds > 0;
 }
 
-// (i, j) as one sortable 64-bit key (bit patterns, so negative indices need no signed shift).
-std::uint64_t PackKey(int i, int j) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
-         static_cast<std::uint32_t>(j);
-}
-
 }  // namespace
 
-// Writes cells through one cached tile pointer; re-resolves (and clones if shared) only when the
-// traversal enters another tile. The grid must already cover every cell written.
+// Reads and writes cells through one cached tile pointer; re-resolves only when the traversal
+// enters another tile, and clones a shared tile only when a cell of it is written (a read leaves
+// it shared). Reads see this grid's current cells, own or shared. The grid must already cover
+// every cell written.
 class TileCursor {
  public:
   // The layout is copied into members of the cursor: cell writes are through int8 (which may
   // alias anything), so reading it from the grid would be reloaded after every write.
   explicit TileCursor(OccupancyGrid& g) : g_(g), x0_(g.tile_x0_), y0_(g.tile_y0_), w_(g.tiles_w_) {}
-  GridCell& At(int i, int j) {
-    const int tx = (i >> kTileBits) - x0_;
-    const int ty = (j >> kTileBits) - y0_;
-    const size_t index = static_cast<size_t>(ty * w_ + tx);
+  const GridCell& Read(int i, int j) {
+    const size_t index = Index(i, j);
     if (index != index_) {
+      Tile* t = g_.tiles_[index].get();
+      if (!t) return OccupancyGrid::kUnknown;
+      tile_ = t;
+      index_ = index;
+      owned_ = false;
+    }
+    return tile_->At(i, j);
+  }
+  GridCell& At(int i, int j) {
+    const size_t index = Index(i, j);
+    if (index != index_ || !owned_) {
       tile_ = g_.OwnTile(index);
       index_ = index;
+      owned_ = true;
     }
     return tile_->At(i, j);
   }
 
  private:
+  size_t Index(int i, int j) const {
+    return static_cast<size_t>(((j >> kTileBits) - y0_) * w_ + ((i >> kTileBits) - x0_));
+  }
   OccupancyGrid& g_;
   const int x0_, y0_, w_;
   size_t index_ = static_cast<size_t>(-1);
   Tile* tile_ = nullptr;
+  bool owned_ = false;
 };
 
 OccupancyGrid::OccupancyGrid(const GridParams& params)
@@ -173,6 +183,10 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
     ForEachLineCell(
         o.x(), o.y(), e.x(), e.y(),
         [&](int i, int j) {
+          // Free space already at the clamping bound stays as it is: not written, so the tile
+          // stays shared when nothing in it changes.
+          const GridCell& seen = cursor.Read(i, j);
+          if (seen.log_odds == min && seen.known()) return;
           GridCell& c = cursor.At(i, j);
           const int before = c.log_odds;
           c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
@@ -212,24 +226,27 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   }
   EnsureCovers(lo - r, hi + r);
   TileCursor cursor(*this);
-  // A cell that became free can raise its neighbours' distances: recompute its window from the
-  // (final) occupancy. A cell that became occupied can only lower them: push the new minimum.
-  std::vector<std::uint64_t> keys;
+  // A cell that became free can raise its neighbours' distances: recompute each cell of its
+  // window from the (final) occupancy, read once from the (4r+1)² patch around it. A cell in the
+  // windows of two freed cells is recomputed twice, to the same value. A cell that became
+  // occupied can only lower them: push the new minimum.
+  std::vector<Eigen::Array2i> occupied;  // offsets from the freed cell
   for (const auto& c : changed) {
     if (At(c).occupied()) continue;
+    occupied.clear();
+    for (int v = -2 * r; v <= 2 * r; ++v)
+      for (int u = -2 * r; u <= 2 * r; ++u)
+        if (At(c.x() + u, c.y() + v).occupied()) occupied.emplace_back(u, v);
     for (int dj = -r; dj <= r; ++dj)
-      for (int di = -r; di <= r; ++di) keys.push_back(PackKey(c.x() + di, c.y() + dj));
-  }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  for (const std::uint64_t key : keys) {
-    const int i = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
-    const int j = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu));
-    int best = GridCell::kFar;
-    for (int dj = -r; dj <= r; ++dj)
-      for (int di = -r; di <= r; ++di)
-        if (At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
-    if (At(i, j).dist2() != best) cursor.At(i, j).set_dist2(best);
+      for (int di = -r; di <= r; ++di) {
+        int best = GridCell::kFar;
+        for (const Eigen::Array2i& o : occupied) {
+          const int ei = o.x() - di, ej = o.y() - dj;
+          if (std::abs(ei) <= r && std::abs(ej) <= r) best = std::min(best, ei * ei + ej * ej);
+        }
+        const int i = c.x() + di, j = c.y() + dj;
+        if (At(i, j).dist2() != best) cursor.At(i, j).set_dist2(best);
+      }
   }
   for (const auto& c : changed) {
     if (!At(c).occupied()) continue;

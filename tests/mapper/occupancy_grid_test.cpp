@@ -36,6 +36,28 @@ TEST(OccupancyGrid, CopyIsIndependentAndSharesUntouchedTiles) {
   EXPECT_GT(shared_after, 0u);      // ...the others are still shared
 }
 
+TEST(OccupancyGrid, SaturatedFreeSpaceIsNotWrittenSoItsTilesStayShared) {
+  OccupancyGrid a(Params());
+  // Non-hit beams of 2 m along +x: free space only; 20 passes take it to the clamping bound.
+  for (int k = 0; k < 20; ++k) a.IntegrateScan({0.0, 0.0}, {{2.0, 0.0}}, {false});
+  OccupancyGrid b = a;
+  b.IntegrateScan({0.0, 0.0}, {{2.0, 0.0}}, {false});  // changes nothing...
+  size_t shared = 0;
+  a.ForEachTile(
+      [&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared += ta == tb; }); });
+  EXPECT_EQ(shared, a.TileCount());  // ...so nothing was cloned
+
+  // A hit ends on a saturated free cell, and a later beam of the same scan crosses it: the beam
+  // sees the cell the hit just raised (not the shared tile's old value) and lowers it again.
+  OccupancyGrid c = a, d = a;
+  const Eigen::Array2i x = a.WorldToCell({1.0, 0.0});
+  c.IntegrateScan({0.0, 0.0}, {{1.0, 0.0}, {2.0, 0.0}}, {true, false});
+  d.IntegrateScan({0.0, 0.0}, {{1.0, 0.0}}, {true});
+  EXPECT_GT(d.At(x).log_odds, a.At(x).log_odds);
+  EXPECT_LT(c.At(x).log_odds, d.At(x).log_odds);  // the miss was applied after the hit
+  EXPECT_EQ(a.At(x).log_odds, b.At(x).log_odds);  // and neither touched the shared original
+}
+
 TEST(OccupancyGrid, GrowsInEveryDirection) {
   OccupancyGrid g(Params());
   g.IntegrateScan({0.0, 0.0}, {{-40.0, -30.0}, {55.0, 2.0}, {1.0, 70.0}}, {true, true, true});
