@@ -18,7 +18,12 @@ proposal:
   outsideMass: true      # ... and a particle that matched them must weigh as much as one that fell
                          # back would: with the box alone it weighed e^4-e^5 less, and resampling
                          # kept the particles that matched worst
-lsigma: 0.02             # a sharper beam likelihood: the mode search climbs it
+  outsideMassMargin: 10.0  # counted only where the floor is within e^10 of the box's integral (a
+                         # few beams hit): with e^20 and lsigma 0.01 the hall lost runs
+lsigma: 0.01             # a sharp beam likelihood: the mode search climbs it, and a turn's small
+                         # heading error shows. Session 12's study (README, "The example study"),
+                         # against lsigma 0.02 with e^20: complete >= 0.99 with 0 collisions in
+                         # 70 of 70 frontier runs (64), 70 of 70 explore-lite (70), 69 of 70 ig (68)
 
 # The motion model calibrated to the simulated robot's odometry (sim/config/world_default.yaml,
 # `odometry`): rbpf-sim measures its drift on the shipped routes at 0.036 m per metre and 1.2 deg

@@ -448,7 +448,7 @@ TEST(Explorer, TheRecordedLogReplaysToTheSameFilter) {
     ++scans;
   }
   EXPECT_EQ(reader.malformed(), 0u);
-  EXPECT_GT(scans, 100u);
+  EXPECT_GT(scans, 50u);  // a whole exploration of tiny, not a few scans
   EXPECT_EQ(replay.stats().updates, run.slam().stats().updates);
   const Pose2 a = replay.best().pose, b = run.slam().best().pose;
   EXPECT_NEAR(a.x, b.x, 0.01);
