@@ -150,8 +150,8 @@ class ExplorationRun {
   mapper::CellBox region_;
   std::string decisions_, entropy_;
   std::vector<Pose2> truth_at_update_, true_path_;
-  std::vector<double>
-      update_times_;  // simulated time of each mapper update [s], as truth_at_update_
+  // Simulated time of each mapper update [s], one per entry of truth_at_update_.
+  std::vector<double> update_times_;
   std::vector<double> decision_times_;
   long decisions_count_ = 0;
   long escapes_ = 0;
