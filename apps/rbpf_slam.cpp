@@ -123,7 +123,9 @@ int Run(int argc, char** argv) {
   slam_ptr.reset();
   const auto path = mapper::PathTo(best.node.get());
   std::vector<Pose2> by_step(path.size());
-  for (const auto* n : path) by_step[static_cast<size_t>(n->step())] = n->pose();
+  const bool mean = options.trajectory_estimate == mapper::TrajectoryEstimate::kMean;
+  for (const auto* n : path)
+    by_step[static_cast<size_t>(n->step())] = mean ? n->estimate() : n->pose();
   std::ostringstream traj;
   traj << "# timestamp x y theta (best particle; unprocessed scans: last processed pose + "
           "odometry)\n";

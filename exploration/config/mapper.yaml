@@ -32,6 +32,12 @@ lsigma: 0.01             # a sharp beam likelihood: the mode search climbs it, a
 # simulator's heading drift: where the scan is degenerate (the open hall of hall-poles, where the
 # 8 m laser sees little but poles) the proposal falls back to the motion model, and its spread
 # then decides the heading (route ATE 3.0-12.6 m with them, 0.08-0.27 m with these).
+# Sessions 9-12's studies ran with the mapper's defaults of then; the mapper's defaults moved for
+# the real logs in session 13 (ogain 1, linearUpdate 0.75), and exploration keeps the old ones
+# until a study measures the new.
+ogain: 3.0
+linearUpdate: 1.0
+
 srr: 0.05                # translation std per metre of translation
 srt: 0.02                # translation std per radian of rotation
 str: 0.03                # rotation std [rad] per metre of translation

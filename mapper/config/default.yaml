@@ -33,7 +33,10 @@ lstep: 0.05              # initial linear step of the hill climbing [m]
 astep: 0.05              # initial angular step of the hill climbing [rad]
 iterations: 5            # step halvings of the hill climbing
 lsigma: 0.075            # beam log-likelihood: -d^2 / lsigma; -0.5 when no hit within the kernel
-ogain: 3.0               # observation log-likelihood is divided by ogain (smooths the weights)
+ogain: 1.0               # observation log-likelihood is divided by ogain, in the proposal and in
+                         # the weights alike. 1 = the paper's p(z|m,x). GMapping's 3 flattens the
+                         # weights: FR079 then loses its first loop on 2 of 8 seeds (0.68-0.72 m),
+                         # and on none with 1 (session 13, README "Benchmark")
 lskip: 0                 # use every (lskip+1)-th beam
 minimumScore: 0.0        # a match scoring below this falls back to the motion model
 unknownScore: 0.0        # score of an endpoint in a never-observed cell, as a fraction of a hit's
@@ -84,10 +87,17 @@ odometryCorrection:      # every incoming scan is matched once against a local m
   minSigmaTheta: 0.05    # ... and [rad]: real odometry slips far beyond the motion model
 
 # --- Filter schedule ---
-linearUpdate: 1.0        # process a scan after this much translation [m]
+linearUpdate: 0.75       # process a scan after this much translation [m]. Between processed scans
+                         # trajectory.txt chains the raw odometry (the scoring protocol), so this
+                         # bounds how much of its drift every relation carries: 1.0 (GMapping's)
+                         # scores Intel 0.041-0.045 m, 0.75 0.038-0.044 m, at 1.11x the time
 angularUpdate: 0.5       # ... or this much rotation [rad]
 temporalUpdate: -1.0     # ... or this much time [s] (negative: off)
 resampleThreshold: 0.5   # resample when Neff < resampleThreshold * particles
 
 # --- Outputs ---
 octomapHeight: 2.0       # occupied cells are extruded to this height in map.bt [m]
+trajectoryEstimate: mean # the pose trajectory.txt and map.png give a processed scan: mean = the mean
+                         # of the best particle's proposal there (eq. 17), the pose it drew without
+                         # the draw's noise (Intel 0.043 m instead of 0.045 m at linearUpdate 1);
+                         # sample = the drawn pose, the one its map was built from

@@ -135,6 +135,15 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");
   o.resample_threshold = cfg.GetDouble("resampleThreshold");
   o.octomap_height_m = cfg.GetDouble("octomapHeight");
+  const std::string estimate = cfg.GetString("trajectoryEstimate");
+  if (estimate == "mean") {
+    o.trajectory_estimate = TrajectoryEstimate::kMean;
+  } else if (estimate == "sample") {
+    o.trajectory_estimate = TrajectoryEstimate::kSample;
+  } else {
+    throw InputError(cfg.Where("trajectoryEstimate") + " must be 'mean' or 'sample', got '" +
+                     estimate + "'");
+  }
   o.Validate();
   return o;
 }

@@ -86,7 +86,7 @@ ProposalDraw ImprovedProposal::Fallback(const OccupancyGrid& map, const Pose2& p
   ProposalDraw d;
   d.fallback = true;
   d.log_weight_increment = LogPriorMean(map, prev, u, points, rng, nullptr, &d.pose);
-  d.mode = d.pose;
+  d.mode = d.mean = d.pose;
   return d;
 }
 
@@ -113,9 +113,11 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   if (at_mode.valid_beams < options_.proposal.min_beams || at_mode.score <= options_.minimum_score)
     return Fallback(map, prev, odom_increment, points, rng);
 
-  // τ_j with the observation likelihood tempered by 1/ogain (GMapping's smoothing). Fitting the
-  // Gaussian to the untempered τ instead was measured worse on FR079 (3 of 4 seeds lose the
-  // first loop): the tempered proposal keeps the particles spread enough to close it.
+  // τ_j with the observation likelihood tempered by 1/ogain (default 1: the paper's τ; GMapping
+  // uses 3). The fit and the weight η take the same τ. Measured (session 13, README
+  // "Benchmark"): untempered fit with tempered weights loses FR079's first loop on 3 of 4
+  // seeds; tempered fit with untempered weights loses Intel's loops on 2 of 4; both tempered
+  // (ogain 3) lose FR079's on 2 of 8; both untempered close it on every seed.
   std::vector<double> log_tau(offsets_.size());
   double lmin = std::numeric_limits<double>::infinity(), lmax = -lmin;
   for (size_t j = 0; j < offsets_.size(); ++j) {
@@ -139,6 +141,8 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   for (int k = 0; k < 3; ++k) z[k] = n(rng);  // sequenced: argument order is unspecified
   const Eigen::Vector3d x = d.fit.mean + llt.matrixL() * z;
   d.pose = {mode.x + x.x(), mode.y + x.y(), NormalizeAngle(mode.theta + x.z())};
+  d.mean = {mode.x + d.fit.mean.x(), mode.y + d.fit.mean.y(),
+            NormalizeAngle(mode.theta + d.fit.mean.z())};
   d.log_weight_increment = d.fit.log_eta + log_volume_per_sample_;
   // (V/K) Σ τ_j integrates τ over the box only. The likelihood never falls below its floor
   // (every beam at kMinBeamLogLikelihood), so the prior's mass outside the box adds at least

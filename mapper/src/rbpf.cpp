@@ -49,7 +49,7 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
       proposal_(options, matcher_, motion_),
       laser_odometry_(std::make_unique<LaserOdometry>(options)) {
   particles_.assign(static_cast<size_t>(options.particles),
-                    Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, 0.0, nullptr});
+                    Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, Pose2{}, 0.0, nullptr});
 }
 
 void RbpfSlam::Integrate(Particle& p, const LaserScan& scan) const {
@@ -96,7 +96,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
   const int step_index = static_cast<int>(stats_.updates);
   if (!started_) {
     Particle& first = particles_[0];
-    first.pose = scan.odom;
+    first.pose = first.estimate = scan.odom;
     Integrate(first, scan);
     first.node = std::make_shared<TrajectoryNode>(first.pose, step_index, nullptr);
     for (int i = 1; i < n; ++i) particles_[static_cast<size_t>(i)] = first;
@@ -117,6 +117,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       const Pose2 start = start_spread_.Sample(p.pose, u_start, rng);
       const ProposalDraw d = proposal_.Draw(p.map, p.pose, u, start, points, rng);
       p.pose = d.pose;
+      p.estimate = d.mean;
       p.log_weight += d.log_weight_increment;
       fell_back[static_cast<size_t>(i)] = d.fallback;
     });
@@ -153,7 +154,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     pool_->ParallelFor(n, [&](int i) {
       Particle& p = particles_[static_cast<size_t>(i)];
       Integrate(p, scan);
-      p.node = std::make_shared<TrajectoryNode>(p.pose, step_index, p.node);
+      p.node = std::make_shared<TrajectoryNode>(p.pose, p.estimate, step_index, p.node);
     });
   }
   last_processed_odom_ = scan.odom;

@@ -237,8 +237,10 @@ TEST(Navigation, TurnInPlaceTargetStopsAtTheToleranceOnTheNearSide) {
 // Two particles whose maps disagree on where a wall is (x = 3 or 3.5 m) and agree on another
 // (x = -2 m), and whose paths differ by 0.1 m: looking at the disputed wall would tell them
 // apart (the trajectory entropy drops); looking at the agreed one tells nothing.
+// GMapping's tempered likelihood (ogain 3, lsigma 0.075): with a sharper one the agreed wall's
+// rasterization alone tells the two maps apart (0.34 bits with rbpf-explore's lsigma 0.01).
 TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
-  const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {});
+  const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {"ogain=3"});
   auto world = [](double x) {
     return std::vector<testing::Segment>{{x, -3, x, 3}, {-2, -3, -2, 3}};
   };

@@ -57,6 +57,8 @@ TEST(Options, TypeAndRangeErrors) {
   EXPECT_NE(Message("delta: -1\n").find("'delta'"), std::string::npos);
   EXPECT_NE(Message("proposal: 3\n").find("must be a mapping"), std::string::npos);
   EXPECT_NE(Message("beamAngles: sideways\n").find("beamAngles"), std::string::npos);
+  EXPECT_NE(Message("trajectoryEstimate: best\n").find("'trajectoryEstimate' must be 'mean' or"),
+            std::string::npos);
   EXPECT_NE(Message("particles: [1, 2\n").find("malformed YAML"), std::string::npos);
   EXPECT_NE(Message("", {"maxUrange=100"}).find("maxUrange"), std::string::npos);
   EXPECT_NE(Message("", {"particles"}).find("expected KEY=VALUE"), std::string::npos);

@@ -74,6 +74,46 @@ TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
   }
 }
 
+// x_t is drawn from N(μ, Σ) of the fit (eq. 17-18): the mean that a draw reports is mode ⊕ μ,
+// the same for every draw from one state, and many draws average to it with covariance Σ.
+TEST(ImprovedProposal, DrawsAverageToTheReportedMean) {
+  const MapperOptions o = LoadMapperOptions("", {});
+  const auto room = testing::TestRoom();
+  OccupancyGrid map(GridParamsFrom(o));
+  const ScanMatcher matcher(o);
+  const MotionModel motion(o.srr, o.srt, o.str, o.stt);
+  const ImprovedProposal proposal(o, matcher, motion);
+  testing::MapFromTruth(map, room, {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}});
+  const Pose2 prev{0.0, -1.0, 0.2}, truth{0.8, -0.9, 0.35};
+  const Pose2 u = Between(prev, truth);
+  const auto pts = matcher.MatchPoints(testing::MakeScan(room, truth, truth, 0.0));
+  std::mt19937_64 rng(5);
+  const ProposalDraw first = proposal.Draw(map, prev, u, prev * u, pts, rng);
+  ASSERT_FALSE(first.fallback);
+  EXPECT_DOUBLE_EQ(first.mean.x, first.mode.x + first.fit.mean.x());
+  EXPECT_DOUBLE_EQ(first.mean.y, first.mode.y + first.fit.mean.y());
+  EXPECT_DOUBLE_EQ(first.mean.theta, NormalizeAngle(first.mode.theta + first.fit.mean.z()));
+  const int m = 4000;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < m; ++k) {
+    const ProposalDraw d = proposal.Draw(map, prev, u, prev * u, pts, rng);
+    ASSERT_EQ(d.mean.x, first.mean.x);
+    ASSERT_EQ(d.mean.theta, first.mean.theta);
+    const Eigen::Vector3d e(d.pose.x - d.mean.x, d.pose.y - d.mean.y,
+                            NormalizeAngle(d.pose.theta - d.mean.theta));
+    sum += e;
+    sq += e * e.transpose();
+  }
+  const Eigen::Vector3d avg = sum / m;
+  const Eigen::Matrix3d cov = sq / m - avg * avg.transpose();
+  for (int i = 0; i < 3; ++i) {
+    const double sd = std::sqrt(first.fit.cov(i, i));
+    EXPECT_LT(std::abs(avg[i]), 4.0 * sd / std::sqrt(m)) << i;  // the mean, within 4 σ/√m
+    EXPECT_NEAR(std::sqrt(cov(i, i)), sd, 0.05 * sd) << i;
+  }
+}
+
 // A corridor seen by an 8 m laser is degenerate along its axis: the scan cannot tell where
 // along it the robot is. With proposal.modePrior the mode search weighs the odometry and returns
 // to the prediction along the axis; GMapping's search (modePrior 0) stays wherever it started.

@@ -84,6 +84,7 @@ TEST(Rbpf, TracksTheTruthBetterThanOdometry) {
   ASSERT_EQ(path.size(), processed.size());
   // Relative error between the first and last processed pose against the odometry's.
   const Pose2 est = Between(path.front()->pose(), path.back()->pose());
+  const Pose2 mean = Between(path.front()->estimate(), path.back()->estimate());
   const Pose2 odo = Between(scans[processed.front()].odom, scans[processed.back()].odom);
   // Truth: re-run the deterministic truth integration.
   Pose2 truth{-3.5, -2.5, 0.0}, t_first, t_last;
@@ -101,6 +102,7 @@ TEST(Rbpf, TracksTheTruthBetterThanOdometry) {
   std::printf("relative pose error over the drive: filter %.3f m, odometry %.3f m\n", est_err,
               odo_err);
   EXPECT_LT(est_err, 0.25);
+  EXPECT_LT(std::hypot(mean.x - ref.x, mean.y - ref.y), 0.25);  // the proposal means' path
   EXPECT_GT(odo_err, 3 * est_err);
   EXPECT_GT(slam.DistinctTiles(), 0u);
 }

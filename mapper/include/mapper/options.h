@@ -13,6 +13,12 @@ enum class BeamAngles {
   kSymmetric,  // GMapping's carmenconfiguration.cpp: symmetric about 0, no 0-beam for even n
 };
 
+// Which pose of the best particle's path rbpf-slam writes for a processed scan.
+enum class TrajectoryEstimate {
+  kMean,    // the mean of the proposal the pose was drawn from (TrajectoryNode::estimate)
+  kSample,  // the drawn pose itself, the one the particle's map was built from
+};
+
 // Log-odds cell update, as probabilities (converted with logit). Ranges: 0.5 < hit < 1,
 // 0 < miss < 0.5, 0 < min < 0.5 < max < 1.
 struct OccupancyOptions {
@@ -73,6 +79,7 @@ struct MapperOptions {
   double temporal_update_s;   // temporalUpdate (< 0: off)
   double resample_threshold;  // resampleThreshold, fraction of particles
   double octomap_height_m;    // octomapHeight
+  TrajectoryEstimate trajectory_estimate = TrajectoryEstimate::kMean;  // trajectoryEstimate
 
   // Throws InputError naming the key of the first out-of-range value.
   void Validate() const;

@@ -29,6 +29,7 @@ struct ProposalDraw {
   bool fallback = false;        // true: the match was degenerate, the motion model was used
   GaussianFit fit;              // the fitted Gaussian, offsets relative to `mode` (not fallback)
   Pose2 mode;                   // scan-match mode
+  Pose2 mean;  // the proposal's mean μ (eq. 17), mode ⊕ fit.mean; on fallback the drawn pose
 };
 
 // The improved proposal of Grisetti, Stachniss, Burgard, IEEE T-RO 2007, Sec. IV:

@@ -20,6 +20,7 @@ namespace rbpf::mapper {
 struct Particle {
   OccupancyGrid map;
   Pose2 pose;               // newest pose (== node->pose())
+  Pose2 estimate;           // newest proposal mean (== node->estimate())
   double log_weight = 0.0;  // accumulated since the last resampling
   TrajectoryNodePtr node;   // newest node of this particle's path
 };
