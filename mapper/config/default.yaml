@@ -64,7 +64,7 @@ proposal:
                          # likelihood's floor (every beam "no hit") makes it count, i.e. when few
                          # beams hit: then a particle that matched is weighed on the same scale as
                          # one that fell back. Off: eta is the box's integral alone (the paper's);
-                         # with the real logs' biased odometry the prior's draws mislead (Intel
+                         # with the real logs' biased odometry the prior's draws mislead (ogain 3, Intel
                          # scores 0.046-0.051 m instead of 0.045-0.047 m on seeds 1-5; README)
   outsideMassMargin: 20.0  # ... "makes it count": the floor is within e^outsideMassMargin of the
                          # box's integral

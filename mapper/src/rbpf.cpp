@@ -48,8 +48,9 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
                     options.stt * options.proposal.start_spread, 0.0, 0.0),
       proposal_(options, matcher_, motion_),
       laser_odometry_(std::make_unique<LaserOdometry>(options)) {
-  particles_.assign(static_cast<size_t>(options.particles),
-                    Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, Pose2{}, 0.0, nullptr});
+  particles_.assign(
+      static_cast<size_t>(options.particles),
+      Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, Pose2{}, 0.0, nullptr});
 }
 
 void RbpfSlam::Integrate(Particle& p, const LaserScan& scan) const {
