@@ -51,6 +51,8 @@ rbpf_app_test(apps.slam_missing_log 2 "no_such.clf: cannot open log file"
   $<TARGET_FILE:rbpf-slam> --log ${bin}/no_such.clf --out ${bin}/missing)
 rbpf_app_test(apps.slam_unknown_key 2 "unknown key 'nosuchkey'"
   $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --set nosuchkey=1 --out ${bin}/key)
+rbpf_app_test(apps.slam_bad_estimate 2 "trajectoryEstimate' must be 'mean' or 'sample', got 'best'"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --set trajectoryEstimate=best --out ${bin}/est)
 rbpf_app_test(apps.slam_strict_bad_line 2 "tiny.clf:6: "
   $<TARGET_FILE:rbpf-slam> --strict --log ${data}/tiny.clf --out ${bin}/strict)
 rbpf_app_test(apps.slam_tiny_log 0 "scans read 3, processed [0-9]+, malformed 1"
