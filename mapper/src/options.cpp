@@ -18,6 +18,16 @@ void Require(bool ok, const char* key, const char* what) {
   if (!ok) throw InputError(std::string("mapper config: key '") + key + "' " + what);
 }
 
+// A key whose value is one of two names: the matching value, or InputError naming the key.
+template <class E>
+E GetChoice(const StrictConfig& cfg, const std::string& key, const char* a, E value_a,
+            const char* b, E value_b) {
+  const std::string v = cfg.GetString(key);
+  if (v == a) return value_a;
+  if (v == b) return value_b;
+  throw InputError(cfg.Where(key) + " must be '" + a + "' or '" + b + "', got '" + v + "'");
+}
+
 }  // namespace
 
 void MapperOptions::Validate() const {
@@ -95,15 +105,8 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.max_range_m = cfg.GetDouble("maxRange");
   o.max_usable_range_m = cfg.GetDouble("maxUrange");
   o.range_margin_m = cfg.GetDouble("rangeMargin");
-  const std::string beams = cfg.GetString("beamAngles");
-  if (beams == "carmen") {
-    o.beam_angles = BeamAngles::kCarmen;
-  } else if (beams == "symmetric") {
-    o.beam_angles = BeamAngles::kSymmetric;
-  } else {
-    throw InputError(cfg.Where("beamAngles") + " must be 'carmen' or 'symmetric', got '" + beams +
-                     "'");
-  }
+  o.beam_angles = GetChoice(cfg, "beamAngles", "carmen", BeamAngles::kCarmen, "symmetric",
+                            BeamAngles::kSymmetric);
   const std::string offset = cfg.GetString("laserOffset");
   if (offset != "auto") o.laser_offset_m = cfg.GetDouble("laserOffset");
   o.sigma = cfg.GetDouble("sigma");
@@ -135,15 +138,8 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");
   o.resample_threshold = cfg.GetDouble("resampleThreshold");
   o.octomap_height_m = cfg.GetDouble("octomapHeight");
-  const std::string estimate = cfg.GetString("trajectoryEstimate");
-  if (estimate == "mean") {
-    o.trajectory_estimate = TrajectoryEstimate::kMean;
-  } else if (estimate == "sample") {
-    o.trajectory_estimate = TrajectoryEstimate::kSample;
-  } else {
-    throw InputError(cfg.Where("trajectoryEstimate") + " must be 'mean' or 'sample', got '" +
-                     estimate + "'");
-  }
+  o.trajectory_estimate = GetChoice(cfg, "trajectoryEstimate", "mean", TrajectoryEstimate::kMean,
+                                    "sample", TrajectoryEstimate::kSample);
   o.Validate();
   return o;
 }

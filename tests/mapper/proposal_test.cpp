@@ -37,15 +37,30 @@ TEST(FitGaussian, EqualsWeightedMomentsOfSamples) {
   EXPECT_NEAR(fit.log_eta, std::log(static_cast<double>(expanded.size())) - 30.0, 1e-9);
 }
 
-TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
+// The default proposal in the test room, mapped from three poses; the robot moves from `prev` to
+// `truth`.
+struct RoomProposal {
   const MapperOptions o = LoadMapperOptions("", {});
-  const auto room = testing::TestRoom();
-  OccupancyGrid map(GridParamsFrom(o));
-  const ScanMatcher matcher(o);
-  const MotionModel motion(o.srr, o.srt, o.str, o.stt);
-  const ImprovedProposal proposal(o, matcher, motion);
-  testing::MapFromTruth(map, room, {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}});
+  const std::vector<testing::Segment> room = testing::TestRoom();
+  OccupancyGrid map{GridParamsFrom(o)};
+  const ScanMatcher matcher{o};
+  const MotionModel motion{o.srr, o.srt, o.str, o.stt};
+  const ImprovedProposal proposal{o, matcher, motion};
   const Pose2 prev{0.0, -1.0, 0.2}, truth{0.8, -0.9, 0.35};
+  RoomProposal() {
+    testing::MapFromTruth(map, room, {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}});
+  }
+};
+
+TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
+  const RoomProposal r;
+  const MapperOptions& o = r.o;
+  const auto& room = r.room;
+  const OccupancyGrid& map = r.map;
+  const ScanMatcher& matcher = r.matcher;
+  const MotionModel& motion = r.motion;
+  const ImprovedProposal& proposal = r.proposal;
+  const Pose2 &prev = r.prev, &truth = r.truth;
   const Pose2 u_true = Between(prev, truth);
   const Pose2 u_odom{u_true.x + 0.06, u_true.y - 0.04, u_true.theta + 0.03};  // biased odometry
   const auto pts = matcher.MatchPoints(testing::MakeScan(room, truth, truth, 0.0));
@@ -77,18 +92,11 @@ TEST(ImprovedProposal, SamplesNearTheTruthAndWeightsByEta) {
 // x_t is drawn from N(μ, Σ) of the fit (eq. 17-18): the mean that a draw reports is mode ⊕ μ,
 // the same for every draw from one state, and many draws average to it with covariance Σ.
 TEST(ImprovedProposal, DrawsAverageToTheReportedMean) {
-  const MapperOptions o = LoadMapperOptions("", {});
-  const auto room = testing::TestRoom();
-  OccupancyGrid map(GridParamsFrom(o));
-  const ScanMatcher matcher(o);
-  const MotionModel motion(o.srr, o.srt, o.str, o.stt);
-  const ImprovedProposal proposal(o, matcher, motion);
-  testing::MapFromTruth(map, room, {Pose2{0, -2, 0}, Pose2{2, 0, 1.5}, Pose2{-3, 2, -0.5}});
-  const Pose2 prev{0.0, -1.0, 0.2}, truth{0.8, -0.9, 0.35};
-  const Pose2 u = Between(prev, truth);
-  const auto pts = matcher.MatchPoints(testing::MakeScan(room, truth, truth, 0.0));
+  const RoomProposal r;
+  const Pose2 u = Between(r.prev, r.truth);
+  const auto pts = r.matcher.MatchPoints(testing::MakeScan(r.room, r.truth, r.truth, 0.0));
   std::mt19937_64 rng(5);
-  const ProposalDraw first = proposal.Draw(map, prev, u, prev * u, pts, rng);
+  const ProposalDraw first = r.proposal.Draw(r.map, r.prev, u, r.prev * u, pts, rng);
   ASSERT_FALSE(first.fallback);
   EXPECT_DOUBLE_EQ(first.mean.x, first.mode.x + first.fit.mean.x());
   EXPECT_DOUBLE_EQ(first.mean.y, first.mode.y + first.fit.mean.y());
@@ -97,7 +105,7 @@ TEST(ImprovedProposal, DrawsAverageToTheReportedMean) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
   for (int k = 0; k < m; ++k) {
-    const ProposalDraw d = proposal.Draw(map, prev, u, prev * u, pts, rng);
+    const ProposalDraw d = r.proposal.Draw(r.map, r.prev, u, r.prev * u, pts, rng);
     ASSERT_EQ(d.mean.x, first.mean.x);
     ASSERT_EQ(d.mean.theta, first.mean.theta);
     const Eigen::Vector3d e(d.pose.x - d.mean.x, d.pose.y - d.mean.y,
