@@ -35,8 +35,9 @@ struct ProposalDraw {
 // The improved proposal of Grisetti, Stachniss, Burgard, IEEE T-RO 2007, Sec. IV:
 // find the scan-match mode x̂ by hill climbing from the prediction; evaluate K poses x_j around it
 // (x̂ plus K−1 points of a Halton sequence filling the box ±(xyRange, xyRange, thetaRange));
-// τ_j = p(z | m, x_j) · p(x_j | x_{t−1}, u) with p(z|·) = exp(log-likelihood / ogain) (GMapping's
-// tempering); fit the Gaussian of eq. 16-18 to τ, draw x_t from it, and multiply the weight by
+// τ_j = p(z | m, x_j) · p(x_j | x_{t−1}, u) with p(z|·) = exp(log-likelihood / ogain) (ogain 1 by
+// default, the paper's; GMapping tempers with 3); fit the Gaussian of eq. 16-18 to τ, draw x_t
+// from it (ProposalDraw::mean keeps the Gaussian's mean, the estimate), and multiply the weight by
 // η ≈ ∫ p(z|x) p(x|x_{t−1},u) dx ≈ (V/K) Σ τ_j (eq. 19-20; V the volume of the box).
 // Degenerate matches (fewer than minBeams valid beams at the mode, score ≤ minimumScore, or a
 // likelihood flat over all K samples, or a covariance that is not positive definite) fall back
