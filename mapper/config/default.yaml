@@ -35,7 +35,7 @@ iterations: 5            # step halvings of the hill climbing
 lsigma: 0.075            # beam log-likelihood: -d^2 / lsigma; -0.5 when no hit within the kernel
 ogain: 1.0               # observation log-likelihood is divided by ogain, in the proposal and in
                          # the weights alike. 1 = the paper's p(z|m,x). GMapping's 3 flattens the
-                         # weights: FR079 then loses its first loop on 2 of 8 seeds (0.68-0.72 m),
+                         # weights: FR079 then loses its first loop on 8 of 20 seeds (0.68-0.89 m),
                          # and on none with 1 (session 13, README "Benchmark")
 lskip: 0                 # use every (lskip+1)-th beam
 minimumScore: 0.0        # a match scoring below this falls back to the motion model
@@ -64,8 +64,9 @@ proposal:
                          # likelihood's floor (every beam "no hit") makes it count, i.e. when few
                          # beams hit: then a particle that matched is weighed on the same scale as
                          # one that fell back. Off: eta is the box's integral alone (the paper's);
-                         # with the real logs' biased odometry the prior's draws mislead (ogain 3, Intel
-                         # scores 0.046-0.051 m instead of 0.045-0.047 m on seeds 1-5; README)
+                         # with the real logs' biased odometry the prior's draws mislead (with
+                         # ogain 3, Intel scored 0.046-0.051 m instead of 0.045-0.047 m on
+                         # seeds 1-5; README)
   outsideMassMargin: 20.0  # ... "makes it count": the floor is within e^outsideMassMargin of the
                          # box's integral
 
@@ -90,14 +91,14 @@ odometryCorrection:      # every incoming scan is matched once against a local m
 linearUpdate: 0.75       # process a scan after this much translation [m]. Between processed scans
                          # trajectory.txt chains the raw odometry (the scoring protocol), so this
                          # bounds how much of its drift every relation carries: 1.0 (GMapping's)
-                         # scores Intel 0.041-0.045 m, 0.75 0.038-0.044 m, at 1.11x the time
+                         # scores Intel 0.041-0.045 m, 0.75 0.038-0.044 m, at 1.13x the time
 angularUpdate: 0.5       # ... or this much rotation [rad]
 temporalUpdate: -1.0     # ... or this much time [s] (negative: off)
 resampleThreshold: 0.5   # resample when Neff < resampleThreshold * particles
 
 # --- Outputs ---
 octomapHeight: 2.0       # occupied cells are extruded to this height in map.bt [m]
-trajectoryEstimate: mean # the pose trajectory.txt and map.png give a processed scan: mean = the mean
-                         # of the best particle's proposal there (eq. 17), the pose it drew without
-                         # the draw's noise (Intel 0.043 m instead of 0.045 m at linearUpdate 1);
-                         # sample = the drawn pose, the one its map was built from
+trajectoryEstimate: mean # the pose trajectory.txt and map.png give a processed scan: mean =
+                         # the mean of the best particle's proposal there (eq. 17), the pose it
+                         # drew without the draw's noise (Intel 0.043 m instead of 0.045 m at
+                         # linearUpdate 1); sample = the drawn pose, its map was built from it

@@ -10,6 +10,12 @@
 namespace rbpf::mapper {
 namespace {
 
+// `mode` moved by the (x, y, θ) offset v of the proposal's samples and fit (no rotation: the
+// offsets are in the map frame, as the box is).
+Pose2 OffsetFrom(const Pose2& mode, const Eigen::Vector3d& v) {
+  return {mode.x + v.x(), mode.y + v.y(), NormalizeAngle(mode.theta + v.z())};
+}
+
 double LogAddExp(double a, double b) {
   if (a < b) std::swap(a, b);
   if (b == -std::numeric_limits<double>::infinity()) return a;
@@ -122,7 +128,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   double lmin = std::numeric_limits<double>::infinity(), lmax = -lmin;
   for (size_t j = 0; j < offsets_.size(); ++j) {
     const Eigen::Vector3d& o = offsets_[j];
-    const Pose2 xj{mode.x + o.x(), mode.y + o.y(), NormalizeAngle(mode.theta + o.z())};
+    const Pose2 xj = OffsetFrom(mode, o);
     const double l = matcher_.LogLikelihood(map, xj, points);
     lmin = std::min(lmin, l);
     lmax = std::max(lmax, l);
@@ -140,9 +146,8 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   Eigen::Vector3d z;
   for (int k = 0; k < 3; ++k) z[k] = n(rng);  // sequenced: argument order is unspecified
   const Eigen::Vector3d x = d.fit.mean + llt.matrixL() * z;
-  d.pose = {mode.x + x.x(), mode.y + x.y(), NormalizeAngle(mode.theta + x.z())};
-  d.mean = {mode.x + d.fit.mean.x(), mode.y + d.fit.mean.y(),
-            NormalizeAngle(mode.theta + d.fit.mean.z())};
+  d.pose = OffsetFrom(mode, x);
+  d.mean = OffsetFrom(mode, d.fit.mean);
   d.log_weight_increment = d.fit.log_eta + log_volume_per_sample_;
   // (V/K) Σ τ_j integrates τ over the box only. The likelihood never falls below its floor
   // (every beam at kMinBeamLogLikelihood), so the prior's mass outside the box adds at least
