@@ -80,6 +80,7 @@ odometryCorrection:      # every incoming scan is matched once against a local m
   enabled: true
   window: 50             # scans per local map (two alternate, so matching sees the last 50-100)
   beamStride: 1          # match every beamStride-th usable beam
+  iterations: 5          # step halvings of its hill climbing (as `iterations` for the particles)
   surfaceGap: 0.0        # > 0: the local maps also get the surface between neighbouring beams
                          # whose endpoints are closer than surfaceGap x range (0.25 removes most
                          # of the lag in long corridors seen lengthwise by a short-range laser;

@@ -10,7 +10,11 @@ namespace rbpf::mapper {
 
 LaserOdometry::LaserOdometry(const MapperOptions& options)
     : options_(options),
-      matcher_(options),
+      matcher_([&options] {
+        MapperOptions o = options;  // the particles' climbing, with this search's own depth
+        o.iterations = options.odometry_correction.iterations;
+        return o;
+      }()),
       prior_(options.srr, options.srt, options.str, options.stt,
              options.odometry_correction.min_sigma_xy_m,
              options.odometry_correction.min_sigma_theta_rad),

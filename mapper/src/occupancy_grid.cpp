@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace rbpf::mapper {
 
@@ -69,39 +70,35 @@ bool ApplyHit(GridCell& c, int hit, int max) {
 // every cell written.
 class TileCursor {
  public:
-  // The layout is copied into members of the cursor: cell writes are through int8 (which may
-  // alias anything), so reading it from the grid would be reloaded after every write.
-  explicit TileCursor(OccupancyGrid& g) : g_(g), x0_(g.tile_x0_), y0_(g.tile_y0_), w_(g.tiles_w_) {}
+  explicit TileCursor(OccupancyGrid& g) : g_(g) {}
   const GridCell& Read(int i, int j) {
-    const size_t index = Index(i, j);
-    if (index != index_) {
-      Tile* t = g_.tiles_[index].get();
+    const int ti = i >> kTileBits, tj = j >> kTileBits;
+    if (ti != ti_ || tj != tj_) {
+      const Tile* t = g_.TileAt(i, j);
       if (!t) return OccupancyGrid::kUnknown;
-      tile_ = t;
-      index_ = index;
-      owned_ = false;
+      read_ = t;
+      own_ = nullptr;
+      ti_ = ti;
+      tj_ = tj;
     }
-    return tile_->At(i, j);
+    return read_->At(i, j);
   }
   GridCell& At(int i, int j) {
-    const size_t index = Index(i, j);
-    if (index != index_ || !owned_) {
-      tile_ = g_.OwnTile(index);
-      index_ = index;
-      owned_ = true;
+    const int ti = i >> kTileBits, tj = j >> kTileBits;
+    if (ti != ti_ || tj != tj_ || !own_) {
+      own_ = g_.OwnTile(ti, tj);
+      read_ = own_;
+      ti_ = ti;
+      tj_ = tj;
     }
-    return tile_->At(i, j);
+    return own_->At(i, j);
   }
 
  private:
-  size_t Index(int i, int j) const {
-    return static_cast<size_t>(((j >> kTileBits) - y0_) * w_ + ((i >> kTileBits) - x0_));
-  }
   OccupancyGrid& g_;
-  const int x0_, y0_, w_;
-  size_t index_ = static_cast<size_t>(-1);
-  Tile* tile_ = nullptr;
-  bool owned_ = false;
+  int ti_ = std::numeric_limits<int>::min(), tj_ = 0;
+  const Tile* read_ = nullptr;  // the tile (ti_, tj_) as this grid sees it
+  Tile* own_ = nullptr;         // the same tile once this grid owns it, else nullptr
 };
 
 OccupancyGrid::OccupancyGrid(const GridParams& params)
@@ -118,8 +115,15 @@ double OccupancyGrid::Probability(int i, int j) const {
   return 1.0 - 1.0 / (1.0 + std::exp(l));
 }
 
-Tile* OccupancyGrid::OwnTile(size_t index) {
-  std::shared_ptr<Tile>& t = tiles_[index];
+Tile* OccupancyGrid::OwnTile(int ti, int tj) {
+  const int cx = (ti >> kChunkBits) - chunk_x0_, cy = (tj >> kChunkBits) - chunk_y0_;
+  std::shared_ptr<TileChunk>& c = chunks_[static_cast<size_t>(cy * chunks_w_ + cx)];
+  if (!c) {
+    c = std::make_shared<TileChunk>();
+  } else if (c.use_count() > 1) {
+    c = std::make_shared<TileChunk>(*c);  // shares every tile with the original
+  }
+  std::shared_ptr<Tile>& t = c->tiles[TileChunk::Slot(ti, tj)];
   if (!t) {
     t = std::make_shared<Tile>();
   } else if (t.use_count() > 1) {
@@ -129,35 +133,35 @@ Tile* OccupancyGrid::OwnTile(size_t index) {
 }
 
 void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Array2i& max_cell) {
-  const int tx0 = min_cell.x() >> kTileBits, ty0 = min_cell.y() >> kTileBits;
-  const int tx1 = max_cell.x() >> kTileBits, ty1 = max_cell.y() >> kTileBits;
-  if (tiles_w_ > 0 && tx0 >= tile_x0_ && ty0 >= tile_y0_ && tx1 < tile_x0_ + tiles_w_ &&
-      ty1 < tile_y0_ + tiles_h_)
+  constexpr int kShift = kTileBits + kChunkBits;
+  const int cx0 = min_cell.x() >> kShift, cy0 = min_cell.y() >> kShift;
+  const int cx1 = max_cell.x() >> kShift, cy1 = max_cell.y() >> kShift;
+  if (chunks_w_ > 0 && cx0 >= chunk_x0_ && cy0 >= chunk_y0_ && cx1 < chunk_x0_ + chunks_w_ &&
+      cy1 < chunk_y0_ + chunks_h_)
     return;
-  int nx0 = tx0, ny0 = ty0, nx1 = tx1, ny1 = ty1;
-  if (tiles_w_ > 0) {
-    // Grow with a margin of a quarter of the current extent so repeated growth is amortized.
-    nx0 = std::min(nx0, tile_x0_);
-    ny0 = std::min(ny0, tile_y0_);
-    nx1 = std::max(nx1, tile_x0_ + tiles_w_ - 1);
-    ny1 = std::max(ny1, tile_y0_ + tiles_h_ - 1);
-    const int mx = tiles_w_ / 4 + 1, my = tiles_h_ / 4 + 1;
-    if (tx0 < tile_x0_) nx0 -= mx;
-    if (ty0 < tile_y0_) ny0 -= my;
-    if (tx1 >= tile_x0_ + tiles_w_) nx1 += mx;
-    if (ty1 >= tile_y0_ + tiles_h_) ny1 += my;
+  int nx0 = cx0, ny0 = cy0, nx1 = cx1, ny1 = cy1;
+  if (chunks_w_ > 0) {
+    // Grow by one more chunk on each side that grows, so repeated growth is rare.
+    nx0 = std::min(nx0, chunk_x0_);
+    ny0 = std::min(ny0, chunk_y0_);
+    nx1 = std::max(nx1, chunk_x0_ + chunks_w_ - 1);
+    ny1 = std::max(ny1, chunk_y0_ + chunks_h_ - 1);
+    if (cx0 < chunk_x0_) --nx0;
+    if (cy0 < chunk_y0_) --ny0;
+    if (cx1 >= chunk_x0_ + chunks_w_) ++nx1;
+    if (cy1 >= chunk_y0_ + chunks_h_) ++ny1;
   }
   const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
-  std::vector<std::shared_ptr<Tile>> grown(static_cast<size_t>(nw) * static_cast<size_t>(nh));
-  for (int y = 0; y < tiles_h_; ++y)
-    for (int x = 0; x < tiles_w_; ++x)
-      grown[static_cast<size_t>((y + tile_y0_ - ny0) * nw + (x + tile_x0_ - nx0))] =
-          std::move(tiles_[static_cast<size_t>(y * tiles_w_ + x)]);
-  tiles_ = std::move(grown);
-  tile_x0_ = nx0;
-  tile_y0_ = ny0;
-  tiles_w_ = nw;
-  tiles_h_ = nh;
+  std::vector<std::shared_ptr<TileChunk>> grown(static_cast<size_t>(nw) * static_cast<size_t>(nh));
+  for (int y = 0; y < chunks_h_; ++y)
+    for (int x = 0; x < chunks_w_; ++x)
+      grown[static_cast<size_t>((y + chunk_y0_ - ny0) * nw + (x + chunk_x0_ - nx0))] =
+          std::move(chunks_[static_cast<size_t>(y * chunks_w_ + x)]);
+  chunks_ = std::move(grown);
+  chunk_x0_ = nx0;
+  chunk_y0_ = ny0;
+  chunks_w_ = nw;
+  chunks_h_ = nh;
 }
 
 void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
@@ -262,29 +266,26 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
 CellBox OccupancyGrid::KnownBounds() const {
   CellBox box;
   bool any = false;
-  for (int ty = 0; ty < tiles_h_; ++ty)
-    for (int tx = 0; tx < tiles_w_; ++tx) {
-      const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
-      if (!t) continue;
-      for (int k = 0; k < kTileSize * kTileSize; ++k) {
-        if (!t->cells[static_cast<size_t>(k)].known()) continue;
-        const Eigen::Array2i c((tile_x0_ + tx) * kTileSize + (k & kTileMask),
-                               (tile_y0_ + ty) * kTileSize + (k >> kTileBits));
-        if (!any) {
-          box.min = box.max = c;
-          any = true;
-        } else {
-          box.min = box.min.min(c);
-          box.max = box.max.max(c);
-        }
+  ForEachTileAt([&](const Tile* t, int x0, int y0) {
+    for (int k = 0; k < kTileSize * kTileSize; ++k) {
+      if (!t->cells[static_cast<size_t>(k)].known()) continue;
+      const Eigen::Array2i c(x0 + (k & kTileMask), y0 + (k >> kTileBits));
+      if (!any) {
+        box.min = box.max = c;
+        any = true;
+      } else {
+        box.min = box.min.min(c);
+        box.max = box.max.max(c);
       }
     }
+  });
   return box;
 }
 
 size_t OccupancyGrid::TileCount() const {
-  return static_cast<size_t>(
-      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+  size_t n = 0;
+  ForEachTile([&](const Tile*) { ++n; });
+  return n;
 }
 
 void OccupancyGrid::TraceLine(const Eigen::Array2i& a, const Eigen::Array2i& b,

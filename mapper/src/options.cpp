@@ -71,6 +71,8 @@ void MapperOptions::Validate() const {
   Require(odometry_correction.min_sigma_theta_rad > 0.0, "odometryCorrection.minSigmaTheta",
           "must be > 0");
   Require(odometry_correction.beam_stride >= 1, "odometryCorrection.beamStride", "must be >= 1");
+  Require(odometry_correction.iterations >= 0 && odometry_correction.iterations <= 30,
+          "odometryCorrection.iterations", "must be in [0, 30]");
   Require(odometry_correction.surface_gap >= 0.0 && odometry_correction.surface_gap <= 1.0,
           "odometryCorrection.surfaceGap", "must be in [0, 1]");
   Require(odometry_correction.window >= 1, "odometryCorrection.window", "must be >= 1");
@@ -132,7 +134,8 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
                            cfg.GetDouble("odometryCorrection.minSigmaTheta"),
                            cfg.GetInt("odometryCorrection.window"),
                            cfg.GetInt("odometryCorrection.beamStride"),
-                           cfg.GetDouble("odometryCorrection.surfaceGap")};
+                           cfg.GetDouble("odometryCorrection.surfaceGap"),
+                           cfg.GetInt("odometryCorrection.iterations")};
   o.linear_update_m = cfg.GetDouble("linearUpdate");
   o.angular_update_rad = cfg.GetDouble("angularUpdate");
   o.temporal_update_s = cfg.GetDouble("temporalUpdate");

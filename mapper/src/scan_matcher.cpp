@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rbpf::mapper {
 
@@ -89,6 +90,9 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
   alignas(16) float fx[kChunk], fy[kChunk];
   alignas(16) float sv[4][kChunk], lv[4][kChunk], value[kChunk];
   const Eigen::Vector2f* pts = points.data();
+  // Neighbouring beams mostly end in the same tile: the last tile looked up is kept.
+  int last_ti = std::numeric_limits<int>::min(), last_tj = 0;
+  const Tile* last_tile = nullptr;
   for (size_t base = 0; base < points.size(); base += kChunk) {
     const int m = static_cast<int>(std::min<size_t>(kChunk, points.size() - base));
     for (int k = 0; k < m; ++k) {  // world -> grid; vectorized
@@ -107,7 +111,13 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
       unknown[k] = 0;
       if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
         // All four corners in one tile: one lookup.
-        const Tile* t = grid.TileAt(i, j);
+        const int ti = i >> kTileBits, tj = j >> kTileBits;
+        if (ti != last_ti || tj != last_tj) {
+          last_tile = grid.TileAt(i, j);
+          last_ti = ti;
+          last_tj = tj;
+        }
+        const Tile* t = last_tile;
         if (!t) {  // nothing mapped here
           unknown[k] = -1;
           d00 = d10 = d01 = d11 = GridCell::kFar;

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
 
 namespace rbpf::mapper {
 namespace {
@@ -71,11 +73,16 @@ TEST(OccupancyGrid, GrowsInEveryDirection) {
 
 TEST(OccupancyGrid, ForEachTileAtNamesEachTilesFirstCellAlsoBelowZero) {
   OccupancyGrid g(Params());
-  g.IntegrateScan({0.0, 0.0}, {{-4.0, -3.0}, {5.0, 2.0}}, {true, true});
-  // Brute force: the cell (x0 + i, y0 + j) read through At() is the tile's cell (i, j).
+  // Beams long enough to cross several chunks (kChunkSize tiles) in each direction.
+  g.IntegrateScan({0.0, 0.0}, {{-24.0, -13.0}, {25.0, 12.0}, {3.0, -30.0}}, {true, true, true});
+  // Brute force: the cell (x0 + i, y0 + j) read through At() is the tile's cell (i, j), and the
+  // tiles come in row-major order (rows bottom to top, each left to right), whatever the chunks.
   size_t tiles = 0;
   bool negative = false;
+  std::pair<int, int> previous{std::numeric_limits<int>::min(), 0};
   g.ForEachTileAt([&](const Tile* t, int x0, int y0) {
+    EXPECT_LT(previous, std::make_pair(y0, x0));
+    previous = {y0, x0};
     ++tiles;
     EXPECT_EQ(x0 % kTileSize, 0);
     EXPECT_EQ(y0 % kTileSize, 0);

@@ -30,6 +30,7 @@ TEST(Options, DefaultsLoadAndValidate) {
   EXPECT_DOUBLE_EQ(o.resample_threshold, 0.5);
   EXPECT_EQ(o.proposal.samples, 27);
   EXPECT_FALSE(o.laser_offset_m.has_value());
+  EXPECT_EQ(o.odometry_correction.iterations, o.iterations);  // both GMapping's 5
 }
 
 TEST(Options, FileAndSetOverride) {
@@ -61,6 +62,9 @@ TEST(Options, TypeAndRangeErrors) {
             std::string::npos);
   EXPECT_NE(Message("particles: [1, 2\n").find("malformed YAML"), std::string::npos);
   EXPECT_NE(Message("", {"maxUrange=100"}).find("maxUrange"), std::string::npos);
+  EXPECT_NE(Message("", {"odometryCorrection.iterations=-1"})
+                .find("'odometryCorrection.iterations' must be in [0, 30]"),
+            std::string::npos);
   EXPECT_NE(Message("", {"particles"}).find("expected KEY=VALUE"), std::string::npos);
   EXPECT_EQ(Message("# only a comment\n"), "");
 }

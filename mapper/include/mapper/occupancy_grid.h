@@ -48,6 +48,21 @@ struct Tile {
   static inline std::atomic<long> live{0};
 };
 
+// Tiles are grouped in chunks of kChunkSize x kChunkSize tiles (12.8 m square at 0.05 m). A grid
+// holds its chunks by shared pointer too: copying a grid copies the chunk pointers only, and
+// writing a tile first clones its chunk if another grid holds it (kChunkSize² tile pointers).
+constexpr int kChunkBits = 4;
+constexpr int kChunkSize = 1 << kChunkBits;
+constexpr int kChunkMask = kChunkSize - 1;
+
+struct TileChunk {
+  std::array<std::shared_ptr<Tile>, kChunkSize * kChunkSize> tiles;
+  // The slot of tile (ti, tj) (tile indices: cell index >> kTileBits) in its chunk.
+  static size_t Slot(int ti, int tj) {
+    return static_cast<size_t>(((tj & kChunkMask) << kChunkBits) | (ti & kChunkMask));
+  }
+};
+
 // Inclusive box of cell indices.
 struct CellBox {
   Eigen::Array2i min{0, 0};
@@ -63,7 +78,9 @@ struct GridParams {
 
 // A log-odds occupancy grid that grows as needed, stored in fixed-size tiles that copies of the
 // grid share copy-on-write (Grisetti et al. 2007, Sec. V; OctoMap's clamped log-odds update).
-// Copying a grid copies tile pointers only; writing a cell clones its tile iff it is shared.
+// Copying a grid copies chunk pointers only; writing a cell clones its chunk iff it is shared,
+// then its tile iff it is shared. The two levels keep a copy's cost (resampling copies particles)
+// and each particle's directory small however large the map grows.
 // Cell (i, j) covers [i, i+1) x [j, j+1) * resolution in the world frame.
 //
 // Thread safety: distinct grids may be written concurrently even when they share tiles.
@@ -93,24 +110,21 @@ class OccupancyGrid {
 
   // The cell, or an unknown cell if nothing was ever written there. Never allocates.
   const GridCell& At(int i, int j) const {
-    const int tx = (i >> kTileBits) - tile_x0_;
-    const int ty = (j >> kTileBits) - tile_y0_;
-    if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
-        static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
-      return kUnknown;
-    const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
+    const Tile* t = TileAt(i, j);
     return t ? t->At(i, j) : kUnknown;
   }
   const GridCell& At(const Eigen::Array2i& c) const { return At(c.x(), c.y()); }
 
   // The tile holding cell (i, j), or nullptr if none is allocated there.
   const Tile* TileAt(int i, int j) const {
-    const int tx = (i >> kTileBits) - tile_x0_;
-    const int ty = (j >> kTileBits) - tile_y0_;
-    if (static_cast<unsigned>(tx) >= static_cast<unsigned>(tiles_w_) ||
-        static_cast<unsigned>(ty) >= static_cast<unsigned>(tiles_h_))
+    const int ti = i >> kTileBits, tj = j >> kTileBits;
+    const int cx = (ti >> kChunkBits) - chunk_x0_;
+    const int cy = (tj >> kChunkBits) - chunk_y0_;
+    if (static_cast<unsigned>(cx) >= static_cast<unsigned>(chunks_w_) ||
+        static_cast<unsigned>(cy) >= static_cast<unsigned>(chunks_h_))
       return nullptr;
-    return tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get();
+    const TileChunk* c = chunks_[static_cast<size_t>(cy * chunks_w_ + cx)].get();
+    return c ? c->tiles[TileChunk::Slot(ti, tj)].get() : nullptr;
   }
 
   // Occupancy probability; 0.5 for unknown cells.
@@ -136,16 +150,24 @@ class OccupancyGrid {
   size_t TileCount() const;
   template <class F>
   void ForEachTile(F&& f) const {
-    for (const auto& t : tiles_)
-      if (t) f(t.get());
+    ForEachTileAt([&](const Tile* t, int, int) { f(t); });
   }
-  // The same with the index of the tile's first cell: f(tile, cell_x0, cell_y0).
+  // The same with the index of the tile's first cell: f(tile, cell_x0, cell_y0), in row-major
+  // order of the tiles (rows of tiles bottom to top, each left to right).
   template <class F>
   void ForEachTileAt(F&& f) const {
-    for (int ty = 0; ty < tiles_h_; ++ty)
-      for (int tx = 0; tx < tiles_w_; ++tx)
-        if (const Tile* t = tiles_[static_cast<size_t>(ty * tiles_w_ + tx)].get())
-          f(t, (tx + tile_x0_) * kTileSize, (ty + tile_y0_) * kTileSize);  // may be < 0
+    for (int cy = 0; cy < chunks_h_; ++cy)
+      for (int row = 0; row < kChunkSize; ++row)
+        for (int cx = 0; cx < chunks_w_; ++cx) {
+          const TileChunk* c = chunks_[static_cast<size_t>(cy * chunks_w_ + cx)].get();
+          if (!c) continue;
+          const int tj = ((cy + chunk_y0_) << kChunkBits) + row;
+          for (int col = 0; col < kChunkSize; ++col) {
+            const int ti = ((cx + chunk_x0_) << kChunkBits) + col;
+            if (const Tile* t = c->tiles[TileChunk::Slot(ti, tj)].get())
+              f(t, ti * kTileSize, tj * kTileSize);  // may be < 0
+          }
+        }
   }
 
   // The traversal used for beams: all cells of the 8-connected digital line from a to b
@@ -156,14 +178,16 @@ class OccupancyGrid {
  private:
   friend class TileCursor;
   void EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Array2i& max_cell);
-  Tile* OwnTile(size_t index);
+  // The tile (ti, tj) owned by this grid (its chunk and itself cloned if shared, or created);
+  // the grid must cover it.
+  Tile* OwnTile(int ti, int tj);
 
   GridParams params_;
   double resolution_;
   double inv_resolution_;
   int hit_, miss_, min_, max_;
-  int tile_x0_ = 0, tile_y0_ = 0, tiles_w_ = 0, tiles_h_ = 0;
-  std::vector<std::shared_ptr<Tile>> tiles_;
+  int chunk_x0_ = 0, chunk_y0_ = 0, chunks_w_ = 0, chunks_h_ = 0;  // in chunks
+  std::vector<std::shared_ptr<TileChunk>> chunks_;
 };
 
 }  // namespace rbpf::mapper

@@ -73,6 +73,7 @@ struct MapperOptions {
     int window;                  // odometryCorrection.window
     int beam_stride;             // odometryCorrection.beamStride
     double surface_gap = 0.0;    // odometryCorrection.surfaceGap
+    int iterations = 5;          // odometryCorrection.iterations
   } odometry_correction;
   double linear_update_m;     // linearUpdate
   double angular_update_rad;  // angularUpdate
