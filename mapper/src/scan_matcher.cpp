@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace rbpf::mapper {
@@ -149,12 +151,19 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
       }
     }
     // Bilinear interpolation (vectorized), then the sums in beam order.
+    // The fill is chosen by a bit mask, not a branch: the loop then vectorizes.
     const auto interpolate = [&](const float(*v)[kChunk], float fill, float& sum) {
+      std::uint32_t fill_bits;
+      std::memcpy(&fill_bits, &fill, sizeof fill);
       for (int k = 0; k < m; ++k) {
         const float w00 = (1 - fx[k]) * (1 - fy[k]), w10 = fx[k] * (1 - fy[k]);
         const float w01 = (1 - fx[k]) * fy[k], w11 = fx[k] * fy[k];
         const float x = w00 * v[0][k] + w10 * v[1][k] + w01 * v[2][k] + w11 * v[3][k];
-        value[k] = unknown[k] ? fill : x;
+        std::uint32_t bits;
+        std::memcpy(&bits, &x, sizeof x);
+        const auto mask = static_cast<std::uint32_t>(unknown[k]);  // 0 or all ones
+        bits = (bits & ~mask) | (fill_bits & mask);
+        std::memcpy(&value[k], &bits, sizeof bits);
       }
       for (int k = 0; k < m; ++k) sum += value[k];
     };
