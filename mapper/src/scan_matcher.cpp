@@ -111,16 +111,16 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
       const int i = ci[k], j = cj[k];
       std::uint8_t d00, d10, d01, d11;
       unknown[k] = 0;
-      if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
-        // All four corners in one tile: one lookup.
-        const int ti = i >> kTileBits, tj = j >> kTileBits;
-        if (ti != last_ti || tj != last_tj) {
-          last_tile = grid.TileAt(i, j);
-          last_ti = ti;
-          last_tj = tj;
-        }
-        const Tile* t = last_tile;
-        if (!t) {  // nothing mapped here
+      const int ti = i >> kTileBits, tj = j >> kTileBits;
+      if (ti != last_ti || tj != last_tj) {
+        last_tile = grid.TileAt(i, j);
+        last_ti = ti;
+        last_tj = tj;
+      }
+      const Tile* t = last_tile;  // the tile of corner (i, j)
+      const bool edge_x = (i & kTileMask) == kTileMask, edge_y = (j & kTileMask) == kTileMask;
+      if (!edge_x && !edge_y) {  // all four corners in this tile
+        if (!t) {                // nothing mapped here
           unknown[k] = -1;
           d00 = d10 = d01 = d11 = GridCell::kFar;
         } else {
@@ -130,11 +130,18 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
           d01 = cell[kTileSize].field;
           d11 = cell[kTileSize + 1].field;
         }
-      } else {
-        d00 = grid.At(i, j).field;
-        d10 = grid.At(i + 1, j).field;
-        d01 = grid.At(i, j + 1).field;
-        d11 = grid.At(i + 1, j + 1).field;
+      } else {  // the corners straddle a tile edge: the neighbouring tiles are looked up
+        const Tile* t10 = edge_x ? grid.TileAt(i + 1, j) : t;
+        const Tile* t01 = edge_y ? grid.TileAt(i, j + 1) : t;
+        const Tile* t11 = edge_x ? (edge_y ? grid.TileAt(i + 1, j + 1) : t10) : t01;
+        // As OccupancyGrid::At: a cell of no tile reads as kUnknown, whose field is kFar.
+        const auto field = [](const Tile* tile, int x, int y) {
+          return tile ? tile->At(x, y).field : OccupancyGrid::kUnknown.field;
+        };
+        d00 = field(t, i, j);
+        d10 = field(t10, i + 1, j);
+        d01 = field(t01, i, j + 1);
+        d11 = field(t11, i + 1, j + 1);
       }
       if (kWithScore) {
         sv[0][k] = score_lut_[d00];
