@@ -236,11 +236,11 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   // occupied can only lower them: push the new minimum.
   std::vector<Eigen::Array2i> occupied;  // offsets from the freed cell
   for (const auto& c : changed) {
-    if (At(c).occupied()) continue;
+    if (cursor.Read(c.x(), c.y()).occupied()) continue;
     occupied.clear();
     for (int v = -2 * r; v <= 2 * r; ++v)
       for (int u = -2 * r; u <= 2 * r; ++u)
-        if (At(c.x() + u, c.y() + v).occupied()) occupied.emplace_back(u, v);
+        if (cursor.Read(c.x() + u, c.y() + v).occupied()) occupied.emplace_back(u, v);
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di) {
         int best = GridCell::kFar;
@@ -249,15 +249,15 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
           if (std::abs(ei) <= r && std::abs(ej) <= r) best = std::min(best, ei * ei + ej * ej);
         }
         const int i = c.x() + di, j = c.y() + dj;
-        if (At(i, j).dist2() != best) cursor.At(i, j).set_dist2(best);
+        if (cursor.Read(i, j).dist2() != best) cursor.At(i, j).set_dist2(best);
       }
   }
   for (const auto& c : changed) {
-    if (!At(c).occupied()) continue;
+    if (!cursor.Read(c.x(), c.y()).occupied()) continue;
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di) {
         const int d2 = di * di + dj * dj;
-        if (At(c.x() + di, c.y() + dj).dist2() > d2)
+        if (cursor.Read(c.x() + di, c.y() + dj).dist2() > d2)
           cursor.At(c.x() + di, c.y() + dj).set_dist2(d2);
       }
   }
