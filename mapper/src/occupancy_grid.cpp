@@ -22,36 +22,38 @@ int QuantizedLogit(double p) {
   return static_cast<int>(std::lround(std::log(p / (1.0 - p)) * kLogOddsScale));
 }
 
-// Calls f(i, j) for each cell of the 8-connected digital line from a to b, both included, or
-// with b left out when `skip_last` (b is always the line's last cell).
+// Bresenham's line along its major axis (x if kXMajor) from (x, y), `steps` cells:
+// f(x, y, entered) per cell, `entered` when the cell is the first or in another tile than the
+// cell before it.
+template <bool kXMajor, class F>
+void WalkLine(int x, int y, int sx, int sy, int d_major, int d_minor, int steps, F& f) {
+  int err = 2 * d_minor - d_major;
+  bool entered = true;
+  for (int k = 0; k < steps; ++k) {
+    f(x, y, entered);
+    const int px = x, py = y;
+    if (err > 0) {
+      (kXMajor ? y : x) += kXMajor ? sy : sx;
+      err -= 2 * d_major;
+    }
+    err += 2 * d_minor;
+    (kXMajor ? x : y) += kXMajor ? sx : sy;
+    entered = (((x ^ px) | (y ^ py)) & ~kTileMask) != 0;
+  }
+}
+
+// Calls f(i, j, entered) for each cell of the 8-connected digital line from a to b, both
+// included, or with b left out when `skip_last` (b is always the line's last cell); `entered`
+// as in WalkLine.
 template <class F>
 void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f, bool skip_last = false) {
   const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
   const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
   const int end = skip_last ? 0 : 1;
-  if (dx >= dy) {
-    int err = 2 * dy - dx;
-    for (int k = 0; k < dx + end; ++k) {
-      f(x0, y0);
-      if (err > 0) {
-        y0 += sy;
-        err -= 2 * dx;
-      }
-      err += 2 * dy;
-      x0 += sx;
-    }
-  } else {
-    int err = 2 * dx - dy;
-    for (int k = 0; k < dy + end; ++k) {
-      f(x0, y0);
-      if (err > 0) {
-        x0 += sx;
-        err -= 2 * dy;
-      }
-      err += 2 * dx;
-      y0 += sy;
-    }
-  }
+  if (dx >= dy)
+    WalkLine<true>(x0, y0, sx, sy, dx, dy, dx + end, f);
+  else
+    WalkLine<false>(x0, y0, sx, sy, dy, dx, dy + end, f);
 }
 
 // The clamped log-odds update of a beam endpoint; true if the cell became occupied.
@@ -93,6 +95,34 @@ class TileCursor {
     }
     return own_->At(i, j);
   }
+
+  // The tiles this grid has made its own during one scan's integration, in a small direct-mapped
+  // cache: every beam starts at the laser, so the tiles near it are entered by every beam, and
+  // a tile once owned stays owned until the scan is integrated (no copy of the grid is made
+  // meanwhile).
+  class OwnedTiles {
+   public:
+    explicit OwnedTiles(OccupancyGrid& g) : g_(g) {}
+    // The owned tile (ti, tj) if cached, else nullptr.
+    Tile* Find(int ti, int tj) const {
+      const Entry& e = slots_[Slot(ti, tj)];
+      return e.ti == ti && e.tj == tj ? e.tile : nullptr;
+    }
+    Tile* Own(int ti, int tj) {
+      Entry& e = slots_[Slot(ti, tj)];
+      if (e.ti != ti || e.tj != tj) e = {ti, tj, g_.OwnTile(ti, tj)};
+      return e.tile;
+    }
+
+   private:
+    struct Entry {
+      int ti = std::numeric_limits<int>::min(), tj = 0;
+      Tile* tile = nullptr;
+    };
+    static size_t Slot(int ti, int tj) { return static_cast<size_t>(((tj & 15) << 4) | (ti & 15)); }
+    OccupancyGrid& g_;
+    std::array<Entry, 256> slots_{};
+  };
 
  private:
   OccupancyGrid& g_;
@@ -179,26 +209,33 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
   EnsureCovers(lo - r, hi + r);
 
   std::vector<Eigen::Array2i> flipped;
-  TileCursor cursor(*this);
+  TileCursor::OwnedTiles owned(*this);
   const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
+  const Tile* read = nullptr;          // the tile of the current cell as this grid sees it
+  Tile* own = nullptr;                 // the same tile if this grid owns it, else nullptr
+  const auto clear = [&](int i, int j, bool entered) {
+    if (entered) {
+      own = owned.Find(i >> kTileBits, j >> kTileBits);
+      read = own ? own : TileAt(i, j);
+    }
+    const GridCell& seen = read ? read->At(i, j) : kUnknown;
+    // Free space already at the clamping bound stays as it is: not written, so the tile stays
+    // shared when nothing in it changes.
+    if (seen.log_odds == min && seen.known()) return;
+    if (!own) read = own = owned.Own(i >> kTileBits, j >> kTileBits);
+    GridCell& c = own->At(i, j);
+    const int before = c.log_odds;
+    c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
+    c.field |= GridCell::kKnownBit;
+    if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
+  };
   for (size_t k = 0; k < ends.size(); ++k) {
     const Eigen::Array2i& e = ends[k];
     const bool is_hit = hit[k];
-    ForEachLineCell(
-        o.x(), o.y(), e.x(), e.y(),
-        [&](int i, int j) {
-          // Free space already at the clamping bound stays as it is: not written, so the tile
-          // stays shared when nothing in it changes.
-          const GridCell& seen = cursor.Read(i, j);
-          if (seen.log_odds == min && seen.known()) return;
-          GridCell& c = cursor.At(i, j);
-          const int before = c.log_odds;
-          c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
-          c.field |= GridCell::kKnownBit;
-          if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
-        },
-        is_hit);  // a hit's endpoint is updated below, not as free
-    if (is_hit && ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
+    ForEachLineCell(o.x(), o.y(), e.x(), e.y(), clear, is_hit);  // a hit's endpoint: below
+    if (!is_hit) continue;
+    Tile* t = owned.Own(e.x() >> kTileBits, e.y() >> kTileBits);
+    if (ApplyHit(t->At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
   }
   RepairField(flipped);
 }
@@ -291,7 +328,8 @@ size_t OccupancyGrid::TileCount() const {
 void OccupancyGrid::TraceLine(const Eigen::Array2i& a, const Eigen::Array2i& b,
                               std::vector<Eigen::Array2i>* cells) {
   cells->clear();
-  ForEachLineCell(a.x(), a.y(), b.x(), b.y(), [&](int i, int j) { cells->emplace_back(i, j); });
+  ForEachLineCell(a.x(), a.y(), b.x(), b.y(),
+                  [&](int i, int j, bool) { cells->emplace_back(i, j); });
 }
 
 }  // namespace rbpf::mapper
