@@ -89,6 +89,7 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
   // and the sums are taken in beam order, so the result is bit for bit that loop's.
   constexpr int kChunk = 64;
   alignas(16) int ci[kChunk], cj[kChunk], unknown[kChunk];
+  alignas(16) int corners[kChunk];  // the four corners' fields and-ed: kFar if none is near a hit
   alignas(16) float fx[kChunk], fy[kChunk];
   alignas(16) float sv[4][kChunk], lv[4][kChunk], value[kChunk];
   const Eigen::Vector2f* pts = points.data();
@@ -154,7 +155,7 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
         lv[1][k] = ll_lut_[d10];
         lv[2][k] = ll_lut_[d01];
         lv[3][k] = ll_lut_[d11];
-        valid += !unknown[k] && ((d00 & d10 & d01 & d11) & 0x7f) != GridCell::kFar;
+        corners[k] = d00 & d10 & d01 & d11;
       }
     }
     // Bilinear interpolation (vectorized), then the sums in beam order.
@@ -175,7 +176,12 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
       for (int k = 0; k < m; ++k) sum += value[k];
     };
     if (kWithScore) interpolate(sv, unknown_score_, score);
-    if (kWithLikelihood) interpolate(lv, unknown_ll_, ll);
+    if (kWithLikelihood) {
+      interpolate(lv, unknown_ll_, ll);
+      // A beam is valid when mapped and some corner has an occupied cell within reach.
+      for (int k = 0; k < m; ++k)
+        valid += (unknown[k] == 0) & ((corners[k] & 0x7f) != GridCell::kFar);
+    }
   }
   return {score, ll, valid};
 }
