@@ -161,9 +161,9 @@ class OccupancyGrid {
         for (int cx = 0; cx < chunks_w_; ++cx) {
           const TileChunk* c = chunks_[static_cast<size_t>(cy * chunks_w_ + cx)].get();
           if (!c) continue;
-          const int tj = ((cy + chunk_y0_) << kChunkBits) + row;
+          const int tj = (cy + chunk_y0_) * kChunkSize + row;  // may be < 0: no shifts
           for (int col = 0; col < kChunkSize; ++col) {
-            const int ti = ((cx + chunk_x0_) << kChunkBits) + col;
+            const int ti = (cx + chunk_x0_) * kChunkSize + col;
             if (const Tile* t = c->tiles[TileChunk::Slot(ti, tj)].get())
               f(t, ti * kTileSize, tj * kTileSize);  // may be < 0
           }
