@@ -69,66 +69,62 @@ bool ApplyHit(GridCell& c, int hit, int max) {
 // Reads and writes cells through one cached tile pointer; re-resolves only when the traversal
 // enters another tile, and clones a shared tile only when a cell of it is written (a read leaves
 // it shared). Reads see this grid's current cells, own or shared. The grid must already cover
-// every cell written.
+// every cell written, and must not be copied while the cursor is in use: the tiles the cursor
+// made the grid own are kept in a small direct-mapped cache (every beam of a scan starts at the
+// laser, so the tiles near it are entered by every beam), and a tile once owned stays owned.
 class TileCursor {
  public:
   explicit TileCursor(OccupancyGrid& g) : g_(g) {}
+  // Moves the cursor to the tile of cell (i, j).
+  void Enter(int i, int j) {
+    ti_ = i >> kTileBits;
+    tj_ = j >> kTileBits;
+    own_ = FindOwned(ti_, tj_);
+    read_ = own_ ? own_ : g_.TileAt(i, j);
+  }
   const GridCell& Read(int i, int j) {
-    const int ti = i >> kTileBits, tj = j >> kTileBits;
-    if (ti != ti_ || tj != tj_) {
-      const Tile* t = g_.TileAt(i, j);
-      if (!t) return OccupancyGrid::kUnknown;
-      read_ = t;
-      own_ = nullptr;
-      ti_ = ti;
-      tj_ = tj;
-    }
-    return read_->At(i, j);
+    if (!InTile(i, j)) Enter(i, j);
+    return ReadHere(i, j);
   }
   GridCell& At(int i, int j) {
-    const int ti = i >> kTileBits, tj = j >> kTileBits;
-    if (ti != ti_ || tj != tj_ || !own_) {
-      own_ = g_.OwnTile(ti, tj);
-      read_ = own_;
-      ti_ = ti;
-      tj_ = tj;
-    }
+    if (!InTile(i, j)) Enter(i, j);
+    return AtHere(i, j);
+  }
+  // Read and At for a cell of the tile the cursor is in (after Enter, Read or At there).
+  const GridCell& ReadHere(int i, int j) const {
+    return read_ ? read_->At(i, j) : OccupancyGrid::kUnknown;
+  }
+  GridCell& AtHere(int i, int j) {
+    if (!own_) read_ = own_ = Own(ti_, tj_);
     return own_->At(i, j);
   }
 
-  // The tiles this grid has made its own during one scan's integration, in a small direct-mapped
-  // cache: every beam starts at the laser, so the tiles near it are entered by every beam, and
-  // a tile once owned stays owned until the scan is integrated (no copy of the grid is made
-  // meanwhile).
-  class OwnedTiles {
-   public:
-    explicit OwnedTiles(OccupancyGrid& g) : g_(g) {}
-    // The owned tile (ti, tj) if cached, else nullptr.
-    Tile* Find(int ti, int tj) const {
-      const Entry& e = slots_[Slot(ti, tj)];
-      return e.ti == ti && e.tj == tj ? e.tile : nullptr;
-    }
-    Tile* Own(int ti, int tj) {
-      Entry& e = slots_[Slot(ti, tj)];
-      if (e.ti != ti || e.tj != tj) e = {ti, tj, g_.OwnTile(ti, tj)};
-      return e.tile;
-    }
-
-   private:
-    struct Entry {
-      int ti = std::numeric_limits<int>::min(), tj = 0;
-      Tile* tile = nullptr;
-    };
-    static size_t Slot(int ti, int tj) { return static_cast<size_t>(((tj & 15) << 4) | (ti & 15)); }
-    OccupancyGrid& g_;
-    std::array<Entry, 256> slots_{};
-  };
-
  private:
+  struct Owned {
+    int ti = std::numeric_limits<int>::min(), tj = 0;
+    Tile* tile = nullptr;
+  };
+  static constexpr int kCacheBits = 4;  // 16 x 16 slots
+  static size_t Slot(int ti, int tj) {
+    constexpr int mask = (1 << kCacheBits) - 1;
+    return static_cast<size_t>(((tj & mask) << kCacheBits) | (ti & mask));
+  }
+  bool InTile(int i, int j) const { return (i >> kTileBits) == ti_ && (j >> kTileBits) == tj_; }
+  Tile* FindOwned(int ti, int tj) const {
+    const Owned& e = owned_[Slot(ti, tj)];
+    return e.ti == ti && e.tj == tj ? e.tile : nullptr;
+  }
+  Tile* Own(int ti, int tj) {
+    Owned& e = owned_[Slot(ti, tj)];
+    if (e.ti != ti || e.tj != tj) e = {ti, tj, g_.OwnTile(ti, tj)};
+    return e.tile;
+  }
+
   OccupancyGrid& g_;
   int ti_ = std::numeric_limits<int>::min(), tj_ = 0;
-  const Tile* read_ = nullptr;  // the tile (ti_, tj_) as this grid sees it
+  const Tile* read_ = nullptr;  // the tile (ti_, tj_) as this grid sees it (nullptr: none)
   Tile* own_ = nullptr;         // the same tile once this grid owns it, else nullptr
+  std::array<Owned, 1 << (2 * kCacheBits)> owned_{};
 };
 
 OccupancyGrid::OccupancyGrid(const GridParams& params)
@@ -209,33 +205,27 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
   EnsureCovers(lo - r, hi + r);
 
   std::vector<Eigen::Array2i> flipped;
-  TileCursor::OwnedTiles owned(*this);
-  const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
-  const Tile* read = nullptr;          // the tile of the current cell as this grid sees it
-  Tile* own = nullptr;                 // the same tile if this grid owns it, else nullptr
-  const auto clear = [&](int i, int j, bool entered) {
-    if (entered) {
-      own = owned.Find(i >> kTileBits, j >> kTileBits);
-      read = own ? own : TileAt(i, j);
+  {
+    TileCursor cursor(*this);
+    const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
+    const auto clear = [&](int i, int j, bool entered) {
+      if (entered) cursor.Enter(i, j);
+      // Free space already at the clamping bound stays as it is: not written, so the tile stays
+      // shared when nothing in it changes.
+      const GridCell& seen = cursor.ReadHere(i, j);
+      if (seen.log_odds == min && seen.known()) return;
+      GridCell& c = cursor.AtHere(i, j);
+      const int before = c.log_odds;
+      c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
+      c.field |= GridCell::kKnownBit;
+      if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
+    };
+    for (size_t k = 0; k < ends.size(); ++k) {
+      const Eigen::Array2i& e = ends[k];
+      const bool is_hit = hit[k];
+      ForEachLineCell(o.x(), o.y(), e.x(), e.y(), clear, is_hit);  // a hit's endpoint: below
+      if (is_hit && ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
     }
-    const GridCell& seen = read ? read->At(i, j) : kUnknown;
-    // Free space already at the clamping bound stays as it is: not written, so the tile stays
-    // shared when nothing in it changes.
-    if (seen.log_odds == min && seen.known()) return;
-    if (!own) read = own = owned.Own(i >> kTileBits, j >> kTileBits);
-    GridCell& c = own->At(i, j);
-    const int before = c.log_odds;
-    c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
-    c.field |= GridCell::kKnownBit;
-    if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
-  };
-  for (size_t k = 0; k < ends.size(); ++k) {
-    const Eigen::Array2i& e = ends[k];
-    const bool is_hit = hit[k];
-    ForEachLineCell(o.x(), o.y(), e.x(), e.y(), clear, is_hit);  // a hit's endpoint: below
-    if (!is_hit) continue;
-    Tile* t = owned.Own(e.x() >> kTileBits, e.y() >> kTileBits);
-    if (ApplyHit(t->At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
   }
   RepairField(flipped);
 }
