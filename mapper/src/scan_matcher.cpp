@@ -71,12 +71,19 @@ inline int FastFloor(float x) {
 
 }  // namespace
 
-template <bool kWithScore, bool kWithLikelihood>
+template <bool kWithScore, bool kWithLikelihood, bool kWithValid>
 MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
                                      const std::vector<Eigen::Vector2f>& points) const {
   const float inv = static_cast<float>(1.0 / grid.resolution());
-  const float c = static_cast<float>(std::cos(pose.theta));
-  const float s = static_cast<float>(std::sin(pose.theta));
+  // Four of a climb's six moves keep the heading: the last one's cosine and sine are kept.
+  thread_local double last_theta = std::numeric_limits<double>::quiet_NaN();
+  thread_local float last_c = 1.0f, last_s = 0.0f;
+  if (!(pose.theta == last_theta)) {
+    last_theta = pose.theta;
+    last_c = static_cast<float>(std::cos(pose.theta));
+    last_s = static_cast<float>(std::sin(pose.theta));
+  }
+  const float c = last_c, s = last_s;
   // Grid coordinates with cell centres at integers: g = world / res - 0.5.
   const float ox = static_cast<float>(pose.x) * inv - 0.5f;
   const float oy = static_cast<float>(pose.y) * inv - 0.5f;
@@ -155,8 +162,8 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
         lv[1][k] = ll_lut_[d10];
         lv[2][k] = ll_lut_[d01];
         lv[3][k] = ll_lut_[d11];
-        corners[k] = d00 & d10 & d01 & d11;
       }
+      if (kWithValid) corners[k] = d00 & d10 & d01 & d11;
     }
     // Bilinear interpolation (vectorized), then the sums in beam order.
     // The fill is chosen by a bit mask, not a branch: the loop then vectorizes.
@@ -176,8 +183,8 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
       for (int k = 0; k < m; ++k) sum += value[k];
     };
     if (kWithScore) interpolate(sv, unknown_score_, score);
-    if (kWithLikelihood) {
-      interpolate(lv, unknown_ll_, ll);
+    if (kWithLikelihood) interpolate(lv, unknown_ll_, ll);
+    if (kWithValid) {
       // A beam is valid when mapped and some corner has an occupied cell within reach.
       for (int k = 0; k < m; ++k)
         valid += (unknown[k] == 0) & ((corners[k] & 0x7f) != GridCell::kFar);
@@ -188,17 +195,17 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
 
 MatchScore ScanMatcher::Evaluate(const OccupancyGrid& grid, const Pose2& pose,
                                  const std::vector<Eigen::Vector2f>& points) const {
-  return EvaluateImpl<true, true>(grid, pose, points);
+  return EvaluateImpl<true, true, true>(grid, pose, points);
 }
 
 double ScanMatcher::LogLikelihood(const OccupancyGrid& grid, const Pose2& pose,
                                   const std::vector<Eigen::Vector2f>& points) const {
-  return EvaluateImpl<false, true>(grid, pose, points).log_likelihood;
+  return EvaluateImpl<false, true, false>(grid, pose, points).log_likelihood;
 }
 
 double ScanMatcher::Score(const OccupancyGrid& grid, const Pose2& pose,
                           const std::vector<Eigen::Vector2f>& points) const {
-  return EvaluateImpl<true, false>(grid, pose, points).score;
+  return EvaluateImpl<true, false, false>(grid, pose, points).score;
 }
 
 Pose2 ScanMatcher::Optimize(const OccupancyGrid& grid, const Pose2& start,

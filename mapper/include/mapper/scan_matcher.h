@@ -56,7 +56,8 @@ class ScanMatcher {
   Pose2 Climb(const Pose2& start, Objective&& f) const;
 
  private:
-  template <bool kWithScore, bool kWithLikelihood>
+  // valid_beams is counted only with kWithValid (LogLikelihood and Score do not need it).
+  template <bool kWithScore, bool kWithLikelihood, bool kWithValid>
   MatchScore EvaluateImpl(const OccupancyGrid& grid, const Pose2& pose,
                           const std::vector<Eigen::Vector2f>& points) const;
 
