@@ -22,38 +22,31 @@ int QuantizedLogit(double p) {
   return static_cast<int>(std::lround(std::log(p / (1.0 - p)) * kLogOddsScale));
 }
 
-// Bresenham's line along its major axis (x if kXMajor) from (x, y), `steps` cells:
-// f(x, y, entered) per cell, `entered` when the cell is the first or in another tile than the
-// cell before it.
+// Bresenham's line along its major axis (x if kXMajor) from (x, y), `steps` cells: f(x, y) per
+// cell. (IntegrateScan walks the same cells with ClearRun, tile by tile.)
 template <bool kXMajor, class F>
 void WalkLine(int x, int y, int sx, int sy, int d_major, int d_minor, int steps, F& f) {
   int err = 2 * d_minor - d_major;
-  bool entered = true;
   for (int k = 0; k < steps; ++k) {
-    f(x, y, entered);
-    const int px = x, py = y;
+    f(x, y);
     if (err > 0) {
       (kXMajor ? y : x) += kXMajor ? sy : sx;
       err -= 2 * d_major;
     }
     err += 2 * d_minor;
     (kXMajor ? x : y) += kXMajor ? sx : sy;
-    entered = (((x ^ px) | (y ^ py)) & ~kTileMask) != 0;
   }
 }
 
-// Calls f(i, j, entered) for each cell of the 8-connected digital line from a to b, both
-// included, or with b left out when `skip_last` (b is always the line's last cell); `entered`
-// as in WalkLine.
+// Calls f(i, j) for each cell of the 8-connected digital line from a to b, both included.
 template <class F>
-void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f, bool skip_last = false) {
+void ForEachLineCell(int x0, int y0, int x1, int y1, F&& f) {
   const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
   const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  const int end = skip_last ? 0 : 1;
   if (dx >= dy)
-    WalkLine<true>(x0, y0, sx, sy, dx, dy, dx + end, f);
+    WalkLine<true>(x0, y0, sx, sy, dx, dy, dx + 1, f);
   else
-    WalkLine<false>(x0, y0, sx, sy, dy, dx, dy + end, f);
+    WalkLine<false>(x0, y0, sx, sy, dy, dx, dy + 1, f);
 }
 
 // The clamped log-odds update of a beam endpoint; true if the cell became occupied.
@@ -94,9 +87,14 @@ class TileCursor {
   const GridCell& ReadHere(int i, int j) const {
     return read_ ? read_->At(i, j) : OccupancyGrid::kUnknown;
   }
-  GridCell& AtHere(int i, int j) {
+  GridCell& AtHere(int i, int j) { return OwnedHere().At(i, j); }
+  // The tile the cursor is in: as the grid sees it (nullptr: none), owned by the grid if it
+  // already is (else nullptr), and made owned.
+  const Tile* ReadTile() const { return read_; }
+  Tile* OwnTileIfAny() const { return own_; }
+  Tile& OwnedHere() {
     if (!own_) read_ = own_ = Own(ti_, tj_);
-    return own_->At(i, j);
+    return *own_;
   }
 
  private:
@@ -190,6 +188,65 @@ void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Ar
   chunks_h_ = nh;
 }
 
+// The miss update of every cell of the line from (x, y) (Bresenham along the major axis, the
+// cells WalkLine visits, in its order), tile by tile: one tile lookup per tile, then a cell
+// index stepped along with the line. A cell already observed free at the lower bound is read,
+// not written, so its tile stays shared if nothing else in it changes.
+template <bool kXMajor>
+void OccupancyGrid::ClearRun(TileCursor& cursor, int x, int y, int sx, int sy, int d_major,
+                             int d_minor, int steps, std::vector<Eigen::Array2i>* flipped) {
+  const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
+  int err = 2 * d_minor - d_major;
+  // Cell index steps within a tile (cells are stored row by row), and the local coordinate a
+  // step into the next tile wraps to.
+  const int major_step = kXMajor ? sx : sy * kTileSize, minor_step = kXMajor ? sy * kTileSize : sx;
+  const int s_major = kXMajor ? sx : sy, s_minor = kXMajor ? sy : sx;
+  const int major_wrap = s_major > 0 ? 0 : kTileMask, minor_wrap = s_minor > 0 ? 0 : kTileMask;
+  int& major = kXMajor ? x : y;
+  int& minor = kXMajor ? y : x;
+  int k = 0;
+  while (k < steps) {
+    cursor.Enter(x, y);
+    const Tile* read = cursor.ReadTile();
+    Tile* own = cursor.OwnTileIfAny();
+    int idx = ((y & kTileMask) << kTileBits) | (x & kTileMask);
+    for (;;) {
+      const GridCell& seen = read ? read->cells[static_cast<size_t>(idx)] : kUnknown;
+      if (!(seen.log_odds == min && seen.known())) {
+        if (!own) read = own = &cursor.OwnedHere();
+        GridCell& c = own->cells[static_cast<size_t>(idx)];
+        const int before = c.log_odds;
+        c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
+        c.field |= GridCell::kKnownBit;
+        if (before > 0 && c.log_odds <= 0) flipped->emplace_back(x, y);
+      }
+      if (++k == steps) return;
+      bool left = false;
+      if (err > 0) {
+        minor += s_minor;
+        idx += minor_step;
+        err -= 2 * d_major;
+        left = (minor & kTileMask) == minor_wrap;
+      }
+      err += 2 * d_minor;
+      major += s_major;
+      idx += major_step;
+      if (left || (major & kTileMask) == major_wrap) break;  // into another tile
+    }
+  }
+}
+
+void OccupancyGrid::ClearLine(TileCursor& cursor, const Eigen::Array2i& a, const Eigen::Array2i& b,
+                              bool skip_last, std::vector<Eigen::Array2i>* flipped) {
+  const int dx = std::abs(b.x() - a.x()), dy = std::abs(b.y() - a.y());
+  const int sx = a.x() < b.x() ? 1 : -1, sy = a.y() < b.y() ? 1 : -1;
+  const int end = skip_last ? 0 : 1;  // b is the line's last cell
+  if (dx >= dy)
+    ClearRun<true>(cursor, a.x(), a.y(), sx, sy, dx, dy, dx + end, flipped);
+  else
+    ClearRun<false>(cursor, a.x(), a.y(), sx, sy, dy, dx, dy + end, flipped);
+}
+
 void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
                                   const std::vector<Eigen::Vector2d>& endpoints,
                                   const std::vector<bool>& hit) {
@@ -207,23 +264,10 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
   std::vector<Eigen::Array2i> flipped;
   {
     TileCursor cursor(*this);
-    const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
-    const auto clear = [&](int i, int j, bool entered) {
-      if (entered) cursor.Enter(i, j);
-      // Free space already at the clamping bound stays as it is: not written, so the tile stays
-      // shared when nothing in it changes.
-      const GridCell& seen = cursor.ReadHere(i, j);
-      if (seen.log_odds == min && seen.known()) return;
-      GridCell& c = cursor.AtHere(i, j);
-      const int before = c.log_odds;
-      c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
-      c.field |= GridCell::kKnownBit;
-      if (before > 0 && c.log_odds <= 0) flipped.emplace_back(i, j);
-    };
     for (size_t k = 0; k < ends.size(); ++k) {
       const Eigen::Array2i& e = ends[k];
       const bool is_hit = hit[k];
-      ForEachLineCell(o.x(), o.y(), e.x(), e.y(), clear, is_hit);  // a hit's endpoint: below
+      ClearLine(cursor, o, e, /*skip_last=*/is_hit, &flipped);  // a hit's endpoint: below
       if (is_hit && ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
     }
   }
@@ -318,8 +362,7 @@ size_t OccupancyGrid::TileCount() const {
 void OccupancyGrid::TraceLine(const Eigen::Array2i& a, const Eigen::Array2i& b,
                               std::vector<Eigen::Array2i>* cells) {
   cells->clear();
-  ForEachLineCell(a.x(), a.y(), b.x(), b.y(),
-                  [&](int i, int j, bool) { cells->emplace_back(i, j); });
+  ForEachLineCell(a.x(), a.y(), b.x(), b.y(), [&](int i, int j) { cells->emplace_back(i, j); });
 }
 
 }  // namespace rbpf::mapper
