@@ -107,7 +107,10 @@ TEST(OccupancyGrid, IntegrateScanUpdatesTheTracedCellsOnly) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> d(-500, 500);  // cells: up to 25 m, across chunks
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Array2i o(d(rng) / 20, d(rng) / 20);
+    Eigen::Array2i o(d(rng) / 20, d(rng) / 20);
+    // Some origins on a tile's last or first column and row (the walk crosses tile edges at once).
+    if (trial % 4 == 1) o = {(o.x() & ~kTileMask) + kTileMask, o.y() & ~kTileMask};
+    if (trial % 4 == 2) o = {o.x() & ~kTileMask, (o.y() & ~kTileMask) + kTileMask};
     std::vector<Eigen::Array2i> ends;
     std::vector<Eigen::Vector2d> world;
     std::vector<bool> hit;
@@ -115,6 +118,20 @@ TEST(OccupancyGrid, IntegrateScanUpdatesTheTracedCellsOnly) {
       ends.emplace_back(o.x() + d(rng), o.y() + d(rng));
       world.push_back(base.CellCenter(ends.back()));
       hit.push_back(b % 3 != 0);
+    }
+    // Axis-aligned and diagonal beams in all eight directions, and a one-cell beam.
+    for (const auto& [u, v] : {std::pair{37, 0},
+                               {-37, 0},
+                               {0, 37},
+                               {0, -37},
+                               {37, 37},
+                               {-37, 37},
+                               {37, -37},
+                               {-37, -37},
+                               {1, 0}}) {
+      ends.emplace_back(o.x() + u, o.y() + v);
+      world.push_back(base.CellCenter(ends.back()));
+      hit.push_back((u + v) % 2 != 0);
     }
     ends.emplace_back(o.x() + 120, o.y() + 5);  // along the saturated stretch and beyond
     world.push_back(base.CellCenter(ends.back()));
