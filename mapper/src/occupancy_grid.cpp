@@ -125,6 +125,72 @@ class TileCursor {
   std::array<Owned, 1 << (2 * kCacheBits)> owned_{};
 };
 
+namespace {
+
+// The miss update of every cell of the line from (x, y) (Bresenham along the major axis, the
+// cells WalkLine visits, in its order), tile by tile: one tile lookup per tile, then a cell
+// index stepped along with the line. A cell already observed free at the lower bound is read,
+// not written, so its tile stays shared if nothing else in it changes.
+template <bool kXMajor>
+void ClearRun(TileCursor& cursor, int x, int y, int sx, int sy, int d_major, int d_minor, int steps,
+              int miss, int min, std::vector<Eigen::Array2i>* flipped) {
+  int err = 2 * d_minor - d_major;
+  // Cell index steps within a tile (cells are stored row by row), and the local coordinate a
+  // step into the next tile wraps to.
+  const int major_step = kXMajor ? sx : sy * kTileSize, minor_step = kXMajor ? sy * kTileSize : sx;
+  const int s_major = kXMajor ? sx : sy, s_minor = kXMajor ? sy : sx;
+  const int major_wrap = s_major > 0 ? 0 : kTileMask, minor_wrap = s_minor > 0 ? 0 : kTileMask;
+  int& major = kXMajor ? x : y;
+  int& minor = kXMajor ? y : x;
+  int k = 0;
+  while (k < steps) {
+    cursor.Enter(x, y);
+    const Tile* read = cursor.ReadTile();
+    Tile* own = cursor.OwnTileIfAny();
+    int idx = ((y & kTileMask) << kTileBits) | (x & kTileMask);
+    for (;;) {
+      const GridCell& seen = read ? read->cells[static_cast<size_t>(idx)] : OccupancyGrid::kUnknown;
+      if (!(seen.log_odds == min && seen.known())) {
+        if (!own) read = own = &cursor.OwnedHere();
+        GridCell& c = own->cells[static_cast<size_t>(idx)];
+        const int before = c.log_odds;
+        c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
+        c.field |= GridCell::kKnownBit;
+        if (before > 0 && c.log_odds <= 0) flipped->emplace_back(x, y);
+      }
+      if (++k == steps) return;
+      bool left = false;
+      if (err > 0) {
+        minor += s_minor;
+        idx += minor_step;
+        err -= 2 * d_major;
+        left = (minor & kTileMask) == minor_wrap;
+      }
+      err += 2 * d_minor;
+      major += s_major;
+      idx += major_step;
+      if (left || (major & kTileMask) == major_wrap) break;  // into another tile
+    }
+  }
+}
+
+// The free-space update along one beam, from a to b (b left out if skip_last); miss and min as
+// OccupancyGrid::miss_step() and min_log_odds(). Not inlined: inlined into IntegrateScan's beam
+// loop, IntegrateScan executes 7% more instructions (callgrind).
+[[gnu::noinline]] void ClearLine(TileCursor& cursor, const Eigen::Array2i& a,
+                                 const Eigen::Array2i& b, bool skip_last, int miss, int min,
+                                 std::vector<Eigen::Array2i>* flipped) {
+  const int dx = std::abs(b.x() - a.x()), dy = std::abs(b.y() - a.y());
+  const int sx = a.x() < b.x() ? 1 : -1, sy = a.y() < b.y() ? 1 : -1;
+  const int end = skip_last ? 0 : 1;  // b is the line's last cell
+  if (dx >= dy)
+    ClearRun<true>(cursor, a.x(), a.y(), sx, sy, dx, dy, dx + end, miss, min, flipped);
+  else
+    ClearRun<false>(cursor, a.x(), a.y(), sx, sy, dy, dx, dy + end, miss, min, flipped);
+}
+
+}  // namespace
+
 OccupancyGrid::OccupancyGrid(const GridParams& params)
     : params_(params),
       resolution_(params.resolution_m),
@@ -188,65 +254,6 @@ void OccupancyGrid::EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Ar
   chunks_h_ = nh;
 }
 
-// The miss update of every cell of the line from (x, y) (Bresenham along the major axis, the
-// cells WalkLine visits, in its order), tile by tile: one tile lookup per tile, then a cell
-// index stepped along with the line. A cell already observed free at the lower bound is read,
-// not written, so its tile stays shared if nothing else in it changes.
-template <bool kXMajor>
-void OccupancyGrid::ClearRun(TileCursor& cursor, int x, int y, int sx, int sy, int d_major,
-                             int d_minor, int steps, std::vector<Eigen::Array2i>* flipped) {
-  const int miss = miss_, min = min_;  // locals: the int8 cell writes may alias members
-  int err = 2 * d_minor - d_major;
-  // Cell index steps within a tile (cells are stored row by row), and the local coordinate a
-  // step into the next tile wraps to.
-  const int major_step = kXMajor ? sx : sy * kTileSize, minor_step = kXMajor ? sy * kTileSize : sx;
-  const int s_major = kXMajor ? sx : sy, s_minor = kXMajor ? sy : sx;
-  const int major_wrap = s_major > 0 ? 0 : kTileMask, minor_wrap = s_minor > 0 ? 0 : kTileMask;
-  int& major = kXMajor ? x : y;
-  int& minor = kXMajor ? y : x;
-  int k = 0;
-  while (k < steps) {
-    cursor.Enter(x, y);
-    const Tile* read = cursor.ReadTile();
-    Tile* own = cursor.OwnTileIfAny();
-    int idx = ((y & kTileMask) << kTileBits) | (x & kTileMask);
-    for (;;) {
-      const GridCell& seen = read ? read->cells[static_cast<size_t>(idx)] : kUnknown;
-      if (!(seen.log_odds == min && seen.known())) {
-        if (!own) read = own = &cursor.OwnedHere();
-        GridCell& c = own->cells[static_cast<size_t>(idx)];
-        const int before = c.log_odds;
-        c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
-        c.field |= GridCell::kKnownBit;
-        if (before > 0 && c.log_odds <= 0) flipped->emplace_back(x, y);
-      }
-      if (++k == steps) return;
-      bool left = false;
-      if (err > 0) {
-        minor += s_minor;
-        idx += minor_step;
-        err -= 2 * d_major;
-        left = (minor & kTileMask) == minor_wrap;
-      }
-      err += 2 * d_minor;
-      major += s_major;
-      idx += major_step;
-      if (left || (major & kTileMask) == major_wrap) break;  // into another tile
-    }
-  }
-}
-
-void OccupancyGrid::ClearLine(TileCursor& cursor, const Eigen::Array2i& a, const Eigen::Array2i& b,
-                              bool skip_last, std::vector<Eigen::Array2i>* flipped) {
-  const int dx = std::abs(b.x() - a.x()), dy = std::abs(b.y() - a.y());
-  const int sx = a.x() < b.x() ? 1 : -1, sy = a.y() < b.y() ? 1 : -1;
-  const int end = skip_last ? 0 : 1;  // b is the line's last cell
-  if (dx >= dy)
-    ClearRun<true>(cursor, a.x(), a.y(), sx, sy, dx, dy, dx + end, flipped);
-  else
-    ClearRun<false>(cursor, a.x(), a.y(), sx, sy, dy, dx, dy + end, flipped);
-}
-
 void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
                                   const std::vector<Eigen::Vector2d>& endpoints,
                                   const std::vector<bool>& hit) {
@@ -267,7 +274,7 @@ void OccupancyGrid::IntegrateScan(const Eigen::Vector2d& origin,
     for (size_t k = 0; k < ends.size(); ++k) {
       const Eigen::Array2i& e = ends[k];
       const bool is_hit = hit[k];
-      ClearLine(cursor, o, e, /*skip_last=*/is_hit, &flipped);  // a hit's endpoint: below
+      ClearLine(cursor, o, e, /*skip_last=*/is_hit, miss_, min_, &flipped);  // hit's end: below
       if (is_hit && ApplyHit(cursor.At(e.x(), e.y()), hit_, max_)) flipped.push_back(e);
     }
   }

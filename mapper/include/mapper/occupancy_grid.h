@@ -76,8 +76,6 @@ struct GridParams {
   int field_radius = 2;  // cells; the likelihood field reaches this far (Chebyshev window)
 };
 
-class TileCursor;  // occupancy_grid.cpp: cached tile access for the grid's own updates
-
 // A log-odds occupancy grid that grows as needed, stored in fixed-size tiles that copies of the
 // grid share copy-on-write (Grisetti et al. 2007, Sec. V; OctoMap's clamped log-odds update).
 // Copying a grid copies chunk pointers only; writing a cell clones its chunk iff it is shared,
@@ -183,12 +181,6 @@ class OccupancyGrid {
   // The tile (ti, tj) owned by this grid (its chunk and itself cloned if shared, or created);
   // the grid must cover it.
   Tile* OwnTile(int ti, int tj);
-  // The free-space update along one beam (IntegrateScan), from a to b, b left out if skip_last.
-  void ClearLine(TileCursor& cursor, const Eigen::Array2i& a, const Eigen::Array2i& b,
-                 bool skip_last, std::vector<Eigen::Array2i>* flipped);
-  template <bool kXMajor>
-  void ClearRun(TileCursor& cursor, int x, int y, int sx, int sy, int d_major, int d_minor,
-                int steps, std::vector<Eigen::Array2i>* flipped);
 
   GridParams params_;
   double resolution_;
