@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace rbpf::mapper {
@@ -84,6 +85,64 @@ TEST(MapIo, OctomapRoundTrip) {
   ASSERT_NE(n, nullptr);
   EXPECT_FALSE(tree.isNodeOccupied(n));
   EXPECT_EQ(tree.search(f.x(), f.y(), 0.5), nullptr);  // above the free floor: unknown
+}
+
+// The reference the exporter's top-down build must equal: every voxel inserted one by one, then
+// octomap's own pruning, encoded the same way.
+std::string OctomapByVoxels(const OccupancyGrid& g, double height_m) {
+  const double res = g.resolution();
+  octomap::OcTree tree(res);
+  const int layers = std::max(2, static_cast<int>(std::lround(height_m / res)));
+  const CellBox box = g.KnownBounds();
+  for (int j = box.min.y(); j <= box.max.y(); ++j)
+    for (int i = box.min.x(); i <= box.max.x(); ++i) {
+      const GridCell& c = g.At(i, j);
+      if (!c.known()) continue;
+      for (int k = 0; k < (c.occupied() ? layers : 2); ++k)
+        tree.updateNode(octomap::point3d(static_cast<float>((i + 0.5) * res),
+                                         static_cast<float>((j + 0.5) * res),
+                                         static_cast<float>((k + 0.5) * res)),
+                        c.occupied(), true);
+    }
+  tree.updateInnerOccupancy();
+  tree.prune();
+  std::ostringstream bytes;
+  tree.writeBinaryConst(bytes);
+  return bytes.str();
+}
+
+TEST(MapIo, OctomapEqualsVoxelByVoxelInsertionAndPruning) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  GridParams p;
+  OccupancyGrid g(p);
+  const std::string path = ::testing::TempDir() + "/v.bt";
+  WriteOctomap(g, 1.0, path);  // empty grid
+  EXPECT_EQ(Slurp(path), OctomapByVoxels(g, 1.0));
+  // Scans from origins on both sides of the key centre, ending on walls, thick blocks (which
+  // prune) and random clutter; some beams end without a hit.
+  for (int s = 0; s < 12; ++s) {
+    const Eigen::Vector2d o(3.0 * u(rng) - 1.0, 3.0 * u(rng) + 0.5);
+    std::vector<Eigen::Vector2d> ends;
+    std::vector<bool> hit;
+    for (int b = 0; b < 90; ++b) {
+      const double a = 2.0 * M_PI * b / 90.0, r = 2.5 + 1.5 * u(rng);
+      ends.emplace_back(o.x() + r * std::cos(a), o.y() + r * std::sin(a));
+      hit.push_back(b % 7 != 0);
+    }
+    g.IntegrateScan(o, ends, hit);
+  }
+  for (int k = 0; k < 8; ++k) {  // 4x4-cell occupied blocks
+    const Eigen::Vector2d c(4.0 * u(rng), 4.0 * u(rng));
+    std::vector<Eigen::Vector2d> ends;
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) ends.push_back(c + Eigen::Vector2d(0.05 * a, 0.05 * b));
+    for (int n = 0; n < 3; ++n) g.IntegrateScan(c, ends, std::vector<bool>(ends.size(), true));
+  }
+  for (double height : {1.0, 0.35, 0.02, 3.2}) {
+    WriteOctomap(g, height, path);
+    EXPECT_EQ(Slurp(path), OctomapByVoxels(g, height)) << height;
+  }
 }
 
 }  // namespace

@@ -62,7 +62,8 @@ Canvas CanvasFrom(const GridImage& image);
 void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const std::string& file);
 
 // The map as an OctoMap octree (.bt, binary): each occupied cell becomes a column of occupied
-// voxels from 0 to `height_m`; each free cell one free voxel at the floor layer.
+// voxels from 0 to `height_m`; each free cell two free voxels at the floor. Built top-down as the
+// pruned tree directly (time and memory of the pruned tree, not of the voxel count).
 void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string& file);
 
 }  // namespace rbpf::mapper
