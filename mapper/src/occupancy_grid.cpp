@@ -8,9 +8,13 @@
 #include "mapper/occupancy_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace rbpf::mapper {
 
@@ -198,7 +202,11 @@ OccupancyGrid::OccupancyGrid(const GridParams& params)
       hit_(QuantizedLogit(params.p_hit)),
       miss_(QuantizedLogit(params.p_miss)),
       min_(QuantizedLogit(params.p_min)),
-      max_(QuantizedLogit(params.p_max)) {}
+      max_(QuantizedLogit(params.p_max)) {
+  if (params.field_radius < 0 || params.field_radius > kMaxFieldRadius)
+    throw std::invalid_argument("OccupancyGrid: field_radius must be in [0, " +
+                                std::to_string(kMaxFieldRadius) + "]");
+}
 
 double OccupancyGrid::Probability(int i, int j) const {
   const double l = At(i, j).log_odds / kLogOddsScale;
@@ -309,23 +317,41 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   EnsureCovers(lo - r, hi + r);
   TileCursor cursor(*this);
   // A cell that became free can raise its neighbours' distances: recompute each cell of its
-  // window from the (final) occupancy, read once from the (4r+1)² patch around it. A cell in the
-  // windows of two freed cells is recomputed twice, to the same value. A cell that became
-  // occupied can only lower them: push the new minimum.
-  std::vector<Eigen::Array2i> occupied;  // offsets from the freed cell
+  // window from the (final) occupancy of the (4r+1)² patch around it, read once into row bit
+  // masks. A cell's distance is the minimum over the window's rows of (the squared distance along
+  // that row to its nearest occupied cell within r) + (the row's offset)², the rows' terms taken
+  // from masks by bit scans. A cell in the windows of two freed cells is recomputed twice, to
+  // the same value. A cell that became occupied can only lower them: push the new minimum.
+  constexpr int kMaxPatch = 4 * kMaxFieldRadius + 1;
+  static_assert(kMaxPatch <= 32, "a patch row fits a 32-bit mask");
+  constexpr int kNone = 1 << 20;  // no occupied cell within r along the row
+  const int patch = 4 * r + 1, span = 2 * r + 1;
+  const std::uint32_t span_mask = (std::uint32_t{1} << span) - 1,
+                      left_mask = (std::uint32_t{2} << r) - 1;
+  std::array<std::array<int, 2 * kMaxFieldRadius + 1>, kMaxPatch> along;
   for (const auto& c : changed) {
     if (cursor.Read(c.x(), c.y()).occupied()) continue;
-    occupied.clear();
-    for (int v = -2 * r; v <= 2 * r; ++v)
-      for (int u = -2 * r; u <= 2 * r; ++u)
-        if (cursor.Read(c.x() + u, c.y() + v).occupied()) occupied.emplace_back(u, v);
+    for (int v = 0; v < patch; ++v) {
+      std::uint32_t m = 0;  // bit u: cell c + (u - 2r, v - 2r) is occupied
+      for (int u = 0; u < patch; ++u)
+        if (cursor.Read(c.x() + u - 2 * r, c.y() + v - 2 * r).occupied())
+          m |= std::uint32_t{1} << u;
+      for (int di = 0; di < span; ++di) {  // column di - r of the window; bit k: offset k - r
+        const std::uint32_t w = (m >> di) & span_mask;
+        int nearest = kNone;
+        if (const std::uint32_t left = w & left_mask) nearest = r - (31 - __builtin_clz(left));
+        if (const std::uint32_t right = w >> r) nearest = std::min(nearest, __builtin_ctz(right));
+        along[static_cast<size_t>(v)][static_cast<size_t>(di)] =
+            nearest == kNone ? kNone : nearest * nearest;
+      }
+    }
     for (int dj = -r; dj <= r; ++dj)
       for (int di = -r; di <= r; ++di) {
         int best = GridCell::kFar;
-        for (const Eigen::Array2i& o : occupied) {
-          const int ei = o.x() - di, ej = o.y() - dj;
-          if (std::abs(ei) <= r && std::abs(ej) <= r) best = std::min(best, ei * ei + ej * ej);
-        }
+        for (int ej = -r; ej <= r; ++ej)
+          best = std::min(
+              best,
+              along[static_cast<size_t>(dj + ej + 2 * r)][static_cast<size_t>(di + r)] + ej * ej);
         const int i = c.x() + di, j = c.y() + dj;
         if (cursor.Read(i, j).dist2() != best) cursor.At(i, j).set_dist2(best);
       }

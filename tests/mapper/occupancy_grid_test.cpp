@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <utility>
 
 namespace rbpf::mapper {
@@ -250,33 +251,41 @@ TEST(OccupancyGrid, TraceLineMatchesBruteForce) {
   }
 }
 
-// The incrementally repaired likelihood field equals a from-scratch computation.
+// The incrementally repaired likelihood field equals a from-scratch computation, for field radii
+// from 0 to the largest (the row-mask repair of freed cells depends on the radius).
 TEST(OccupancyGrid, FieldMatchesBruteForce) {
-  OccupancyGrid g(Params());
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-3.0, 3.0);
-  for (int scan = 0; scan < 40; ++scan) {
-    std::vector<Eigen::Vector2d> ends;
-    std::vector<bool> hits;
-    for (int k = 0; k < 30; ++k) {
-      ends.emplace_back(u(rng), u(rng));
-      hits.push_back(k % 5 != 0);
+  for (int radius : {2, 0, 1, 4, kMaxFieldRadius}) {
+    GridParams params = Params();
+    params.field_radius = radius;
+    OccupancyGrid g(params);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int scan = 0; scan < 40; ++scan) {
+      std::vector<Eigen::Vector2d> ends;
+      std::vector<bool> hits;
+      for (int k = 0; k < 30; ++k) {
+        ends.emplace_back(u(rng), u(rng));
+        hits.push_back(k % 5 != 0);
+      }
+      g.IntegrateScan({u(rng) * 0.2, u(rng) * 0.2}, ends, hits);
     }
-    g.IntegrateScan({u(rng) * 0.2, u(rng) * 0.2}, ends, hits);
+    const int r = g.params().field_radius;
+    const Eigen::Array2i lo = g.WorldToCell({-3.5, -3.5}), hi = g.WorldToCell({3.5, 3.5});
+    int occupied = 0;
+    for (int j = lo.y(); j <= hi.y(); ++j)
+      for (int i = lo.x(); i <= hi.x(); ++i) {
+        int best = GridCell::kFar;
+        for (int dj = -r; dj <= r; ++dj)
+          for (int di = -r; di <= r; ++di)
+            if (g.At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
+        ASSERT_EQ(g.At(i, j).dist2(), best) << i << "," << j << " radius " << radius;
+        occupied += g.At(i, j).occupied();
+      }
+    EXPECT_GT(occupied, 100);
   }
-  const int r = g.params().field_radius;
-  const Eigen::Array2i lo = g.WorldToCell({-3.5, -3.5}), hi = g.WorldToCell({3.5, 3.5});
-  int occupied = 0;
-  for (int j = lo.y(); j <= hi.y(); ++j)
-    for (int i = lo.x(); i <= hi.x(); ++i) {
-      int best = GridCell::kFar;
-      for (int dj = -r; dj <= r; ++dj)
-        for (int di = -r; di <= r; ++di)
-          if (g.At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
-      ASSERT_EQ(g.At(i, j).dist2(), best) << i << "," << j;
-      occupied += g.At(i, j).occupied();
-    }
-  EXPECT_GT(occupied, 100);
+  GridParams too_far = Params();
+  too_far.field_radius = kMaxFieldRadius + 1;
+  EXPECT_THROW(OccupancyGrid{too_far}, std::invalid_argument);
 }
 
 }  // namespace

@@ -75,6 +75,9 @@ struct GridParams {
   double p_hit = 0.7, p_miss = 0.4, p_min = 0.12, p_max = 0.97;
   int field_radius = 2;  // cells; the likelihood field reaches this far (Chebyshev window)
 };
+// The largest field radius: squared distances up to 2r² must fit below GridCell::kFar.
+constexpr int kMaxFieldRadius = 7;
+static_assert(2 * kMaxFieldRadius * kMaxFieldRadius < GridCell::kFar, "distances fit the field");
 
 // A log-odds occupancy grid that grows as needed, stored in fixed-size tiles that copies of the
 // grid share copy-on-write (Grisetti et al. 2007, Sec. V; OctoMap's clamped log-odds update).
