@@ -121,6 +121,12 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       p.estimate = d.mean;
       p.log_weight += d.log_weight_increment;
       fell_back[static_cast<size_t>(i)] = d.fallback;
+      // The scan goes into the map at the drawn pose before resampling (GMapping integrates
+      // after): the copies resampling makes of a particle share the result instead of each
+      // writing the same scan into its own clones of the same tiles, and the update needs one
+      // pass over the particles, not two. A copy's map is the same either way.
+      Integrate(p, scan);
+      p.node = std::make_shared<TrajectoryNode>(p.pose, p.estimate, step_index, p.node);
     });
     stats_.proposals += static_cast<size_t>(n);
     stats_.fallbacks += static_cast<size_t>(std::count(fell_back.begin(), fell_back.end(), 1));
@@ -151,12 +157,6 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       const double m = *std::max_element(lw.begin(), lw.end());
       for (Particle& p : particles_) p.log_weight -= m;
     }
-
-    pool_->ParallelFor(n, [&](int i) {
-      Particle& p = particles_[static_cast<size_t>(i)];
-      Integrate(p, scan);
-      p.node = std::make_shared<TrajectoryNode>(p.pose, p.estimate, step_index, p.node);
-    });
   }
   last_processed_odom_ = scan.odom;
   laser_odometry_at_update_ = laser_odometry_pose;

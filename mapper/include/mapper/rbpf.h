@@ -36,8 +36,10 @@ struct FilterStats {
 
 // Rao-Blackwellized particle filter for grid SLAM (Grisetti, Stachniss, Burgard, IEEE T-RO 2007,
 // Table I): per processed scan, each particle draws its pose from the improved proposal, its
-// weight is multiplied by η; when N_eff < resampleThreshold·N the particles are resampled
-// (low variance); then each particle integrates the scan into its own map.
+// weight is multiplied by η, and it integrates the scan into its own map at that pose (all in
+// one pass over the particles); when N_eff < resampleThreshold·N the particles are resampled
+// (low variance), and the copies of a particle share its map's tiles and trajectory node.
+// (GMapping integrates after resampling; each copy's map is the same either way.)
 // With odometryCorrection, every offered scan is first tracked by LaserOdometry (Hähnel et al.,
 // IROS 2003); each particle's scan-match search then starts from the laser-odometry prediction
 // (so wheel slip between processed scans stays within the matcher's basin), while the motion
