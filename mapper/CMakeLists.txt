@@ -4,6 +4,7 @@ add_library(rbpf_mapper
   src/carmen_log.cpp
   src/distance_transform.cpp
   src/laser_odometry.cpp
+  src/laser_scan.cpp
   src/map_io.cpp
   src/motion_model.cpp
   src/occupancy_grid.cpp

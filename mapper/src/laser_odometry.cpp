@@ -22,7 +22,7 @@ LaserOdometry::LaserOdometry(const MapperOptions& options)
       next_(GridParamsFrom(options)) {}
 
 void LaserOdometry::Insert(const LaserScan& scan) {
-  const Pose2 laser = pose_ * scan.robot_T_laser;
+  const PointTransform laser(pose_ * scan.robot_T_laser);
   std::vector<Eigen::Vector2d> ends;
   const double no_return = NoReturnRange(scan, options_.max_range_m);
   // With surfaceGap > 0, also the surface between neighbouring beams whose endpoints are closer
@@ -33,14 +33,14 @@ void LaserOdometry::Insert(const LaserScan& scan) {
   bool have_prev = false;
   Eigen::Vector2d prev(0.0, 0.0);
   double prev_r = 0.0;
+  const BeamDirections& dir = DirectionsOf(scan);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
     if (r <= 0.0 || r >= no_return || r > options_.max_usable_range_m) {
       have_prev = false;
       continue;
     }
-    const double a = scan.angles_rad[i];
-    const Eigen::Vector2d e = laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    const Eigen::Vector2d e = laser(Eigen::Vector2d(r * dir.cos[i], r * dir.sin[i]));
     if (have_prev && dense > 0.0) {
       const double gap = (e - prev).norm();
       if (gap > options_.delta_m && gap < dense * std::min(r, prev_r)) {
@@ -82,8 +82,9 @@ Pose2 LaserOdometry::Track(const LaserScan& scan) {
   for (size_t k = 0; k < points.size(); k += stride) points[kept++] = points[k];
   points.resize(kept);
   if (matcher_.Evaluate(active_, pose_, points).valid_beams >= options_.proposal.min_beams) {
+    const MotionModel::Density prior(prior_, before, odom_step);
     pose_ = matcher_.Climb(pose_, [&](const Pose2& x) {
-      return matcher_.LogLikelihood(active_, x, points) + prior_.LogDensity(before, odom_step, x);
+      return matcher_.LogLikelihood(active_, x, points) + prior(x);
     });
   }
   Insert(scan);

@@ -24,11 +24,23 @@ Pose2 MotionModel::Sample(const Pose2& prev, const Pose2& u, std::mt19937_64& rn
 }
 
 double MotionModel::LogDensity(const Pose2& prev, const Pose2& u, const Pose2& x) const {
-  const Eigen::Vector3d s = Sigmas(u);
-  const Pose2 d = Between(prev, x);
-  const Eigen::Vector3d r((d.x - u.x) / s.x(), (d.y - u.y) / s.y(),
-                          NormalizeAngle(d.theta - u.theta) / s.z());
-  return -0.5 * r.squaredNorm() - std::log(s.prod()) - 1.5 * std::log(2.0 * M_PI);
+  return Density(*this, prev, u)(x);
+}
+
+MotionModel::Density::Density(const MotionModel& model, const Pose2& prev, const Pose2& u)
+    : u_(u),
+      prev_inverse_(prev.inverse()),
+      from_prev_(prev_inverse_),
+      sigmas_(model.Sigmas(u)),
+      log_sigmas_(std::log(sigmas_.prod())) {}
+
+double MotionModel::Density::operator()(const Pose2& x) const {
+  // d = Between(prev, x) = prev⁻¹ ⊕ x, with the same arithmetic as Pose2's.
+  const Eigen::Vector2d dp = from_prev_(x.translation());
+  const double d_theta = NormalizeAngle(prev_inverse_.theta + x.theta);
+  const Eigen::Vector3d r((dp.x() - u_.x) / sigmas_.x(), (dp.y() - u_.y) / sigmas_.y(),
+                          NormalizeAngle(d_theta - u_.theta) / sigmas_.z());
+  return -0.5 * r.squaredNorm() - log_sigmas_ - 1.5 * std::log(2.0 * M_PI);
 }
 
 }  // namespace rbpf::mapper

@@ -105,12 +105,13 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   // weighted by modePrior. The latter holds the odometry where the scan is degenerate (a corridor
   // seen lengthwise) and cuts the simulated routes' ATE 1.3-6.5x; on the real logs, whose odometry
   // is biased, it loses FR079's loops (README, "Exploration"), hence off by default.
+  const MotionModel::Density prior(motion_, prev, odom_increment);
   MatchScore at_mode;
   Pose2 mode;
   if (options_.proposal.mode_prior > 0.0) {
     mode = matcher_.Climb(predicted, [&](const Pose2& x) {
       return matcher_.LogLikelihood(map, x, points) / options_.ogain +
-             options_.proposal.mode_prior * motion_.LogDensity(prev, odom_increment, x);
+             options_.proposal.mode_prior * prior(x);
     });
     at_mode = matcher_.Evaluate(map, mode, points);
   } else {
@@ -132,7 +133,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
     const double l = matcher_.LogLikelihood(map, xj, points);
     lmin = std::min(lmin, l);
     lmax = std::max(lmax, l);
-    log_tau[j] = l / options_.ogain + motion_.LogDensity(prev, odom_increment, xj);
+    log_tau[j] = l / options_.ogain + prior(xj);
   }
   if (lmax - lmin < 1e-9) return Fallback(map, prev, odom_increment, points, rng);
 

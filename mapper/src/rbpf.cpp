@@ -83,13 +83,13 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
   local_hit_.clear();
   const double no_return = NoReturnRange(scan, options_.max_range_m);
   const double clear_len = std::min(options_.max_usable_range_m, no_return);
+  const BeamDirections& dir = DirectionsOf(scan);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
     if (r <= 0.0) continue;
     const bool hit = r < no_return && r <= options_.max_usable_range_m;
     const double len = hit ? r : clear_len;
-    const double a = scan.angles_rad[i];
-    local_ends_.emplace_back(len * std::cos(a), len * std::sin(a));
+    local_ends_.emplace_back(len * dir.cos[i], len * dir.sin[i]);
     local_hit_.push_back(hit);
   }
 

@@ -50,12 +50,12 @@ std::vector<Eigen::Vector2f> ScanMatcher::MatchPoints(const LaserScan& scan, int
   double cutoff = std::min(options_.max_usable_range_m, NoReturnRange(scan, options_.max_range_m));
   if (scan.max_range_m > 0.0 && scan.max_range_m - options_.range_margin_m < cutoff)
     cutoff = scan.max_range_m - options_.range_margin_m;
+  const BeamDirections& dir = DirectionsOf(scan);
+  const PointTransform robot_T_laser(scan.robot_T_laser);
   for (size_t i = 0; i < scan.ranges_m.size(); i += stride) {
     const double r = scan.ranges_m[i];
     if (r >= cutoff || r <= 0.0) continue;
-    const double a = scan.angles_rad[i];
-    const Eigen::Vector2d p =
-        scan.robot_T_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    const Eigen::Vector2d p = robot_T_laser(Eigen::Vector2d(r * dir.cos[i], r * dir.sin[i]));
     pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
   }
   return pts;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -118,6 +119,21 @@ TEST(CarmenLog, StreamCountsBadLinesOrThrowsInStrictMode) {
   EXPECT_TRUE(strict.Next());
   EXPECT_THROW(strict.Next(), InputError);
   EXPECT_THROW(CarmenReader("/nonexistent.clf", {}), InputError);
+}
+
+// DirectionsOf keeps the last angles' cosines and sines, and recomputes them for other angles.
+TEST(LaserScan, DirectionsFollowTheAngles) {
+  LaserScan a, b;
+  a.angles_rad = {-1.5f, 0.0f, 0.25f};
+  b.angles_rad = {0.5f, 1.0f};
+  for (const LaserScan* scan : {&a, &b, &b, &a}) {
+    const BeamDirections& d = DirectionsOf(*scan);
+    ASSERT_EQ(d.cos.size(), scan->angles_rad.size());
+    for (size_t i = 0; i < d.cos.size(); ++i) {
+      EXPECT_EQ(d.cos[i], std::cos(static_cast<double>(scan->angles_rad[i])));
+      EXPECT_EQ(d.sin[i], std::sin(static_cast<double>(scan->angles_rad[i])));
+    }
+  }
 }
 
 }  // namespace

@@ -55,5 +55,24 @@ TEST(MotionModel, LogDensityIsTheGaussian) {
   EXPECT_NEAR(m.LogDensity(prev, u, off), peak - 0.5, 1e-9);
 }
 
+// The density bound to (prev, u) gives LogDensity's values bit for bit, which are the Gaussian
+// of the increment Between(prev, x) written out; and PointTransform maps points as Pose2 does.
+TEST(MotionModel, BoundDensityEqualsTheIncrementForm) {
+  const MotionModel m(0.1, 0.1, 0.2, 0.2);
+  const Pose2 prev{1.0, 2.0, 3.1}, u{0.3, -0.05, 0.2};
+  const MotionModel::Density density(m, prev, u);
+  const Eigen::Vector3d s = m.Sigmas(u);
+  for (const Pose2& x : {Pose2{1.2, 2.1, -3.1}, Pose2{0.7, 1.8, 2.9}, Pose2{1.0, 2.0, 3.1}}) {
+    const Pose2 d = Between(prev, x);
+    const Eigen::Vector3d r((d.x - u.x) / s.x(), (d.y - u.y) / s.y(),
+                            NormalizeAngle(d.theta - u.theta) / s.z());
+    const double expected = -0.5 * r.squaredNorm() - std::log(s.prod()) - 1.5 * std::log(2 * M_PI);
+    EXPECT_EQ(density(x), expected);
+    EXPECT_EQ(m.LogDensity(prev, u, x), expected);
+    const Eigen::Vector2d p(x.x, x.theta);
+    EXPECT_EQ(PointTransform(prev)(p), prev * p);
+  }
+}
+
 }  // namespace
 }  // namespace rbpf::mapper

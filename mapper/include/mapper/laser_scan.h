@@ -22,6 +22,15 @@ struct LaserScan {
 
 // Readings at or beyond this are "no return": the configured maxRange, lowered to the sensor's
 // own maximum range when the log states it (ROBOTLASER1, PARAM robot_front_laser_max).
+// The cosine and sine of each beam angle of `scan` (std::cos/std::sin of the angle as a double).
+// Consecutive scans of one laser share their angles, so each thread keeps the last angles it was
+// asked for and their directions: the reference stays valid until this thread's next call.
+struct BeamDirections {
+  std::vector<float> angles_rad;
+  std::vector<double> cos, sin;
+};
+const BeamDirections& DirectionsOf(const LaserScan& scan);
+
 inline double NoReturnRange(const LaserScan& scan, double max_range_m) {
   return scan.max_range_m > 0.0 && scan.max_range_m < max_range_m ? scan.max_range_m : max_range_m;
 }

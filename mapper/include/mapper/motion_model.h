@@ -42,6 +42,20 @@ class MotionModel {
   // log p(x | prev, u) of the model above (a Gaussian in the increment coordinates).
   double LogDensity(const Pose2& prev, const Pose2& u, const Pose2& x) const;
 
+  // log p(x | prev, u) for many x with prev and u fixed (a climb, the proposal's samples): the
+  // values of LogDensity, with what depends on prev and u alone computed once.
+  class Density {
+   public:
+    Density(const MotionModel& model, const Pose2& prev, const Pose2& u);
+    double operator()(const Pose2& x) const;
+
+   private:
+    Pose2 u_, prev_inverse_;
+    PointTransform from_prev_;  // x's position in prev's frame: Between(prev, x)
+    Eigen::Vector3d sigmas_;
+    double log_sigmas_;
+  };
+
  private:
   double srr_, srt_, str_, stt_;
   double min_xy_, min_theta_;

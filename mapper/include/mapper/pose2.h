@@ -36,6 +36,17 @@ struct Pose2 {
   }
 };
 
+// A pose's transform of points with its cosine and sine computed once, for mapping many points:
+// the same arithmetic as Pose2::operator*(const Eigen::Vector2d&).
+struct PointTransform {
+  explicit PointTransform(const Pose2& pose)
+      : x(pose.x), y(pose.y), c(std::cos(pose.theta)), s(std::sin(pose.theta)) {}
+  Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
+    return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
+  }
+  double x, y, c, s;
+};
+
 // a⁻¹ ⊕ b: the pose of b expressed in a's frame.
 inline Pose2 Between(const Pose2& a, const Pose2& b) { return a.inverse() * b; }
 
