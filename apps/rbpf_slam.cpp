@@ -1,4 +1,6 @@
 // rbpf-slam: runs the RBPF mapper over a CARMEN log and writes map, trajectory and figures.
+#include <malloc.h>
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -121,6 +123,10 @@ int Run(int argc, char** argv) {
   const std::size_t distinct_tiles = slam.DistinctTiles();
   const mapper::Particle best = slam.best();
   slam_ptr.reset();
+  // Hand the particles' freed tiles back to the system: they were allocated by every filter
+  // thread, so the arenas of the other threads would keep them while the exports below, on this
+  // thread, allocate anew (Intel seed 1: 97 MB peak with the exports instead of 105 MB).
+  malloc_trim(0);
   const auto path = mapper::PathTo(best.node.get());
   std::vector<Pose2> by_step(path.size());
   const bool mean = options.trajectory_estimate == mapper::TrajectoryEstimate::kMean;
