@@ -17,7 +17,8 @@ target_include_directories(mapper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mapper_tests PRIVATE
   RBPF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   RBPF_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(mapper_tests PRIVATE rbpf::mapper rbpf_warnings octomap::octomap GTest::gmock GTest::gtest_main)
+target_link_libraries(mapper_tests PRIVATE rbpf::mapper rbpf_warnings octomap::octomap PNG::PNG GTest::gmock
+  GTest::gtest_main)
 gtest_discover_tests(mapper_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 add_executable(sim_tests

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -77,7 +78,43 @@ void PngWrite(png_structp png, png_bytep data, png_size_t length) {
 }
 void PngFlush(png_structp) {}
 
-std::string EncodePngRgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
+// The image's colours as a palette and one index per pixel, if it has at most 256 colours (maps,
+// and frames drawn in a few colours); false otherwise. An open-addressing table of 24-bit keys.
+bool Palettize(const std::vector<std::uint8_t>& rgb, std::vector<png_color>* palette,
+               std::vector<std::uint8_t>* index) {
+  constexpr std::uint32_t kEmpty = 0xffffffffu;
+  constexpr int kSlotBits = 10;  // 1024 slots for at most 256 keys
+  std::array<std::uint32_t, 1 << kSlotBits> keys;
+  std::array<std::uint8_t, 1 << kSlotBits> values{};
+  keys.fill(kEmpty);
+  palette->clear();
+  index->resize(rgb.size() / 3);
+  std::uint32_t last = kEmpty;
+  std::uint8_t last_value = 0;
+  for (size_t k = 0; k < index->size(); ++k) {
+    const std::uint32_t key =
+        (std::uint32_t{rgb[3 * k]} << 16) | (std::uint32_t{rgb[3 * k + 1]} << 8) | rgb[3 * k + 2];
+    if (key != last) {
+      std::uint32_t slot = (key * 2654435761u) >> (32 - kSlotBits);
+      while (keys[slot] != key && keys[slot] != kEmpty) slot = (slot + 1) & ((1u << kSlotBits) - 1);
+      if (keys[slot] == kEmpty) {
+        if (palette->size() == 256) return false;
+        keys[slot] = key;
+        values[slot] = static_cast<std::uint8_t>(palette->size());
+        palette->push_back({rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2]});
+      }
+      last = key;
+      last_value = values[slot];
+    }
+    (*index)[k] = last_value;
+  }
+  return true;
+}
+
+// Rows of `stride` bytes as a PNG of the given colour type (libpng's setjmp error handling: no
+// local of this function changes after setjmp).
+std::string EncodeRows(int w, int h, int colour_type, const std::vector<png_color>& palette,
+                       const std::vector<std::uint8_t>& rows, size_t stride) {
   std::string out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -88,16 +125,25 @@ std::string EncodePngRgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
   }
   png_set_write_fn(png, &out, PngWrite, PngFlush);
   png_set_compression_level(png, 3);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, colour_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (!palette.empty()) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
   png_write_info(png, info);
   for (int y = 0; y < h; ++y)
-    png_write_row(png,
-                  const_cast<png_bytep>(&rgb[static_cast<size_t>(y) * static_cast<size_t>(w) * 3]));
+    png_write_row(png, const_cast<png_bytep>(&rows[static_cast<size_t>(y) * stride]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
+}
+
+// An RGB image as PNG: 8-bit palette when it has at most 256 colours (a third of the bytes to
+// filter and compress), RGB otherwise. Either decodes to the same pixels.
+std::string EncodePngRgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
+  std::vector<png_color> palette;
+  std::vector<std::uint8_t> index;
+  if (Palettize(rgb, &palette, &index))
+    return EncodeRows(w, h, PNG_COLOR_TYPE_PALETTE, palette, index, static_cast<size_t>(w));
+  return EncodeRows(w, h, PNG_COLOR_TYPE_RGB, {}, rgb, static_cast<size_t>(w) * 3);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
+#include <png.h>
 
 #include <filesystem>
 #include <fstream>
@@ -65,6 +66,45 @@ TEST(MapIo, PngHasSignature) {
   const std::string png = Slurp(path);
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+// The RGB pixels a PNG decodes to (libpng's simplified reader).
+std::vector<std::uint8_t> DecodePngRgb(const std::string& bytes, int* w, int* h) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  EXPECT_TRUE(png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()));
+  image.format = PNG_FORMAT_RGB;
+  std::vector<std::uint8_t> rgb(PNG_IMAGE_SIZE(image));
+  EXPECT_TRUE(png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr));
+  *w = static_cast<int>(image.width);
+  *h = static_cast<int>(image.height);
+  return rgb;
+}
+
+// A canvas of a few colours is written with a palette, one of many colours as RGB; both decode
+// to the canvas's pixels.
+TEST(MapIo, PngDecodesToTheCanvasPixels) {
+  for (int colours : {5, 256, 257, 4000}) {
+    Canvas c(37, 23, 0.0, 0.0, 1.0);
+    std::vector<std::uint8_t> expected(37 * 23 * 3, 255);
+    for (int k = 0; k < 37 * 23; ++k) {
+      const int v = (k * 7919) % colours;  // colour number v
+      const Rgb rgb{static_cast<std::uint8_t>(v % 16 * 16),
+                    static_cast<std::uint8_t>(v / 16 % 16 * 16),
+                    static_cast<std::uint8_t>(v / 256 * 16)};
+      c.SetPixel(k % 37, k / 37, rgb);
+      expected[3 * static_cast<size_t>(k)] = rgb.r;
+      expected[3 * static_cast<size_t>(k) + 1] = rgb.g;
+      expected[3 * static_cast<size_t>(k) + 2] = rgb.b;
+    }
+    const std::string png = c.EncodePng();
+    int w = 0, h = 0;
+    EXPECT_EQ(DecodePngRgb(png, &w, &h), expected) << colours;
+    EXPECT_EQ(w, 37);
+    EXPECT_EQ(h, 23);
+    const std::uint8_t colour_type = static_cast<std::uint8_t>(png[25]);  // IHDR's colour type
+    EXPECT_EQ(colour_type, colours <= 256 ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGB) << colours;
+  }
 }
 
 TEST(MapIo, OctomapRoundTrip) {
