@@ -67,11 +67,13 @@ void CellOverlay::SetWindow(const mapper::CellBox& box) {
   Clear();
   ww_ = wh_ = 0;
   if (box.empty()) return;
-  const std::int64_t w = std::int64_t{box.max.x()} - box.min.x() + 1;
-  const std::int64_t h = std::int64_t{box.max.y()} - box.min.y() + 1;
+  // The box widened to whole map tiles (the dense cells are stored tile by tile).
+  const int x0 = box.min.x() & ~mapper::kTileMask, y0 = box.min.y() & ~mapper::kTileMask;
+  const std::int64_t w = (std::int64_t{box.max.x()} | mapper::kTileMask) - x0 + 1;
+  const std::int64_t h = (std::int64_t{box.max.y()} | mapper::kTileMask) - y0 + 1;
   if (w * h > (std::int64_t{1} << 23)) return;
-  wx0_ = box.min.x();
-  wy0_ = box.min.y();
+  wx0_ = x0;
+  wy0_ = y0;
   ww_ = static_cast<int>(w);
   wh_ = static_cast<int>(h);
   if (dense_.size() < static_cast<size_t>(w * h))
@@ -130,6 +132,9 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
   const double lh = base.hit_step() * s, lm = base.miss_step() * s;
   const double lmin = base.min_log_odds() * s, lmax = base.max_log_odds() * s;
   double sum = 0.0;
+  // Touched cells come mostly beam by beam: the last tile looked up is kept.
+  int tile_i = std::numeric_limits<int>::min(), tile_j = 0;
+  const mapper::Tile* tile = nullptr;
   for (const Touched& e : order_) {
     const int i = e.i, j = e.j;
     float hits, misses;
@@ -142,7 +147,12 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
       hits = slot.hits;
       misses = slot.misses;
     }
-    const std::int8_t stored = base.At(i, j).log_odds;
+    if ((i >> mapper::kTileBits) != tile_i || (j >> mapper::kTileBits) != tile_j) {
+      tile_i = i >> mapper::kTileBits;
+      tile_j = j >> mapper::kTileBits;
+      tile = base.TileAt(i, j);
+    }
+    const std::int8_t stored = (tile ? tile->At(i, j) : mapper::OccupancyGrid::kUnknown).log_odds;
     const double l0 = stored / mapper::kLogOddsScale;
     const double l1 = std::clamp(l0 + hits * lh + misses * lm, lmin, lmax);
     sum += kEntropy.of_cell[static_cast<size_t>(stored + 128)] - kEntropy.Of(l1);
@@ -229,12 +239,22 @@ long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& p
   // bound they push it to stays there, its entropy unchanged, so it is not stored.
   const int at_min = map.min_log_odds(), at_max = map.max_log_odds();
   long cells = 0;
-  for (const Pose2& pose : poses)
-    for (double a : angles) {
+  // Poses along one straight piece of a path share their heading: the beams' directions of the
+  // last heading are kept (the same values as computing them again).
+  std::vector<double> dir_cos(angles.size()), dir_sin(angles.size());
+  double last_theta = std::numeric_limits<double>::quiet_NaN();
+  for (const Pose2& pose : poses) {
+    if (!(pose.theta == last_theta)) {
+      last_theta = pose.theta;
+      for (size_t b = 0; b < angles.size(); ++b) {
+        dir_cos[b] = std::cos(pose.theta + angles[b]);
+        dir_sin[b] = std::sin(pose.theta + angles[b]);
+      }
+    }
+    for (size_t b = 0; b < angles.size(); ++b) {
       float survive = 1.0f;
-      cells += TraceBeam(map, pose.x / res, pose.y / res, std::cos(pose.theta + a),
-                         std::sin(pose.theta + a), sensor.max_range_m / res,
-                         [&](int i, int j, const mapper::GridCell& c) {
+      cells += TraceBeam(map, pose.x / res, pose.y / res, dir_cos[b], dir_sin[b],
+                         sensor.max_range_m / res, [&](int i, int j, const mapper::GridCell& c) {
                            if (c.known()) {
                              if (c.occupied()) {
                                if (c.log_odds != at_max) overlay->Add(i, j, survive, 0.0f);
@@ -248,6 +268,7 @@ long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& p
                            return survive >= 0.02f;
                          });
     }
+  }
   return cells;
 }
 
