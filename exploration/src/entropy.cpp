@@ -85,15 +85,28 @@ double MapEntropyBitsPerM2(double bits, const mapper::CellBox& region, double re
   return area > 0.0 ? bits / area : 0.0;
 }
 
+PoseCloud::PoseCloud(std::vector<mapper::Pose2> cloud) : poses(std::move(cloud)) {
+  for (const mapper::Pose2& p : poses) {
+    sin.push_back(std::sin(p.theta));
+    cos.push_back(std::cos(p.theta));
+  }
+}
+
 Eigen::Matrix3d PoseCovariance(const std::vector<mapper::Pose2>& poses,
                                const std::vector<double>& weights, const PoseEntropyFloor& floor) {
+  return PoseCovariance(PoseCloud(poses), weights, floor);
+}
+
+Eigen::Matrix3d PoseCovariance(const PoseCloud& cloud, const std::vector<double>& weights,
+                               const PoseEntropyFloor& floor) {
+  const std::vector<mapper::Pose2>& poses = cloud.poses;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   double s = 0.0, c = 0.0;
   for (size_t i = 0; i < poses.size(); ++i) {
     mean.x() += weights[i] * poses[i].x;
     mean.y() += weights[i] * poses[i].y;
-    s += weights[i] * std::sin(poses[i].theta);
-    c += weights[i] * std::cos(poses[i].theta);
+    s += weights[i] * cloud.sin[i];
+    c += weights[i] * cloud.cos[i];
   }
   mean.z() = std::atan2(s, c);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
@@ -176,6 +189,11 @@ std::vector<std::vector<mapper::Pose2>> PoseCloudsAtSteps(
 
 double MeanPoseEntropyBits(const std::vector<std::vector<mapper::Pose2>>& clouds,
                            const std::vector<double>& weights, const PoseEntropyFloor& floor) {
+  return MeanPoseEntropyBits(std::vector<PoseCloud>(clouds.begin(), clouds.end()), weights, floor);
+}
+
+double MeanPoseEntropyBits(const std::vector<PoseCloud>& clouds, const std::vector<double>& weights,
+                           const PoseEntropyFloor& floor) {
   if (clouds.empty()) return 0.0;
   double sum = 0.0;
   for (const auto& at : clouds) sum += GaussianEntropyBits(PoseCovariance(at, weights, floor));

@@ -67,13 +67,11 @@ void CellOverlay::SetWindow(const mapper::CellBox& box) {
   Clear();
   ww_ = wh_ = 0;
   if (box.empty()) return;
-  // The box widened to whole map tiles (the dense cells are stored tile by tile).
-  const int x0 = box.min.x() & ~mapper::kTileMask, y0 = box.min.y() & ~mapper::kTileMask;
-  const std::int64_t w = (std::int64_t{box.max.x()} | mapper::kTileMask) - x0 + 1;
-  const std::int64_t h = (std::int64_t{box.max.y()} | mapper::kTileMask) - y0 + 1;
+  const std::int64_t w = std::int64_t{box.max.x()} - box.min.x() + 1;
+  const std::int64_t h = std::int64_t{box.max.y()} - box.min.y() + 1;
   if (w * h > (std::int64_t{1} << 23)) return;
-  wx0_ = x0;
-  wy0_ = y0;
+  wx0_ = box.min.x();
+  wy0_ = box.min.y();
   ww_ = static_cast<int>(w);
   wh_ = static_cast<int>(h);
   if (dense_.size() < static_cast<size_t>(w * h))
@@ -214,12 +212,12 @@ std::vector<Eigen::Vector2f> SimulatedHits(const mapper::OccupancyGrid& map, con
                                            const std::vector<double>& angles, double max_range) {
   const double res = map.resolution();
   std::vector<Eigen::Vector2f> pts;
-  const Pose2 inv = pose.inverse();
+  const mapper::PointTransform inv(pose.inverse());
   for (double a : angles) {
     TraceBeam(map, pose.x / res, pose.y / res, std::cos(pose.theta + a), std::sin(pose.theta + a),
               max_range / res, [&](int i, int j, const mapper::GridCell& c) {
                 if (!(c.known() && c.occupied())) return true;
-                const Eigen::Vector2d p = inv * map.CellCenter({i, j});
+                const Eigen::Vector2d p = inv(map.CellCenter({i, j}));
                 pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
                 return false;
               });
@@ -324,7 +322,8 @@ TrajectoryGain::TrajectoryGain(const std::vector<ParticleView>& subset, const Po
     leaves.push_back(p.node);
     frames_.push_back(p.pose * planned_on.inverse());
   }
-  clouds_ = PoseCloudsAtSteps(leaves, options.trajectory_steps);
+  for (auto& cloud : PoseCloudsAtSteps(leaves, options.trajectory_steps))
+    clouds_.emplace_back(std::move(cloud));
   before_ = MeanPoseEntropyBits(clouds_, weights_, PoseEntropyFloor{});
 }
 

@@ -41,6 +41,15 @@ struct PoseEntropyFloor {
 // (-pi, pi]. The floor's variances are added to the diagonal.
 Eigen::Matrix3d PoseCovariance(const std::vector<mapper::Pose2>& poses,
                                const std::vector<double>& weights, const PoseEntropyFloor& floor);
+// A pose cloud with the sine and cosine of each heading computed once, for fits under many
+// weightings (the same values as PoseCovariance of its poses).
+struct PoseCloud {
+  explicit PoseCloud(std::vector<mapper::Pose2> cloud);
+  std::vector<mapper::Pose2> poses;
+  std::vector<double> sin, cos;
+};
+Eigen::Matrix3d PoseCovariance(const PoseCloud& cloud, const std::vector<double>& weights,
+                               const PoseEntropyFloor& floor);
 
 // Differential entropy of a 3-D Gaussian, 0.5 log2((2 pi e)^3 det cov), in bits (negative for a
 // cloud tighter than about 0.24 m / rad per axis).
@@ -64,6 +73,8 @@ std::vector<std::vector<mapper::Pose2>> PoseCloudsAtSteps(
 // ... and the mean over those steps of the entropy of the weighted Gaussian fit.
 double MeanPoseEntropyBits(const std::vector<std::vector<mapper::Pose2>>& clouds,
                            const std::vector<double>& weights, const PoseEntropyFloor& floor);
+double MeanPoseEntropyBits(const std::vector<PoseCloud>& clouds, const std::vector<double>& weights,
+                           const PoseEntropyFloor& floor);
 
 // What exploration sees of the filter: per particle its map, normalized weight, newest pose and
 // newest trajectory node (its whole path through the shared tree).

@@ -52,11 +52,7 @@ class CellOverlay {
   void Add(int i, int j, float hits, float misses) {
     const std::int64_t di = std::int64_t{i} - wx0_, dj = std::int64_t{j} - wy0_;
     if (di >= 0 && dj >= 0 && di < ww_ && dj < wh_) {
-      // Blocks of 16 x 16 cells, aligned with the map's tiles: a beam's cells stay in few pages.
-      const std::int64_t d =
-          (((dj >> mapper::kTileBits) * (ww_ >> mapper::kTileBits) + (di >> mapper::kTileBits))
-           << (2 * mapper::kTileBits)) |
-          ((dj & mapper::kTileMask) << mapper::kTileBits) | (di & mapper::kTileMask);
+      const std::int64_t d = dj * ww_ + di;
       DenseCell& c = dense_[static_cast<size_t>(d)];
       if (c.stamp != stamp_) {
         c = {stamp_, 0.0f, 0.0f};
@@ -89,7 +85,7 @@ class CellOverlay {
   std::uint64_t mask_;
   size_t hashed_ = 0;  // slots in use
   std::vector<DenseCell> dense_;
-  int wx0_ = 0, wy0_ = 0, ww_ = 0, wh_ = 0;  // window in cells, whole tiles
+  int wx0_ = 0, wy0_ = 0, ww_ = 0, wh_ = 0;
   std::uint32_t stamp_ = 1;
   // Touched cells in first-touch order, each with its dense index (>= 0) or ~slot (< 0).
   struct Touched {
@@ -180,7 +176,7 @@ class TrajectoryGain {
   std::vector<ParticleView> subset_;
   std::vector<double> weights_, angles_;
   std::vector<Pose2> frames_;
-  std::vector<std::vector<Pose2>> clouds_;
+  std::vector<PoseCloud> clouds_;
   double before_ = 0.0, max_range_m_, ogain_;
   mapper::ScanMatcher matcher_;
 };
