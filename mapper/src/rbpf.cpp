@@ -128,6 +128,8 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       Integrate(p, scan);
       p.node = std::make_shared<TrajectoryNode>(p.pose, p.estimate, step_index, p.node);
     });
+    // Every particle has integrated and none has died yet: the update's peak of live tiles.
+    stats_.peak_live_tiles = std::max(stats_.peak_live_tiles, Tile::live.load());
     stats_.proposals += static_cast<size_t>(n);
     stats_.fallbacks += static_cast<size_t>(std::count(fell_back.begin(), fell_back.end(), 1));
 
