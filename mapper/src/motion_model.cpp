@@ -35,7 +35,7 @@ MotionModel::Density::Density(const MotionModel& model, const Pose2& prev, const
       log_sigmas_(std::log(sigmas_.prod())) {}
 
 double MotionModel::Density::operator()(const Pose2& x) const {
-  // d = Between(prev, x) = prev⁻¹ ⊕ x, with the same arithmetic as Pose2's.
+  // d = Between(prev, x) = prev⁻¹ ⊕ x, as Pose2's product computes it (through PointTransform).
   const Eigen::Vector2d dp = from_prev_(x.translation());
   const double d_theta = NormalizeAngle(prev_inverse_.theta + x.theta);
   const Eigen::Vector3d r((dp.x() - u_.x) / sigmas_.x(), (dp.y() - u_.y) / sigmas_.y(),

@@ -20,8 +20,6 @@ struct LaserScan {
   std::size_t line = 0;           // line number in the log (1-based), 0 if not from a file
 };
 
-// Readings at or beyond this are "no return": the configured maxRange, lowered to the sensor's
-// own maximum range when the log states it (ROBOTLASER1, PARAM robot_front_laser_max).
 // The cosine and sine of each beam angle of `scan` (std::cos/std::sin of the angle as a double).
 // Consecutive scans of one laser share their angles, so each thread keeps the last angles it was
 // asked for and their directions: the reference stays valid until this thread's next call.
@@ -31,6 +29,8 @@ struct BeamDirections {
 };
 const BeamDirections& DirectionsOf(const LaserScan& scan);
 
+// Readings at or beyond this are "no return": the configured maxRange, lowered to the sensor's
+// own maximum range when the log states it (ROBOTLASER1, PARAM robot_front_laser_max).
 inline double NoReturnRange(const LaserScan& scan, double max_range_m) {
   return scan.max_range_m > 0.0 && scan.max_range_m < max_range_m ? scan.max_range_m : max_range_m;
 }

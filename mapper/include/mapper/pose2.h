@@ -21,23 +21,16 @@ struct Pose2 {
   Eigen::Vector2d translation() const { return {x, y}; }
 
   // this ⊕ other: `other` expressed in this pose's frame, returned in the parent frame.
-  Pose2 operator*(const Pose2& other) const {
-    const double c = std::cos(theta), s = std::sin(theta);
-    return {x + c * other.x - s * other.y, y + s * other.x + c * other.y,
-            NormalizeAngle(theta + other.theta)};
-  }
-  Eigen::Vector2d operator*(const Eigen::Vector2d& p) const {
-    const double c = std::cos(theta), s = std::sin(theta);
-    return {x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()};
-  }
+  Pose2 operator*(const Pose2& other) const;
+  Eigen::Vector2d operator*(const Eigen::Vector2d& p) const;
   Pose2 inverse() const {
     const double c = std::cos(theta), s = std::sin(theta);
     return {-c * x - s * y, s * x - c * y, NormalizeAngle(-theta)};
   }
 };
 
-// A pose's transform of points with its cosine and sine computed once, for mapping many points:
-// the same arithmetic as Pose2::operator*(const Eigen::Vector2d&).
+// A pose's transform of points with its cosine and sine computed once, for mapping many points.
+// Pose2's products are defined through it, so both give the same values.
 struct PointTransform {
   explicit PointTransform(const Pose2& pose)
       : x(pose.x), y(pose.y), c(std::cos(pose.theta)), s(std::sin(pose.theta)) {}
@@ -46,6 +39,14 @@ struct PointTransform {
   }
   double x, y, c, s;
 };
+
+inline Eigen::Vector2d Pose2::operator*(const Eigen::Vector2d& p) const {
+  return PointTransform(*this)(p);
+}
+inline Pose2 Pose2::operator*(const Pose2& other) const {
+  const Eigen::Vector2d t = PointTransform(*this)(other.translation());
+  return {t.x(), t.y(), NormalizeAngle(theta + other.theta)};
+}
 
 // a⁻¹ ⊕ b: the pose of b expressed in a's frame.
 inline Pose2 Between(const Pose2& a, const Pose2& b) { return a.inverse() * b; }
