@@ -125,7 +125,8 @@ int Run(int argc, char** argv) {
   slam_ptr.reset();
   // Hand the particles' freed tiles back to the system: they were allocated by every filter
   // thread, so the arenas of the other threads would keep them while the exports below, on this
-  // thread, allocate anew (Intel seed 1: 97 MB peak with the exports instead of 105 MB).
+  // thread, allocate anew (Intel seeds 1-3: the run's peak is the filter's, 31-37 MB, instead
+  // of 47-51 MB).
   malloc_trim(0);
   const auto path = mapper::PathTo(best.node.get());
   std::vector<Pose2> by_step(path.size());

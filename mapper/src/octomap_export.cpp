@@ -1,18 +1,13 @@
-// Adapter to OctoMap (Hornung et al., "OctoMap: an efficient probabilistic 3D mapping framework
-// based on octrees", Autonomous Robots 2013): the only file that includes it.
-#include <fcntl.h>
-#include <octomap/OcTree.h>
-#include <unistd.h>
-
+// The map in OctoMap's binary octree format (Hornung et al., "OctoMap: an efficient probabilistic
+// 3D mapping framework based on octrees", Autonomous Robots 2013), for 3-D consumers.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
-#include "mapper/error.h"
 #include "mapper/map_io.h"
 
 namespace rbpf::mapper {
@@ -88,66 +83,77 @@ class BlockPyramid {
   std::vector<Level> levels_;
 };
 
-// Builds the pruned octree of the extruded map top-down: a node whose cube is all occupied or
-// all free becomes a leaf, a cube with no known voxel gets no node, any other is split. This is
-// the tree that inserting every voxel and then pruning gives (tests/mapper/map_io_test.cpp
-// checks the bytes against that), in time and memory proportional to the pruned tree instead of
-// the voxel count. A subclass only for access to the root; its type stays "OcTree".
-class ExtrudedOcTree : public octomap::OcTree {
+// Encodes the pruned octree of the extruded map top-down, straight into OctoMap's binary (.bt)
+// stream: a node whose cube is all occupied or all free is a leaf, a cube with no known voxel has
+// no node, any other is split. This is the tree that inserting every voxel into an octomap::OcTree
+// and pruning it gives, and the bytes are those of its writeBinary (tests/mapper/map_io_test.cpp
+// compares them, and reads the file back with OctoMap). Encoding without building the tree keeps
+// the export's memory at the pyramid and the output bytes: OctoMap's own writer needs the whole
+// tree in memory (Intel's map: 1.57 M nodes, about 60 MB), more than the filter itself.
+//
+// The stream (OccupancyOcTreeBase::writeBinaryNode): per inner node, depth first, two bytes of
+// two bits per child (children 0-3, then 4-7; child i at bits 2(i mod 4)): the value 0 no node,
+// 1 free leaf, 2 occupied leaf, 3 inner; then the inner children's own streams in child order.
+class ExtrudedOctreeEncoder {
  public:
-  ExtrudedOcTree(double resolution_m, const BlockPyramid& blocks, int layers)
-      : octomap::OcTree(resolution_m), layers_(layers) {
-    root = new octomap::OcTreeNode();
-    ++tree_size;
-    Split(blocks, root, 0, 0, 0, 0);
-    if (nodeHasChildren(root))
-      updateInnerOccupancy();  // inner nodes hold their children's maximum, as octomap's own
-    else
-      clear();
+  static constexpr int kTreeDepth = 16;                              // octomap's key depth
+  static constexpr std::int64_t kKeyCenter = std::int64_t{1} << 15;  // key of cell index 0
+
+  ExtrudedOctreeEncoder(const BlockPyramid& blocks, int layers) : blocks_(blocks), layers_(layers) {
+    if (Encode(0, 0, 0, 0)) ++nodes_;  // the root, when it has any child
   }
 
+  const std::string& data() const { return data_; }
+  std::size_t nodes() const { return nodes_; }
+
  private:
-  enum class Content { kUnknown, kOccupied, kFree, kMixed };
+  enum Content : unsigned { kUnknown = 0, kFree = 1, kOccupied = 2, kMixed = 3 };
 
   // The content of the cube of keys [kx, kx + 2^level) x [ky, ...) x [kz, ...) (cell index i
-  // has key i + tree_max_val, and so has layer k).
-  Content Classify(const BlockPyramid& blocks, std::int64_t kx, std::int64_t ky, std::int64_t kz,
-                   int level) const {
-    const std::int64_t c = tree_max_val;
-    const std::uint8_t bits = blocks.At(level, (kx - c) >> level, (ky - c) >> level);
+  // has key i + kKeyCenter, and so has layer k).
+  Content Classify(std::int64_t kx, std::int64_t ky, std::int64_t kz, int level) const {
+    const std::uint8_t bits =
+        blocks_.At(level, (kx - kKeyCenter) >> level, (ky - kKeyCenter) >> level);
     const bool occ = bits & BlockPyramid::kOccupied, free = bits & BlockPyramid::kFree;
-    const std::int64_t z0 = kz - c, z1 = z0 + (std::int64_t{1} << level);
+    const std::int64_t z0 = kz - kKeyCenter, z1 = z0 + (std::int64_t{1} << level);
     const bool occ_voxels = occ && z0 < layers_ && z1 > 0;
     const bool free_voxels = free && z0 < kFreeLayers && z1 > 0;
-    if (!occ_voxels && !free_voxels) return Content::kUnknown;
+    if (!occ_voxels && !free_voxels) return kUnknown;
     const bool unknown_voxels = !(bits & BlockPyramid::kAllKnown) ||
                                 (occ && (z0 < 0 || z1 > layers_)) ||
                                 (free && (z0 < 0 || z1 > kFreeLayers));
-    if (unknown_voxels || (occ_voxels && free_voxels)) return Content::kMixed;
-    return occ_voxels ? Content::kOccupied : Content::kFree;
+    if (unknown_voxels || (occ_voxels && free_voxels)) return kMixed;
+    return occ_voxels ? kOccupied : kFree;
   }
 
-  // Creates the children of `node` (at `depth`, cube corner key (kx, ky, kz)) that hold a known
-  // voxel. Child index bits as octomap::computeChildIdx: x 1, y 2, z 4.
-  void Split(const BlockPyramid& blocks, octomap::OcTreeNode* node, unsigned depth, std::int64_t kx,
-             std::int64_t ky, std::int64_t kz) {
-    const int level = static_cast<int>(tree_depth - depth - 1);  // of the children
+  // Appends the stream of the node at `depth` with cube corner key (kx, ky, kz) and counts its
+  // descendants; false (and nothing appended) when it has no child. Child index bits as
+  // octomap::computeChildIdx: x 1, y 2, z 4.
+  bool Encode(int depth, std::int64_t kx, std::int64_t ky, std::int64_t kz) {
+    const int level = kTreeDepth - depth - 1;  // of the children
     const std::int64_t s = std::int64_t{1} << level;
+    Content content[8];
+    unsigned code = 0;
     for (unsigned idx = 0; idx < 8; ++idx) {
-      const std::int64_t cx = kx + ((idx & 1) ? s : 0), cy = ky + ((idx & 2) ? s : 0),
-                         cz = kz + ((idx & 4) ? s : 0);
-      const Content content = Classify(blocks, cx, cy, cz, level);
-      if (content == Content::kUnknown) continue;
-      octomap::OcTreeNode* child = createNodeChild(node, idx);
-      if (content == Content::kMixed) {
-        Split(blocks, child, depth + 1, cx, cy, cz);
-      } else {
-        child->setLogOdds(content == Content::kOccupied ? prob_hit_log : prob_miss_log);
-      }
+      content[idx] = Classify(kx + ((idx & 1) ? s : 0), ky + ((idx & 2) ? s : 0),
+                              kz + ((idx & 4) ? s : 0), level);
+      code |= static_cast<unsigned>(content[idx]) << (2 * idx);
+      if (content[idx] != kUnknown) ++nodes_;
     }
+    if (code == 0) return false;
+    data_.push_back(static_cast<char>(code & 0xff));
+    data_.push_back(static_cast<char>(code >> 8));
+    for (unsigned idx = 0; idx < 8; ++idx)
+      if (content[idx] == kMixed)
+        Encode(depth + 1, kx + ((idx & 1) ? s : 0), ky + ((idx & 2) ? s : 0),
+               kz + ((idx & 4) ? s : 0));
+    return true;
   }
 
+  const BlockPyramid& blocks_;
   int layers_;
+  std::string data_;
+  std::size_t nodes_ = 0;
 };
 
 }  // namespace
@@ -155,22 +161,17 @@ class ExtrudedOcTree : public octomap::OcTree {
 void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string& file) {
   const int layers =
       std::max(kFreeLayers, static_cast<int>(std::lround(height_m / grid.resolution())));
-  const ExtrudedOcTree tree(grid.resolution(), BlockPyramid(grid), layers);
+  const ExtrudedOctreeEncoder tree(BlockPyramid(grid), layers);
+  // The header of AbstractOccupancyOcTree::writeBinaryConst, resolution in the stream's default
+  // format as OctoMap writes it.
   std::ostringstream bytes;
-  // OctoMap's debug build prints progress to stderr (C stdio) while it encodes; keep it off the
-  // user's terminal by pointing fd 2 at /dev/null for the call (single-threaded here).
-  std::fflush(stderr);
-  const int saved = dup(2);
-  const int devnull = open("/dev/null", O_WRONLY);
-  if (saved >= 0 && devnull >= 0) dup2(devnull, 2);
-  const bool ok = tree.writeBinaryConst(bytes);
-  std::fflush(stderr);
-  if (saved >= 0) {
-    dup2(saved, 2);
-    close(saved);
-  }
-  if (devnull >= 0) close(devnull);
-  if (!ok) throw InputError(file + ": cannot encode octree");
+  bytes << "# Octomap OcTree binary file\n"
+        << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+        << "id OcTree\n"
+        << "size " << tree.nodes() << "\n"
+        << "res " << grid.resolution() << "\n"
+        << "data\n"
+        << tree.data();
   WriteFileAtomic(file, bytes.str());
 }
 

@@ -62,8 +62,9 @@ Canvas CanvasFrom(const GridImage& image);
 void WriteMapPng(const GridImage& image, const std::vector<Pose2>& path, const std::string& file);
 
 // The map as an OctoMap octree (.bt, binary): each occupied cell becomes a column of occupied
-// voxels from 0 to `height_m`; each free cell two free voxels at the floor. Built top-down as the
-// pruned tree directly (time and memory of the pruned tree, not of the voxel count).
+// voxels from 0 to `height_m`; each free cell two free voxels at the floor. The pruned tree is
+// encoded top-down straight into the file's bytes, without building it: time of the pruned tree,
+// memory of the map's block pyramid (about 1.4 bytes per cell of the known box).
 void WriteOctomap(const OccupancyGrid& grid, double height_m, const std::string& file);
 
 }  // namespace rbpf::mapper
