@@ -140,40 +140,56 @@ void ClearRun(TileCursor& cursor, int x, int y, int sx, int sy, int d_major, int
               int miss, int min, std::vector<Eigen::Array2i>* flipped) {
   int err = 2 * d_minor - d_major;
   // Cell index steps within a tile (cells are stored row by row), and the local coordinate a
-  // step into the next tile wraps to.
+  // minor step into the next tile wraps to.
   const int major_step = kXMajor ? sx : sy * kTileSize, minor_step = kXMajor ? sy * kTileSize : sx;
   const int s_major = kXMajor ? sx : sy, s_minor = kXMajor ? sy : sx;
-  const int major_wrap = s_major > 0 ? 0 : kTileMask, minor_wrap = s_minor > 0 ? 0 : kTileMask;
+  const int minor_wrap = s_minor > 0 ? 0 : kTileMask;
   int& major = kXMajor ? x : y;
   int& minor = kXMajor ? y : x;
+  // A cell at the lower bound is known: only writes change a cell, every write marks it known,
+  // and an unknown cell holds 0, which is not the bound unless the bound rounds to 0
+  // (occupancy.min just below 0.5).
+  const bool check_known = min >= 0;
   int k = 0;
   while (k < steps) {
     cursor.Enter(x, y);
     const Tile* read = cursor.ReadTile();
     Tile* own = cursor.OwnTileIfAny();
     int idx = ((y & kTileMask) << kTileBits) | (x & kTileMask);
-    for (;;) {
+    // The cells left in this tile along the major axis, this one included; the line leaves the
+    // tile after n of them, or earlier through a minor step.
+    const int local_major = major & kTileMask;
+    const int to_edge = s_major > 0 ? kTileSize - local_major : local_major + 1;
+    const int n = std::min(steps - k, to_edge);
+    const int major0 = major;
+    for (int t = 1;; ++t) {
       const GridCell& seen = read ? read->cells[static_cast<size_t>(idx)] : OccupancyGrid::kUnknown;
-      if (!(seen.log_odds == min && seen.known())) {
+      if (seen.log_odds != min || (check_known && !seen.known())) {
         if (!own) read = own = &cursor.OwnedHere();
         GridCell& c = own->cells[static_cast<size_t>(idx)];
         const int before = c.log_odds;
         c.log_odds = static_cast<std::int8_t>(std::max(before + miss, min));
         c.field |= GridCell::kKnownBit;
-        if (before > 0 && c.log_odds <= 0) flipped->emplace_back(x, y);
+        if (before > 0 && c.log_odds <= 0) {
+          major = major0 + (t - 1) * s_major;
+          flipped->emplace_back(x, y);
+        }
       }
-      if (++k == steps) return;
-      bool left = false;
+      if (t == n && k + t == steps) return;
+      bool left = t == n;  // into the next tile along the major axis
       if (err > 0) {
         minor += s_minor;
         idx += minor_step;
         err -= 2 * d_major;
-        left = (minor & kTileMask) == minor_wrap;
+        left |= (minor & kTileMask) == minor_wrap;
       }
       err += 2 * d_minor;
-      major += s_major;
       idx += major_step;
-      if (left || (major & kTileMask) == major_wrap) break;  // into another tile
+      if (left) {  // into another tile
+        k += t;
+        major = major0 + t * s_major;
+        break;
+      }
     }
   }
 }

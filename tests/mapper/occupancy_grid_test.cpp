@@ -102,91 +102,99 @@ TEST(OccupancyGrid, ForEachTileAtNamesEachTilesFirstCellAlsoBelowZero) {
 // beam, in order, updates the cells TraceLine gives (a hit's endpoint as a hit, the others as
 // free unless at the lower bound and known), through tiles and chunks, and the copy is untouched.
 TEST(OccupancyGrid, IntegrateScanUpdatesTheTracedCellsOnly) {
-  OccupancyGrid base(Params());
-  base.IntegrateScan({0.3, -0.2}, {{12.0, 3.0}, {-9.0, 14.0}, {2.0, -20.0}}, {true, true, false});
-  for (int k = 0; k < 25; ++k) base.IntegrateScan({0.3, -0.2}, {{6.0, 1.0}}, {false});  // saturate
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int> d(-500, 500);  // cells: up to 25 m, across chunks
-  for (int trial = 0; trial < 20; ++trial) {
-    Eigen::Array2i o(d(rng) / 20, d(rng) / 20);
-    // Some origins on a tile's last or first column and row (the walk crosses tile edges at once).
-    if (trial % 4 == 1) o = {(o.x() & ~kTileMask) + kTileMask, o.y() & ~kTileMask};
-    if (trial % 4 == 2) o = {o.x() & ~kTileMask, (o.y() & ~kTileMask) + kTileMask};
-    std::vector<Eigen::Array2i> ends;
-    std::vector<Eigen::Vector2d> world;
-    std::vector<bool> hit;
-    for (int b = 0; b < 40; ++b) {
-      ends.emplace_back(o.x() + d(rng), o.y() + d(rng));
-      world.push_back(base.CellCenter(ends.back()));
-      hit.push_back(b % 3 != 0);
-    }
-    // Axis-aligned and diagonal beams in all eight directions, and a one-cell beam.
-    for (const auto& [u, v] : {std::pair{37, 0},
-                               {-37, 0},
-                               {0, 37},
-                               {0, -37},
-                               {37, 37},
-                               {-37, 37},
-                               {37, -37},
-                               {-37, -37},
-                               {1, 0}}) {
-      ends.emplace_back(o.x() + u, o.y() + v);
-      world.push_back(base.CellCenter(ends.back()));
-      hit.push_back((u + v) % 2 != 0);
-    }
-    ends.emplace_back(o.x() + 120, o.y() + 5);  // along the saturated stretch and beyond
-    world.push_back(base.CellCenter(ends.back()));
-    hit.push_back(false);
-
-    // Expected cells: (log-odds, known), starting from the base grid.
-    std::map<std::pair<int, int>, std::pair<int, bool>> expected;
-    const auto cell = [&](const Eigen::Array2i& c) -> std::pair<int, bool>& {
-      auto it = expected.find({c.x(), c.y()});
-      if (it == expected.end())
-        it = expected
-                 .emplace(std::make_pair(c.x(), c.y()),
-                          std::make_pair(int{base.At(c).log_odds}, base.At(c).known()))
-                 .first;
-      return it->second;
-    };
-    std::vector<Eigen::Array2i> line;
-    for (size_t b = 0; b < ends.size(); ++b) {
-      OccupancyGrid::TraceLine(o, ends[b], &line);
-      if (hit[b]) line.pop_back();
-      for (const Eigen::Array2i& c : line) {
-        auto& [l, known] = cell(c);
-        if (l == base.min_log_odds() && known) continue;
-        l = std::max(l + base.miss_step(), base.min_log_odds());
-        known = true;
+  // The default bounds, and a lower bound that rounds to log-odds 0 (an unknown cell's value).
+  for (double p_min : {0.12, 0.499}) {
+    GridParams params = Params();
+    params.p_min = p_min;
+    OccupancyGrid base(params);
+    if (p_min > 0.4) ASSERT_EQ(base.min_log_odds(), 0);
+    base.IntegrateScan({0.3, -0.2}, {{12.0, 3.0}, {-9.0, 14.0}, {2.0, -20.0}}, {true, true, false});
+    for (int k = 0; k < 25; ++k)
+      base.IntegrateScan({0.3, -0.2}, {{6.0, 1.0}}, {false});  // saturate
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> d(-500, 500);  // cells: up to 25 m, across chunks
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::Array2i o(d(rng) / 20, d(rng) / 20);
+      // Some origins on a tile's last or first column and row (the walk crosses tile edges at
+      // once).
+      if (trial % 4 == 1) o = {(o.x() & ~kTileMask) + kTileMask, o.y() & ~kTileMask};
+      if (trial % 4 == 2) o = {o.x() & ~kTileMask, (o.y() & ~kTileMask) + kTileMask};
+      std::vector<Eigen::Array2i> ends;
+      std::vector<Eigen::Vector2d> world;
+      std::vector<bool> hit;
+      for (int b = 0; b < 40; ++b) {
+        ends.emplace_back(o.x() + d(rng), o.y() + d(rng));
+        world.push_back(base.CellCenter(ends.back()));
+        hit.push_back(b % 3 != 0);
       }
-      if (hit[b]) {
-        auto& [l, known] = cell(ends[b]);
-        l = std::min(l + base.hit_step(), base.max_log_odds());
-        known = true;
+      // Axis-aligned and diagonal beams in all eight directions, and a one-cell beam.
+      for (const auto& [u, v] : {std::pair{37, 0},
+                                 {-37, 0},
+                                 {0, 37},
+                                 {0, -37},
+                                 {37, 37},
+                                 {-37, 37},
+                                 {37, -37},
+                                 {-37, -37},
+                                 {1, 0}}) {
+        ends.emplace_back(o.x() + u, o.y() + v);
+        world.push_back(base.CellCenter(ends.back()));
+        hit.push_back((u + v) % 2 != 0);
       }
-    }
+      ends.emplace_back(o.x() + 120, o.y() + 5);  // along the saturated stretch and beyond
+      world.push_back(base.CellCenter(ends.back()));
+      hit.push_back(false);
 
-    OccupancyGrid copy = base;
-    const OccupancyGrid before = base;
-    copy.IntegrateScan(base.CellCenter(o), world, hit);
-    for (const auto& [c, v] : expected) {
-      EXPECT_EQ(copy.At(c.first, c.second).log_odds, v.first) << c.first << "," << c.second;
-      EXPECT_EQ(copy.At(c.first, c.second).known(), v.second) << c.first << "," << c.second;
-      EXPECT_EQ(base.At(c.first, c.second).log_odds, before.At(c.first, c.second).log_odds);
+      // Expected cells: (log-odds, known), starting from the base grid.
+      std::map<std::pair<int, int>, std::pair<int, bool>> expected;
+      const auto cell = [&](const Eigen::Array2i& c) -> std::pair<int, bool>& {
+        auto it = expected.find({c.x(), c.y()});
+        if (it == expected.end())
+          it = expected
+                   .emplace(std::make_pair(c.x(), c.y()),
+                            std::make_pair(int{base.At(c).log_odds}, base.At(c).known()))
+                   .first;
+        return it->second;
+      };
+      std::vector<Eigen::Array2i> line;
+      for (size_t b = 0; b < ends.size(); ++b) {
+        OccupancyGrid::TraceLine(o, ends[b], &line);
+        if (hit[b]) line.pop_back();
+        for (const Eigen::Array2i& c : line) {
+          auto& [l, known] = cell(c);
+          if (l == base.min_log_odds() && known) continue;
+          l = std::max(l + base.miss_step(), base.min_log_odds());
+          known = true;
+        }
+        if (hit[b]) {
+          auto& [l, known] = cell(ends[b]);
+          l = std::min(l + base.hit_step(), base.max_log_odds());
+          known = true;
+        }
+      }
+
+      OccupancyGrid copy = base;
+      const OccupancyGrid before = base;
+      copy.IntegrateScan(base.CellCenter(o), world, hit);
+      for (const auto& [c, v] : expected) {
+        EXPECT_EQ(copy.At(c.first, c.second).log_odds, v.first) << c.first << "," << c.second;
+        EXPECT_EQ(copy.At(c.first, c.second).known(), v.second) << c.first << "," << c.second;
+        EXPECT_EQ(base.At(c.first, c.second).log_odds, before.At(c.first, c.second).log_odds);
+      }
+      // Nothing else changed: every tile of the copy that differs from the base's holds only
+      // expected changes (checked cell by cell above); count the known cells as a cross-check.
+      size_t known_copy = 0, known_base = 0;
+      copy.ForEachTile([&](const Tile* t) {
+        for (const GridCell& c : t->cells) known_copy += c.known();
+      });
+      base.ForEachTile([&](const Tile* t) {
+        for (const GridCell& c : t->cells) known_base += c.known();
+      });
+      size_t newly_known = 0;
+      for (const auto& [c, v] : expected)
+        newly_known += v.second && !base.At(c.first, c.second).known();
+      EXPECT_EQ(known_copy, known_base + newly_known);
     }
-    // Nothing else changed: every tile of the copy that differs from the base's holds only
-    // expected changes (checked cell by cell above); count the known cells as a cross-check.
-    size_t known_copy = 0, known_base = 0;
-    copy.ForEachTile([&](const Tile* t) {
-      for (const GridCell& c : t->cells) known_copy += c.known();
-    });
-    base.ForEachTile([&](const Tile* t) {
-      for (const GridCell& c : t->cells) known_base += c.known();
-    });
-    size_t newly_known = 0;
-    for (const auto& [c, v] : expected)
-      newly_known += v.second && !base.At(c.first, c.second).known();
-    EXPECT_EQ(known_copy, known_base + newly_known);
   }
 }
 
