@@ -107,7 +107,9 @@ TEST(OccupancyGrid, IntegrateScanUpdatesTheTracedCellsOnly) {
     GridParams params = Params();
     params.p_min = p_min;
     OccupancyGrid base(params);
-    if (p_min > 0.4) ASSERT_EQ(base.min_log_odds(), 0);
+    if (p_min > 0.4) {
+      ASSERT_EQ(base.min_log_odds(), 0);
+    }
     base.IntegrateScan({0.3, -0.2}, {{12.0, 3.0}, {-9.0, 14.0}, {2.0, -20.0}}, {true, true, false});
     for (int k = 0; k < 25; ++k)
       base.IntegrateScan({0.3, -0.2}, {{6.0, 1.0}}, {false});  // saturate
