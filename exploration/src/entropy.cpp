@@ -33,7 +33,7 @@ double TileInformation(const mapper::Tile& t, int x0, int y0, const mapper::Cell
     for (int i = 0; i < mapper::kTileSize; ++i) {
       const int x = x0 + i;
       if (x < region.min.x() || x > region.max.x()) continue;
-      const mapper::GridCell& c = t.cells[static_cast<size_t>((j << mapper::kTileBits) | i)];
+      const mapper::GridCell& c = t.cells[static_cast<size_t>(mapper::Tile::Index(i, j))];
       info += 1.0 - lut[static_cast<size_t>(c.log_odds + 128)];
     }
   }

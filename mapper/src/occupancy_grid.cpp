@@ -155,7 +155,7 @@ void ClearRun(TileCursor& cursor, int x, int y, int sx, int sy, int d_major, int
     cursor.Enter(x, y);
     const Tile* read = cursor.ReadTile();
     Tile* own = cursor.OwnTileIfAny();
-    int idx = ((y & kTileMask) << kTileBits) | (x & kTileMask);
+    int idx = Tile::Index(x, y);
     // The cells left in this tile along the major axis, this one included; the line leaves the
     // tile after n of them, or earlier through a minor step.
     const int local_major = major & kTileMask;

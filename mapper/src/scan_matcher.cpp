@@ -104,10 +104,9 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
   alignas(16) float fx[kChunk], fy[kChunk];
   alignas(16) float sv[4][kChunk], lv[4][kChunk], value[kChunk];
   const Eigen::Vector2f* pts = points.data();
-  // Neighbouring beams mostly end in the same tile: the last tile looked up is kept (its cells,
-  // nullptr if no tile is there).
+  // Neighbouring beams mostly end in the same tile: the last tile looked up is kept.
   int last_ti = std::numeric_limits<int>::min(), last_tj = 0;
-  const GridCell* last_cells = nullptr;
+  const Tile* last_tile = nullptr;
   for (size_t base = 0; base < points.size(); base += kChunk) {
     const int m = static_cast<int>(std::min<size_t>(kChunk, points.size() - base));
     for (int k = 0; k < m; ++k) {  // world -> grid; vectorized
@@ -119,7 +118,7 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
       cj[k] = j;
       fx[k] = gx - static_cast<float>(i);
       fy[k] = gy - static_cast<float>(j);
-      cell_index[k] = ((j & kTileMask) << kTileBits) | (i & kTileMask);
+      cell_index[k] = Tile::Index(i, j);
       lookup[k] = (((i & kTileMask) == kTileMask) | ((j & kTileMask) == kTileMask)) << 1;
     }
     lookup[0] |= ((ci[0] >> kTileBits) != last_ti) | ((cj[0] >> kTileBits) != last_tj);
@@ -131,18 +130,15 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
     for (int k = 0; k < m; ++k) {  // the four field values around each endpoint
       std::uint8_t d00, d10, d01, d11;
       const int how = lookup[k];
-      if (how & 1) {
-        const Tile* t = grid.TileAt(ci[k], cj[k]);
-        last_cells = t ? t->cells.data() : nullptr;
-      }
-      const GridCell* cells = last_cells;  // the tile of corner (i, j)
+      if (how & 1) last_tile = grid.TileAt(ci[k], cj[k]);
+      const Tile* t = last_tile;           // the tile of corner (i, j)
       if (__builtin_expect(how < 2, 1)) {  // all four corners in this tile
-        if (!cells) {                      // nothing mapped here
+        if (!t) {                          // nothing mapped here
           unknown[k] = -1;
           d00 = d10 = d01 = d11 = GridCell::kFar;
         } else {
           unknown[k] = 0;
-          const GridCell* cell = cells + cell_index[k];
+          const GridCell* cell = &t->cells[static_cast<size_t>(cell_index[k])];
           d00 = cell[0].field;
           d10 = cell[1].field;
           d01 = cell[kTileSize].field;
@@ -152,23 +148,17 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
         unknown[k] = 0;
         const int i = ci[k], j = cj[k];
         const bool edge_x = (i & kTileMask) == kTileMask, edge_y = (j & kTileMask) == kTileMask;
-        const auto cells_at = [&grid](int x, int y) {
-          const Tile* t = grid.TileAt(x, y);
-          return t ? t->cells.data() : nullptr;
-        };
-        const GridCell* c10 = edge_x ? cells_at(i + 1, j) : cells;
-        const GridCell* c01 = edge_y ? cells_at(i, j + 1) : cells;
-        const GridCell* c11 = edge_x ? (edge_y ? cells_at(i + 1, j + 1) : c10) : c01;
+        const Tile* t10 = edge_x ? grid.TileAt(i + 1, j) : t;
+        const Tile* t01 = edge_y ? grid.TileAt(i, j + 1) : t;
+        const Tile* t11 = edge_x ? (edge_y ? grid.TileAt(i + 1, j + 1) : t10) : t01;
         // As OccupancyGrid::At: a cell of no tile reads as kUnknown, whose field is kFar.
-        const std::uint8_t unknown_field = OccupancyGrid::kUnknown.field;
-        const auto field = [unknown_field](const GridCell* tile_cells, int x, int y) {
-          return tile_cells ? tile_cells[((y & kTileMask) << kTileBits) | (x & kTileMask)].field
-                            : unknown_field;
+        const auto field = [](const Tile* tile, int x, int y) {
+          return tile ? tile->At(x, y).field : OccupancyGrid::kUnknown.field;
         };
-        d00 = field(cells, i, j);
-        d10 = field(c10, i + 1, j);
-        d01 = field(c01, i, j + 1);
-        d11 = field(c11, i + 1, j + 1);
+        d00 = field(t, i, j);
+        d10 = field(t10, i + 1, j);
+        d01 = field(t01, i, j + 1);
+        d11 = field(t11, i + 1, j + 1);
       }
       if (kWithScore) {
         sv[0][k] = score_lut_[d00];

@@ -37,13 +37,13 @@ struct Tile {
   Tile& operator=(const Tile&) = default;
   ~Tile() { live.fetch_sub(1, std::memory_order_relaxed); }
   std::array<GridCell, kTileSize * kTileSize> cells{};
+  // The index in `cells` of grid cell (i, j) (cells are stored row by row).
+  static constexpr int Index(int i, int j) {
+    return ((j & kTileMask) << kTileBits) | (i & kTileMask);
+  }
   // The cell of this tile holding grid cell (i, j) (the tile must be the one holding it).
-  const GridCell& At(int i, int j) const {
-    return cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
-  }
-  GridCell& At(int i, int j) {
-    return cells[static_cast<size_t>(((j & kTileMask) << kTileBits) | (i & kTileMask))];
-  }
+  const GridCell& At(int i, int j) const { return cells[static_cast<size_t>(Index(i, j))]; }
+  GridCell& At(int i, int j) { return cells[static_cast<size_t>(Index(i, j))]; }
   // Tiles alive in the process (all grids), for memory statistics.
   static inline std::atomic<long> live{0};
 };
