@@ -221,6 +221,15 @@ sim::Twist ContactRecovery::Step(const Pose2& odom, const mapper::LaserScan* sca
     }
     case Phase::kDriving: {
       const double done = (odom.translation() - drive_start_.translation()).norm();
+      // The drive was planned on a scan taken before the turn, which did not see all of the
+      // half-plane the disc now sweeps (a wall beside the new heading, out of the old field of
+      // view): every scan taken on the way shortens it to what that scan leaves clear.
+      if (scan && !collided && done < drive_len_) {
+        const double rest = drive_len_ - done;
+        const double phi = mapper::NormalizeAngle(target_heading_ - scan->odom.theta);
+        const double clear = Clearance(RobotFrameHits(*scan), phi, radius_m_, rest + 0.1);
+        if (clear < rest + 0.05) drive_len_ = done + std::max(0.0, clear - 0.05);
+      }
       if (collided || done >= drive_len_) {
         phase_ = Phase::kIdle;
         succeeded_ = !collided;

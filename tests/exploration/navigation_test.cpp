@@ -111,6 +111,48 @@ TEST(ContactRecovery, APreferredHeadingOutOfViewIsTurnedToAndTaken) {
   }
 }
 
+// A scan of a 180-degree laser (181 beams, 8 m) that sees a wall across the robot's heading
+// `ahead_m` in front (no wall: every beam at the maximum range, "no return").
+mapper::LaserScan WallAhead(const Pose2& odom, double ahead_m) {
+  mapper::LaserScan scan;
+  scan.odom = odom;
+  scan.max_range_m = 8.0;
+  for (int i = 0; i <= 180; ++i) {
+    const double a = (i - 90) * M_PI / 180.0;
+    scan.angles_rad.push_back(static_cast<float>(a));
+    const double r = ahead_m > 0.0 && std::cos(a) > 1e-6 ? ahead_m / std::cos(a) : 8.0;
+    scan.ranges_m.push_back(static_cast<float>(std::min(r, 8.0)));
+  }
+  return scan;
+}
+
+// The drive is planned on the scan taken before the turn; a wall that the scans taken on the
+// way show across it (out of view when the drive was planned) ends it short of the wall, at the
+// clearance the plan keeps (radius + 0.03 m, less the 0.05 m the plan leaves).
+TEST(ContactRecovery, AWallTheDriveRevealsEndsItShort) {
+  const double radius = 0.18;
+  for (const double wall : {0.0, 0.35}) {
+    ContactRecovery recovery(radius, 1.0, 0.3);
+    recovery.Start(WallAhead({0.0, 0.0, 0.0}, 0.0), {0.0, 0.0, 0.0});  // nothing in view: ahead
+    Pose2 odom{0.0, 0.0, 0.0};
+    int steps = 0;
+    for (; steps < 1000 && recovery.active(); ++steps) {
+      const mapper::LaserScan scan = WallAhead(odom, wall > 0.0 ? wall - odom.x : 0.0);
+      const sim::Twist cmd = recovery.Step(odom, &scan, false);
+      odom.x += 0.01 * cmd.v;  // straight ahead, 10 ms steps
+    }
+    ASSERT_FALSE(recovery.active());
+    EXPECT_TRUE(recovery.succeeded());
+    if (wall == 0.0) {
+      EXPECT_NEAR(odom.x, 0.3, 0.01);  // the planned drive, all of it
+    } else {
+      // Clear to 0.35 - 0.21 = 0.14 m, less 0.05: stopped near 0.09 m, never within reach.
+      EXPECT_NEAR(odom.x, 0.09, 0.01);
+      EXPECT_LT(odom.x, wall - radius - 0.03);
+    }
+  }
+}
+
 TEST(OdometryTrail, HeadsBackToTheNewestPointFarEnough) {
   OdometryTrail trail;
   EXPECT_TRUE(std::isnan(trail.HeadingBack({0.0, 0.0}, 1.0)));
