@@ -229,6 +229,12 @@ sim::Twist ContactRecovery::Step(const Pose2& odom, const mapper::LaserScan* sca
         const double phi = mapper::NormalizeAngle(target_heading_ - scan->odom.theta);
         const double clear = Clearance(RobotFrameHits(*scan), phi, radius_m_, rest + 0.1);
         if (clear < rest + 0.05) drive_len_ = done + std::max(0.0, clear - 0.05);
+        // Blocked before it got anywhere: plan again on this scan, which sees ahead.
+        if (drive_len_ - done < 0.05 && done < 0.1 && looks_ < 4) {
+          ++looks_;
+          Plan(*scan, odom);
+          return {};
+        }
       }
       if (collided || done >= drive_len_) {
         phase_ = Phase::kIdle;

@@ -111,44 +111,51 @@ TEST(ContactRecovery, APreferredHeadingOutOfViewIsTurnedToAndTaken) {
   }
 }
 
-// A scan of a 180-degree laser (181 beams, 8 m) that sees a wall across the robot's heading
-// `ahead_m` in front (no wall: every beam at the maximum range, "no return").
-mapper::LaserScan WallAhead(const Pose2& odom, double ahead_m) {
+// A scan of a 180-degree laser (181 beams, 8 m) at `odom` that sees the wall x = wall_x (no
+// wall: wall_x <= 0, every beam at the maximum range, "no return").
+mapper::LaserScan WallScan(const Pose2& odom, double wall_x) {
   mapper::LaserScan scan;
   scan.odom = odom;
   scan.max_range_m = 8.0;
   for (int i = 0; i <= 180; ++i) {
-    const double a = (i - 90) * M_PI / 180.0;
+    const double a = (i - 90) * M_PI / 180.0, c = std::cos(odom.theta + a);
     scan.angles_rad.push_back(static_cast<float>(a));
-    const double r = ahead_m > 0.0 && std::cos(a) > 1e-6 ? ahead_m / std::cos(a) : 8.0;
+    const double r = wall_x > 0.0 && c > 1e-6 ? (wall_x - odom.x) / c : 8.0;
     scan.ranges_m.push_back(static_cast<float>(std::min(r, 8.0)));
   }
   return scan;
 }
 
 // The drive is planned on the scan taken before the turn; a wall that the scans taken on the
-// way show across it (out of view when the drive was planned) ends it short of the wall, at the
-// clearance the plan keeps (radius + 0.03 m, less the 0.05 m the plan leaves).
+// way show across it (out of view when it was planned) ends it short of the wall, and when
+// that leaves no drive at all the escape plans again on the scan that sees the wall: it turns
+// and drives along it, never within reach of it.
 TEST(ContactRecovery, AWallTheDriveRevealsEndsItShort) {
   const double radius = 0.18;
-  for (const double wall : {0.0, 0.35}) {
+  for (const double wall : {0.0, 0.35, 0.6}) {
     ContactRecovery recovery(radius, 1.0, 0.3);
-    recovery.Start(WallAhead({0.0, 0.0, 0.0}, 0.0), {0.0, 0.0, 0.0});  // nothing in view: ahead
+    recovery.Start(WallScan({0.0, 0.0, 0.0}, 0.0), {0.0, 0.0, 0.0});  // nothing in view: ahead
     Pose2 odom{0.0, 0.0, 0.0};
-    int steps = 0;
-    for (; steps < 1000 && recovery.active(); ++steps) {
-      const mapper::LaserScan scan = WallAhead(odom, wall > 0.0 ? wall - odom.x : 0.0);
+    double closest = std::numeric_limits<double>::infinity();
+    for (int steps = 0; steps < 5000 && recovery.active(); ++steps) {
+      const mapper::LaserScan scan = WallScan(odom, wall);
       const sim::Twist cmd = recovery.Step(odom, &scan, false);
-      odom.x += 0.01 * cmd.v;  // straight ahead, 10 ms steps
+      odom = sim::IntegrateArc(odom, cmd.v, cmd.w, 0.01);  // 10 ms steps
+      if (wall > 0.0) closest = std::min(closest, wall - odom.x);
     }
-    ASSERT_FALSE(recovery.active());
+    ASSERT_FALSE(recovery.active()) << wall;
     EXPECT_TRUE(recovery.succeeded());
     if (wall == 0.0) {
       EXPECT_NEAR(odom.x, 0.3, 0.01);  // the planned drive, all of it
+      EXPECT_NEAR(odom.y, 0.0, 0.02);
+    } else if (wall == 0.6) {
+      // Clear to 0.6 - 0.21 = 0.39 m: the planned 0.3 m, all of it.
+      EXPECT_NEAR(odom.x, 0.3, 0.01);
     } else {
-      // Clear to 0.35 - 0.21 = 0.14 m, less 0.05: stopped near 0.09 m, never within reach.
-      EXPECT_NEAR(odom.x, 0.09, 0.01);
-      EXPECT_LT(odom.x, wall - radius - 0.03);
+      // Clear to 0.35 - 0.21 = 0.14 m, less 0.05 leaves under 0.05 m: planned again, along the
+      // wall.
+      EXPECT_GT(std::abs(odom.y), 0.2);
+      EXPECT_GT(closest, radius + 0.02);  // never within reach of the wall
     }
   }
 }
