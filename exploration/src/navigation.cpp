@@ -138,6 +138,11 @@ double OdometryTrail::HeadingBack(const Eigen::Vector2d& from, double distance_m
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+// An escape's drive stops this far short of what its scan leaves clear [m].
+constexpr double kStopShort = 0.05;
+}  // namespace
+
 ContactRecovery::ContactRecovery(double radius_m, double max_turn_rate, double drive_m)
     : radius_m_(radius_m), max_turn_rate_(max_turn_rate), drive_m_(drive_m) {}
 
@@ -191,7 +196,7 @@ void ContactRecovery::Plan(const mapper::LaserScan& scan, const Pose2& odom) {
   if (clear >= 0.15) {
     phase_ = Phase::kTurning;
     target_heading_ = mapper::NormalizeAngle(odom.theta + best_phi);
-    drive_len_ = std::min(drive_m_, clear - 0.05);
+    drive_len_ = std::min(drive_m_, clear - kStopShort);
   } else if (looks_ < 4) {
     ++looks_;
     phase_ = Phase::kLooking;
@@ -228,7 +233,7 @@ sim::Twist ContactRecovery::Step(const Pose2& odom, const mapper::LaserScan* sca
         const double rest = drive_len_ - done;
         const double phi = mapper::NormalizeAngle(target_heading_ - scan->odom.theta);
         const double clear = Clearance(RobotFrameHits(*scan), phi, radius_m_, rest + 0.1);
-        if (clear < rest + 0.05) drive_len_ = done + std::max(0.0, clear - 0.05);
+        drive_len_ = std::min(drive_len_, done + std::max(0.0, clear - kStopShort));
         // Blocked before it got anywhere: plan again on this scan, which sees ahead.
         if (drive_len_ - done < 0.05 && done < 0.1 && looks_ < 4) {
           ++looks_;
