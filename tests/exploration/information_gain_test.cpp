@@ -267,6 +267,58 @@ TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
   EXPECT_EQ(TrajectoryGainBits({subset[0]}, na->pose(), {Pose2{0.5, 0, 0}}, sensor, mo, o), 0.0);
 }
 
+// Every entropy after re-weighting is at least the floor's (the floor's variances are added to
+// each step's fit), so an action's trajectory term is at most the trajectory entropy above the
+// floor, whatever the maps: particles whose paths coincide give 0 even where their maps disagree.
+// This bounds what the term can be worth when the filter's clouds are collapsed (README,
+// "Session 21").
+TEST(TrajectoryGain, IsAtMostTheTrajectoryEntropyAboveTheFloor) {
+  const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {"ogain=3"});
+  SensorModel sensor;
+  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
+  sensor.max_range_m = 8.0;
+  const InformationGainOptions o;
+  const PoseEntropyFloor floor;
+  const double floor_bits = GaussianEntropyBits(
+      Eigen::Vector3d(floor.sigma_xy_m * floor.sigma_xy_m, floor.sigma_xy_m * floor.sigma_xy_m,
+                      floor.sigma_theta_rad * floor.sigma_theta_rad)
+          .asDiagonal());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const double spread : {0.0, 0.02, 0.1, 0.3}) {
+    std::vector<mapper::OccupancyGrid> maps;
+    std::vector<std::shared_ptr<const mapper::TrajectoryNode>> nodes;
+    std::vector<ParticleView> subset;
+    for (int k = 0; k < 4; ++k) maps.emplace_back(mapper::GridParamsFrom(mo));
+    for (int k = 0; k < 4; ++k) {
+      const double wall = 3.0 + 0.25 * k;  // the maps disagree on the wall ahead
+      testing::MapFromTruth(maps[k], {{wall, -3, wall, 3}, {-2, -3, -2, 3}},
+                            {Pose2{0, 0, 0}, Pose2{0, 0, M_PI}}, 30.0);
+      std::shared_ptr<const mapper::TrajectoryNode> node;
+      for (int t = 0; t < 5; ++t)
+        node = std::make_shared<const mapper::TrajectoryNode>(
+            Pose2{0.2 * t + spread * u(rng), spread * u(rng), 0.5 * spread * u(rng)}, t, node);
+      nodes.push_back(node);
+      subset.push_back({&maps[k], 0.25, node->pose(), node.get()});
+    }
+    std::vector<const mapper::TrajectoryNode*> leaves;
+    for (const auto& n : nodes) leaves.push_back(n.get());
+    const double before = MeanPoseEntropyBits(PoseCloudsAtSteps(leaves, o.trajectory_steps),
+                                              std::vector<double>(4, 0.25), floor);
+    const double gain = TrajectoryGainBits(subset, subset[0].pose,
+                                           {Pose2{0.8, 0, 0}, Pose2{1.0, 0, 0.3}}, sensor, mo, o);
+    SCOPED_TRACE(spread);
+    EXPECT_LE(gain, before - floor_bits + 1e-9);
+    if (spread == 0.0) {
+      EXPECT_NEAR(before, floor_bits, 1e-9);
+      EXPECT_NEAR(gain, 0.0, 1e-9);
+    }
+    if (spread == 0.3) {
+      EXPECT_GT(gain, 1.0);  // not vacuous: spread clouds are told apart
+    }
+  }
+}
+
 // Prepare evaluates each distinct pose once for all actions; Bits must give the same number, bit
 // for bit, with every pose prepared, with none (a deadline already past), and with some.
 TEST(TrajectoryGain, PreparedPosesGiveTheSameBitsAsUnprepared) {
