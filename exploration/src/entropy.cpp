@@ -115,9 +115,7 @@ Eigen::Matrix3d PoseCovariance(const PoseCloud& cloud, const std::vector<double>
                             mapper::NormalizeAngle(poses[i].theta - mean.z()));
     cov += weights[i] * d * d.transpose();
   }
-  cov.diagonal() +=
-      Eigen::Vector3d(floor.sigma_xy_m * floor.sigma_xy_m, floor.sigma_xy_m * floor.sigma_xy_m,
-                      floor.sigma_theta_rad * floor.sigma_theta_rad);
+  cov.diagonal() += floor.Variances();
   return cov;
 }
 
@@ -153,8 +151,7 @@ double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& l
                               mapper::NormalizeAngle(n->pose().theta - std::atan2(ss[t], sc[t])));
       cov[t] += (weights[i] / sw[t]) * d * d.transpose();
     }
-  const Eigen::Vector3d f(floor.sigma_xy_m * floor.sigma_xy_m, floor.sigma_xy_m * floor.sigma_xy_m,
-                          floor.sigma_theta_rad * floor.sigma_theta_rad);
+  const Eigen::Vector3d f = floor.Variances();
   double sum = 0.0;
   int counted = 0;
   for (size_t t = 0; t < cov.size(); ++t) {

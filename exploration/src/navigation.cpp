@@ -141,6 +141,8 @@ double OdometryTrail::HeadingBack(const Eigen::Vector2d& from, double distance_m
 namespace {
 // An escape's drive stops this far short of what its scan leaves clear [m].
 constexpr double kStopShort = 0.05;
+// An escape looks elsewhere (turns, or plans again on a new scan) at most this many times.
+constexpr int kMaxLooks = 4;
 }  // namespace
 
 ContactRecovery::ContactRecovery(double radius_m, double max_turn_rate, double drive_m)
@@ -179,7 +181,7 @@ void ContactRecovery::Plan(const mapper::LaserScan& scan, const Pose2& odom) {
   // The preferred heading out of view: turn until it is in view first.
   const bool prefer = std::isfinite(toward_);
   const double pref_phi = prefer ? mapper::NormalizeAngle(toward_ - odom.theta) : 0.0;
-  if (prefer && (pref_phi < lo + margin || pref_phi > hi - margin) && looks_ < 4) {
+  if (prefer && (pref_phi < lo + margin || pref_phi > hi - margin) && looks_ < kMaxLooks) {
     ++looks_;
     phase_ = Phase::kLooking;
     target_heading_ = toward_;
@@ -197,7 +199,7 @@ void ContactRecovery::Plan(const mapper::LaserScan& scan, const Pose2& odom) {
     phase_ = Phase::kTurning;
     target_heading_ = mapper::NormalizeAngle(odom.theta + best_phi);
     drive_len_ = std::min(drive_m_, clear - kStopShort);
-  } else if (looks_ < 4) {
+  } else if (looks_ < kMaxLooks) {
     ++looks_;
     phase_ = Phase::kLooking;
     target_heading_ = mapper::NormalizeAngle(odom.theta + 0.5 * M_PI);
@@ -235,7 +237,7 @@ sim::Twist ContactRecovery::Step(const Pose2& odom, const mapper::LaserScan* sca
         const double clear = Clearance(RobotFrameHits(*scan), phi, radius_m_, rest + 0.1);
         drive_len_ = std::min(drive_len_, done + std::max(0.0, clear - kStopShort));
         // Blocked before it got anywhere: plan again on this scan, which sees ahead.
-        if (drive_len_ - done < 0.05 && done < 0.1 && looks_ < 4) {
+        if (drive_len_ - done < 0.05 && done < 0.1 && looks_ < kMaxLooks) {
           ++looks_;
           Plan(*scan, odom);
           return {};

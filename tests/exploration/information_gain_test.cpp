@@ -27,6 +27,14 @@ double L(double p) { return std::log(p / (1.0 - p)); }
 
 using Expected = std::map<std::pair<int, int>, std::pair<double, double>>;  // hits, misses
 
+// A 180-degree laser: 181 beams a degree apart, 8 m.
+SensorModel HalfCircleLaser() {
+  SensorModel sensor;
+  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
+  sensor.max_range_m = 8.0;
+  return sensor;
+}
+
 // The mapper's update as its cells store it: log-odds rounded to 1/kLogOddsScale.
 double Lq(double p) { return std::lround(L(p) * mapper::kLogOddsScale) / mapper::kLogOddsScale; }
 
@@ -254,9 +262,7 @@ TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
   const auto na = path(0.0), nb = path(0.1);
   const std::vector<ParticleView> subset = {{&ma, 0.5, na->pose(), na.get()},
                                             {&mb, 0.5, nb->pose(), nb.get()}};
-  SensorModel sensor;
-  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
-  sensor.max_range_m = 8.0;
+  const SensorModel sensor = HalfCircleLaser();
   const InformationGainOptions o;
   const double disputed = TrajectoryGainBits(subset, na->pose(), {Pose2{0.5, 0, 0}}, sensor, mo, o);
   const double agreed =
@@ -274,15 +280,10 @@ TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
 // "Session 21").
 TEST(TrajectoryGain, IsAtMostTheTrajectoryEntropyAboveTheFloor) {
   const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {"ogain=3"});
-  SensorModel sensor;
-  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
-  sensor.max_range_m = 8.0;
+  const SensorModel sensor = HalfCircleLaser();
   const InformationGainOptions o;
   const PoseEntropyFloor floor;
-  const double floor_bits = GaussianEntropyBits(
-      Eigen::Vector3d(floor.sigma_xy_m * floor.sigma_xy_m, floor.sigma_xy_m * floor.sigma_xy_m,
-                      floor.sigma_theta_rad * floor.sigma_theta_rad)
-          .asDiagonal());
+  const double floor_bits = GaussianEntropyBits(floor.Variances().asDiagonal());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const double spread : {0.0, 0.02, 0.1, 0.3}) {
@@ -337,9 +338,7 @@ TEST(TrajectoryGain, PreparedPosesGiveTheSameBitsAsUnprepared) {
         std::make_shared<const mapper::TrajectoryNode>(Pose2{0.5, 0.05 * k, 0.01 * k}, 1, n0));
     subset.push_back({&maps[k], k == 0 ? 0.5 : 0.25, nodes.back()->pose(), nodes.back().get()});
   }
-  SensorModel sensor;
-  for (int b = 0; b < 181; ++b) sensor.angles_rad.push_back(-M_PI / 2 + b * M_PI / 180);
-  sensor.max_range_m = 8.0;
+  const SensorModel sensor = HalfCircleLaser();
   const InformationGainOptions o;
   // Two actions sharing their first two poses, and a third pose list prepared on its own.
   const std::vector<Pose2> a = {{0.5, 0, 0}, {1.0, 0.1, 0.2}, {1.5, 0.3, 0.4}};

@@ -34,6 +34,10 @@ double MapEntropyBitsPerM2(double bits, const mapper::CellBox& region, double re
 struct PoseEntropyFloor {
   double sigma_xy_m = 0.01;
   double sigma_theta_rad = 0.005;
+  // The variances added to the diagonal: (sigma_xy^2, sigma_xy^2, sigma_theta^2).
+  Eigen::Vector3d Variances() const {
+    return {sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad};
+  }
 };
 
 // Weighted Gaussian fit over (x, y, theta) of a pose cloud (weights summing to 1); theta with
