@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "mapper/error.h"
@@ -112,6 +114,15 @@ double CpuSeconds() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+std::uint64_t ParseSeed(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < 0 || text[0] == '+' || text[0] == ' ')
+    throw InputError("--seed " + text + ": must be an integer in [0, 9223372036854775807]");
+  return static_cast<std::uint64_t>(v);
 }
 
 void MakeDirs(const std::string& dir) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <mutex>
 #include <optional>
@@ -86,6 +87,10 @@ int RunMain(const char* name, int (*run)(int, char**), int argc, char** argv);
 double PeakRssMb();
 // CPU time (user + system, all threads) of this process so far, in seconds.
 double CpuSeconds();
+
+// The value of --seed: an integer in [0, 2^63 - 1]; InputError "--seed TEXT: ..." otherwise
+// (never wrapped or saturated).
+std::uint64_t ParseSeed(const std::string& text);
 
 // Creates the directory (and parents); throws InputError naming it on failure.
 void MakeDirs(const std::string& dir);

@@ -31,6 +31,10 @@ int Run(int argc, char** argv) {
     const auto est = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
     std::vector<rbpf::mapper::Pose2> a, b;
     const size_t missing = rbpf::sim::PairByTime(truth, est, &a, &b);
+    if (a.empty())
+      throw rbpf::mapper::InputError(args.Get("--trajectory") +
+                                     ": no pose has a timestamp of the truth file " +
+                                     args.Get("--truth"));
     const auto e = rbpf::sim::EvaluateTrajectory(a, b);
     if (args.Has("--json")) {
       std::printf(
@@ -51,6 +55,10 @@ int Run(int argc, char** argv) {
   const auto rel = rbpf::mapper::ReadRelations(args.Get("--relations"));
   const auto traj = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
   const auto r = rbpf::mapper::EvaluateRelations(rel, traj);
+  if (r.used == 0)
+    throw rbpf::mapper::InputError(
+        args.Get("--trajectory") + ": none of the " + std::to_string(r.relations) +
+        " relations of " + args.Get("--relations") + " has both timestamps in the trajectory");
   if (args.Has("--json")) {
     std::printf(
         "{\"relations\": %zu, \"used\": %zu, \"missing\": %zu,\n"

@@ -6,6 +6,7 @@
 #include "exploration/explorer.h"
 #include "mapper/error.h"
 #include "mapper/options.h"
+#include "mapper/output_dir.h"
 #include "sim/world.h"
 
 namespace {
@@ -30,14 +31,6 @@ constexpr const char* kUsage =
     "decision; with --log, DIR/log.clf (the run's odometry and scans as a CARMEN log, for\n"
     "rbpf-slam) and DIR/truth.txt (the true pose per scan, for rbpf-eval).\n";
 
-std::uint64_t ParseSeed(const std::string& s) {
-  char* end = nullptr;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0)
-    throw mapper::InputError("--seed " + s + ": must be a non-negative integer");
-  return static_cast<std::uint64_t>(v);
-}
-
 int Run(int argc, char** argv) {
   const apps::Args args(argc, argv,
                         {"--world", "--config", "--mapper-config", "--set", "--strategy", "--seed",
@@ -61,9 +54,14 @@ int Run(int argc, char** argv) {
       exploration::LoadExplorationMapperOptions(args.Get("--mapper-config"), sets.mapper);
   const sim::World world = sim::LoadWorld(args.Get("--world"), sets.world);
   const std::uint64_t seed =
-      args.Has("--seed") ? ParseSeed(args.Get("--seed")) : world.options().seed;
-  const std::string out = args.Get("--out");
-  apps::MakeDirs(out);
+      args.Has("--seed") ? apps::ParseSeed(args.Get("--seed")) : world.options().seed;
+  // Checked before the run; the outputs move into --out together at the end, and those of an
+  // earlier run into the same folder that this one does not write (frames/, log.clf) go.
+  mapper::OutputDir out_dir(
+      args.Get("--out"),
+      {"summary.json", "entropy.csv", "decisions.jsonl", "map.pgm", "map.yaml", "final.png",
+       "entropy.png", "trajectory.tum", "truth.tum", "frames", "log.clf", "truth.txt"});
+  const std::string out = out_dir.staging();
 
   exploration::ExplorationRun run(world, mapper, options, seed);
   if (args.Has("--frames")) {
@@ -82,6 +80,7 @@ int Run(int argc, char** argv) {
   });
   progress.Finish();
   const bool plotted = run.Write(out, r);
+  out_dir.Commit();
   std::printf("%s: %s, coverage %.3f, %.1f m, %.0f s, %ld decisions, %ld collisions\n",
               r.strategy.c_str(), r.termination.c_str(), r.coverage, r.distance_m, r.time_s,
               r.decisions, r.collisions);
@@ -93,7 +92,8 @@ int Run(int argc, char** argv) {
   std::printf(
       "wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png,"
       "trajectory.tum,truth.tum%s%s}\n",
-      out.c_str(), plotted ? ",entropy.png" : "", args.Has("--log") ? ",log.clf,truth.txt" : "");
+      out_dir.dir().c_str(), plotted ? ",entropy.png" : "",
+      args.Has("--log") ? ",log.clf,truth.txt" : "");
   if (!plotted)
     std::printf(
         "(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");

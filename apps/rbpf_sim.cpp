@@ -7,6 +7,8 @@
 #include "cli.h"
 #include "mapper/error.h"
 #include "mapper/map_io.h"
+#include "mapper/output_dir.h"
+#include "mapper/text.h"
 #include "sim/carmen_writer.h"
 #include "sim/metrics.h"
 #include "sim/render.h"
@@ -23,11 +25,7 @@ constexpr const char* kUsage =
     "odometry.txt (timestamp x y theta per scan), world.png (true path blue, odometry red),\n"
     "summary.json. World keys: sim/config/world_default.yaml; --set overrides any of them.\n";
 
-std::string Fmt(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string Fmt(double v) { return mapper::JsonNumber(v); }
 
 std::string PosesText(const std::vector<std::string>& stamps, const std::vector<mapper::Pose2>& p) {
   std::string s;
@@ -52,16 +50,10 @@ int Run(int argc, char** argv) {
   const sim::World world = sim::LoadWorld(args.Get("--world"), args.GetAll("--set"));
   const sim::Route route = sim::LoadRoute(args.Get("--route"), world);
   std::uint64_t seed = world.options().seed;
-  if (args.Has("--seed")) {
-    const std::string s = args.Get("--seed");
-    char* end = nullptr;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || v < 0)
-      throw mapper::InputError("--seed " + s + ": must be a non-negative integer");
-    seed = static_cast<std::uint64_t>(v);
-  }
-  const std::string out = args.Get("--out");
-  apps::MakeDirs(out);
+  if (args.Has("--seed")) seed = apps::ParseSeed(args.Get("--seed"));
+  mapper::OutputDir out_dir(args.Get("--out"),
+                            {"log.clf", "truth.txt", "odometry.txt", "world.png", "summary.json"});
+  const std::string out = out_dir.staging();
 
   double route_len = (route.waypoints.front() - world.options().start.translation()).norm();
   for (size_t i = 1; i < route.waypoints.size(); ++i)
@@ -109,6 +101,7 @@ int Run(int argc, char** argv) {
       ", \"sim_seconds_per_wall_second\": " + Fmt(wall_s > 0 ? result.time_s / wall_s : 0.0) +
       "}\n";
   mapper::WriteFileAtomic(out + "/summary.json", json);
+  out_dir.Commit();
   std::printf("route %s after %.1f s, %.1f m, %zu scans, %ld collisions\n", status.c_str(),
               result.time_s, result.distance_m, result.scans, result.collisions);
   std::printf(

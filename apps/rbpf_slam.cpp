@@ -16,7 +16,9 @@
 #include "mapper/laser_odometry.h"
 #include "mapper/map_io.h"
 #include "mapper/options.h"
+#include "mapper/output_dir.h"
 #include "mapper/rbpf.h"
+#include "mapper/text.h"
 
 namespace {
 
@@ -37,11 +39,7 @@ struct ScanRecord {
   int step;  // filter update that processed it, -1 if not processed
 };
 
-std::string Json(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string Json(double v) { return mapper::JsonNumber(v); }
 
 int Run(int argc, char** argv) {
   const apps::Args args(
@@ -58,11 +56,14 @@ int Run(int argc, char** argv) {
   if (args.Has("--seed")) sets.push_back("seed=" + args.Get("--seed"));
   if (args.Has("--threads")) sets.push_back("threads=" + args.Get("--threads"));
   const mapper::MapperOptions options = mapper::LoadMapperOptions(args.Get("--config"), sets);
-  const std::string out = args.Get("--out");
-
   mapper::CarmenReader reader(args.Get("--log"),
-                              {options.beam_angles, options.laser_offset_m, args.Has("--strict")});
-  apps::MakeDirs(out);
+                              {options.beam_angles, options.laser_offset_m, args.Has("--strict"),
+                               options.max_odometry_step_m});
+  // The output folder is checked (and its staging folder made) before the filter runs; every
+  // output goes there and moves into --out together at the end.
+  mapper::OutputDir out_dir(args.Get("--out"), {"map.pgm", "map.yaml", "map.png", "map.bt",
+                                                "trajectory.txt", "stats.json"});
+  const std::string out = out_dir.staging();
 
   const auto t0 = std::chrono::steady_clock::now();
   auto slam_ptr = std::make_unique<mapper::RbpfSlam>(options);
@@ -166,7 +167,7 @@ int Run(int argc, char** argv) {
      << "  \"scans_read\": " << reader.scans_read() << ",\n"
      << "  \"scans_processed\": " << st.updates << ",\n"
      << "  \"scans_skipped_malformed\": " << reader.malformed() << ",\n"
-     << "  \"first_malformed\": \"" << reader.first_malformed() << "\",\n"
+     << "  \"first_malformed\": " << mapper::JsonString(reader.first_malformed()) << ",\n"
      << "  \"particles\": " << options.particles << ",\n"
      << "  \"threads\": " << (options.threads > 0 ? options.threads : 0) << ",\n"
      << "  \"seed\": " << options.seed << ",\n"
@@ -185,6 +186,7 @@ int Run(int argc, char** argv) {
      << "  \"peak_rss_mb\": " << Json(rss) << "\n"
      << "}\n";
   mapper::WriteFileAtomic(out + "/stats.json", js.str());
+  out_dir.Commit();
 
   std::printf("scans read %zu, processed %zu, malformed %zu%s%s\n", reader.scans_read(), st.updates,
               reader.malformed(), reader.malformed() ? " (first: " : "",
@@ -194,8 +196,8 @@ int Run(int argc, char** argv) {
   std::printf("cpu %.2f s, ", cpu);
   std::printf("wall %.2f s, realtime factor %.1f, peak RSS %.1f MB (%.1f MB before writing maps)\n",
               wall, (t_max - t_min) / std::max(wall, 1e-9), rss, filter_rss);
-  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json}\n",
-              out.c_str());
+  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json,%s}\n",
+              out_dir.dir().c_str(), mapper::kManifestName);
   return 0;
 }
 

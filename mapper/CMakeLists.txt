@@ -11,11 +11,13 @@ add_library(rbpf_mapper
   src/odometry_calibration.cpp
   src/octomap_export.cpp
   src/options.cpp
+  src/output_dir.cpp
   src/proposal.cpp
   src/rbpf.cpp
   src/relations.cpp
   src/resampling.cpp
   src/scan_matcher.cpp
+  src/text.cpp
   src/trajectory_tree.cpp
   src/worker_pool.cpp
   src/yaml_config.cpp
@@ -24,4 +26,4 @@ add_library(rbpf::mapper ALIAS rbpf_mapper)
 target_include_directories(rbpf_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_mapper
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp
-  PRIVATE rbpf_warnings PNG::PNG Threads::Threads)
+  PRIVATE rbpf_warnings PNG::PNG Threads::Threads nlohmann_json::nlohmann_json)

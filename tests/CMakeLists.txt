@@ -66,7 +66,7 @@ rbpf_app_test(apps.sim_missing_world 2 "nowhere.yaml: cannot open config file"
 rbpf_app_test(apps.sim_bad_set 2 "key 'laser.noise' must be >= 0"
   $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
   --set laser.noise=-1 --out ${bin}/sim1)
-rbpf_app_test(apps.sim_bad_seed 2 "--seed x: must be a non-negative integer"
+rbpf_app_test(apps.sim_bad_seed 2 "--seed x: must be an integer in \\[0, 9223372036854775807\\]"
   $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
   --seed x --out ${bin}/sim2)
 rbpf_app_test(apps.sim_tiny 0 "route reached after [0-9.]+ s, [0-9.]+ m, [0-9]+ scans, 0 collisions"
@@ -103,11 +103,14 @@ endif()
 add_executable(study_tests study/stats_test.cpp study/study_test.cpp study/runner_test.cpp
   study/report_test.cpp)
 target_include_directories(study_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(commit-outputs study/commit_outputs.cpp)
+target_link_libraries(commit-outputs PRIVATE rbpf::mapper rbpf_warnings)
 target_compile_definitions(study_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RBPF_EXPLORE_BIN="$<TARGET_FILE:rbpf-explore>")
+  RBPF_EXPLORE_BIN="$<TARGET_FILE:rbpf-explore>"
+  RBPF_COMMIT_OUTPUTS_BIN="$<TARGET_FILE:commit-outputs>")
 target_link_libraries(study_tests PRIVATE rbpf::study rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings
   GTest::gtest_main)
-add_dependencies(study_tests rbpf-explore)
+add_dependencies(study_tests rbpf-explore commit-outputs)
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 # rbpf-study: a bad study file is one clear line and exit code 2, before any run starts.

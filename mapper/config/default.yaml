@@ -110,6 +110,11 @@ angularUpdate: 0.5       # ... or this much rotation [rad]
 temporalUpdate: -1.0     # ... or this much time [s] (negative: off)
 resampleThreshold: 0.5   # resample when Neff < resampleThreshold * particles
 
+# --- Input ---
+maxOdometryStep: 5.0     # a laser line whose odometry moved more than this from the previous
+                         # line's is malformed (a glitch or a reset); the odometry after it is
+                         # re-based to go on from before the jump [m]
+
 # --- Outputs ---
 octomapHeight: 2.0       # occupied cells are extruded to this height in map.bt [m]
 trajectoryEstimate: mean # the pose trajectory.txt and map.png give a processed scan: mean =

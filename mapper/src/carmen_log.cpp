@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mapper/error.h"
+#include "mapper/text.h"
 
 namespace rbpf::mapper {
 namespace {
@@ -61,16 +62,29 @@ std::vector<float> Ranges(const std::vector<std::string_view>& t, size_t first, 
     if (ec != std::errc() || p != tok.data() + tok.size())
       throw std::invalid_argument("range " + std::to_string(i) + " is not a number: '" +
                                   std::string(tok) + "'");
-    if (!std::isfinite(v) || v < 0.0)
+    if (!std::isfinite(v) || v < 0.0 || v > kMaxPlausibleRange)
       throw std::invalid_argument("range " + std::to_string(i) + " is " + std::string(tok) +
-                                  " (must be finite and >= 0)");
+                                  " (must be finite and in [0, 1e5] m)");
     r[i] = static_cast<float>(v);
   }
   return r;
 }
 
 Pose2 PoseAt(const std::vector<std::string_view>& t, size_t i, const char* what) {
-  return {Number(t[i], what), Number(t[i + 1], what), NormalizeAngle(Number(t[i + 2], what))};
+  const Pose2 p{Number(t[i], what), Number(t[i + 1], what), NormalizeAngle(Number(t[i + 2], what))};
+  if (std::abs(p.x) > kMaxPlausibleCoordinate || std::abs(p.y) > kMaxPlausibleCoordinate)
+    throw std::invalid_argument(std::string(what) + " (" + std::string(t[i]) + ", " +
+                                std::string(t[i + 1]) + ") is farther than 1e6 m from the origin");
+  return p;
+}
+
+// A number in [lo, hi], or invalid_argument naming the field and the interval.
+double Bounded(std::string_view tok, const char* field, double lo, double hi) {
+  const double v = Number(tok, field);
+  if (v < lo || v > hi)
+    throw std::invalid_argument(std::string(field) + " is " + std::string(tok) + ", outside [" +
+                                JsonNumber(lo, "%g") + ", " + JsonNumber(hi, "%g") + "]");
+  return v;
 }
 
 }  // namespace
@@ -122,10 +136,11 @@ std::optional<LaserScan> CarmenReader::ParseLine(const std::string& line) {
   if (t.empty() || t[0].front() == '#') return std::nullopt;
   const std::string_view name = t[0];
   if (name == "PARAM") {
+    // The same bounds as the config's laserOffset and maxRange.
     if (t.size() >= 3 && t[1] == "robot_frontlaser_offset")
-      param_laser_offset_m_ = Number(t[2], "robot_frontlaser_offset");
+      param_laser_offset_m_ = Bounded(t[2], "robot_frontlaser_offset", -10.0, 10.0);
     if (t.size() >= 3 && t[1] == "robot_front_laser_max")
-      param_laser_max_m_ = Number(t[2], "robot_front_laser_max");
+      param_laser_max_m_ = Bounded(t[2], "robot_front_laser_max", 0.0, kMaxPlausibleRange);
     return std::nullopt;
   }
   if (name == "ODOM") {
@@ -148,10 +163,11 @@ std::optional<LaserScan> CarmenReader::ParseLine(const std::string& line) {
     scan.timestamp_text = std::string(t[n + 8]);
   } else if (name == "ROBOTLASER1") {
     if (t.size() < 10) throw std::invalid_argument("ROBOTLASER1: too few tokens");
-    const double start = Number(t[2], "ROBOTLASER1 start_angle");
+    const double start = Bounded(t[2], "ROBOTLASER1 start_angle", -2.0 * M_PI, 2.0 * M_PI);
     Number(t[3], "ROBOTLASER1 field_of_view");
-    const double res = Number(t[4], "ROBOTLASER1 angular_resolution");
-    scan.max_range_m = std::max(0.0, Number(t[5], "ROBOTLASER1 maximum_range"));
+    const double res = Bounded(t[4], "ROBOTLASER1 angular_resolution", -M_PI, M_PI);
+    scan.max_range_m =
+        std::max(0.0, Bounded(t[5], "ROBOTLASER1 maximum_range", -1e9, kMaxPlausibleRange));
     const size_t n = Count(t[8], "ROBOTLASER1 beam count");
     if (t.size() < n + 10) throw std::invalid_argument("ROBOTLASER1: fewer ranges than its count");
     const size_t m = Count(t[9 + n], "ROBOTLASER1 remission count");
@@ -169,12 +185,36 @@ std::optional<LaserScan> CarmenReader::ParseLine(const std::string& line) {
     return std::nullopt;  // other messages (RLASER, TRUEPOS, SYNC, RAWLASER...) are not used
   }
   scan.timestamp_s = Number(scan.timestamp_text, "ipc_timestamp");
+  CheckOdometryStep(&scan);
   return scan;
+}
+
+void CarmenReader::CheckOdometryStep(LaserScan* scan) {
+  // A jump of the odometry by more than maxOdometryStep between two laser lines (a glitch, a
+  // reset) makes the line malformed. The odometry after it is re-based so that the jump counts
+  // as no motion: a reset costs one line, a single wild line two (it and the one jumping back).
+  const Pose2 raw = scan->odom;
+  const bool jump = previous_raw_ && Between(*previous_raw_, raw).translation().norm() >
+                                         options_.max_odometry_step_m;
+  if (jump) {
+    rebase_ = rebase_ * *previous_raw_ * raw.inverse();
+    rebased_ = true;
+  }
+  const double step = previous_raw_ ? Between(*previous_raw_, raw).translation().norm() : 0.0;
+  previous_raw_ = raw;
+  if (jump) {
+    char b[160];
+    std::snprintf(b, sizeof b,
+                  "odometry jumps %.6g m from the previous laser line (maxOdometryStep %.6g m)",
+                  step, options_.max_odometry_step_m);
+    throw std::invalid_argument(b);
+  }
+  if (rebased_) scan->odom = rebase_ * raw;
 }
 
 std::optional<LaserScan> CarmenReader::Next() {
   std::string line;
-  while (std::getline(in_, line)) {
+  while (ReadBoundedLine(in_, &line, path_, line_no_ + 1)) {
     ++line_no_;
     try {
       std::optional<LaserScan> scan = ParseLine(line);

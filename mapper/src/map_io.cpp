@@ -1,10 +1,15 @@
 #include "mapper/map_io.h"
 
 #include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -13,17 +18,36 @@
 namespace rbpf::mapper {
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write");
-    out << content;
-    out.flush();
-    if (!out) throw InputError(path + ": write failed");
+  // The temporary file is created exclusively under a fresh name (mkstemp: O_CREAT | O_EXCL, so
+  // a link planted at any name is never followed) beside the target, and renamed over it.
+  std::string tmp = path + ".tmp.XXXXXX";
+  const int fd = mkstemp(tmp.data());
+  if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
+  auto fail = [&](const char* what) {
+    const int err = errno;
+    close(fd);
+    unlink(tmp.c_str());
+    throw InputError(path + ": " + what + ": " + std::strerror(err));
+  };
+  fchmod(fd, 0644);
+  const char* p = content.data();
+  size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("write failed");
+    p += n;
+    left -= static_cast<size_t>(n);
+  }
+  if (close(fd) != 0) {
+    const int err = errno;
+    unlink(tmp.c_str());
+    throw InputError(path + ": write failed: " + std::strerror(err));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename temporary file into place");
+    const int err = errno;
+    unlink(tmp.c_str());
+    throw InputError(path + ": cannot rename temporary file into place: " + std::strerror(err));
   }
 }
 

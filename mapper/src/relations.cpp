@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "mapper/carmen_log.h"
 #include "mapper/error.h"
+#include "mapper/text.h"
 
 namespace rbpf::mapper {
 namespace {
@@ -28,20 +31,39 @@ bool Numbers(const std::string& line, std::vector<double>* out) {
   return true;
 }
 
+// Calls f(numbers, line number) for every data line; `what` names the file's kind in messages.
+// A folder, an unreadable file, a line longer than kMaxLineBytes and a file without data lines
+// are InputErrors.
 template <class F>
-void ForEachDataLine(const std::string& path, F&& f) {
+void ForEachDataLine(const std::string& path, const char* what, F&& f) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   std::string line;
-  std::size_t no = 0;
+  std::size_t no = 0, data = 0;
   std::vector<double> v;
-  while (std::getline(in, line)) {
+  while (ReadBoundedLine(in, &line, path, no + 1)) {
     ++no;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    if (!Numbers(line, &v)) throw InputError(path + ":" + std::to_string(no) + ": not a number");
+    if (!Numbers(line, &v))
+      throw InputError(path + ":" + std::to_string(no) + ": not a number (or not finite)");
     f(v, no);
+    ++data;
   }
+  if (in.bad()) throw InputError(path + ": read error after line " + std::to_string(no));
+  if (data == 0) throw InputError(path + ": no " + what + " in the file");
+}
+
+// A pose of a trajectory or relation file, or InputError naming the line when it is not
+// plausible (the bounds of the log reader).
+Pose2 PlausiblePose(double x, double y, double theta, const std::string& path, std::size_t no) {
+  if (std::abs(x) > kMaxPlausibleCoordinate || std::abs(y) > kMaxPlausibleCoordinate ||
+      std::abs(theta) > 1e6)
+    throw InputError(path + ":" + std::to_string(no) +
+                     ": pose is farther than 1e6 m from the origin (or its angle beyond 1e6 rad)");
+  return {x, y, NormalizeAngle(theta)};
 }
 
 ErrorStats Stats(const std::vector<double>& e) {
@@ -61,23 +83,23 @@ ErrorStats Stats(const std::vector<double>& e) {
 
 std::vector<Relation> ReadRelations(const std::string& path) {
   std::vector<Relation> out;
-  ForEachDataLine(path, [&](const std::vector<double>& v, std::size_t no) {
+  ForEachDataLine(path, "relations", [&](const std::vector<double>& v, std::size_t no) {
     if (v.size() != 8)
       throw InputError(path + ":" + std::to_string(no) + ": expected 8 numbers (t1 t2 x y z roll " +
                        "pitch yaw), found " + std::to_string(v.size()));
-    out.push_back({v[0], v[1], {v[2], v[3], NormalizeAngle(v[7])}});
+    out.push_back({v[0], v[1], PlausiblePose(v[2], v[3], v[7], path, no)});
   });
   return out;
 }
 
 std::vector<TimedPose> ReadTrajectory(const std::string& path) {
   std::vector<TimedPose> out;
-  ForEachDataLine(path, [&](const std::vector<double>& v, std::size_t no) {
+  ForEachDataLine(path, "poses", [&](const std::vector<double>& v, std::size_t no) {
     if (v.size() != 4)
       throw InputError(path + ":" + std::to_string(no) +
                        ": expected 4 numbers (timestamp x y theta), found " +
                        std::to_string(v.size()));
-    out.push_back({v[0], {v[1], v[2], NormalizeAngle(v[3])}});
+    out.push_back({v[0], PlausiblePose(v[1], v[2], v[3], path, no)});
   });
   return out;
 }

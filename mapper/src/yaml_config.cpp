@@ -1,9 +1,13 @@
 #include "mapper/yaml_config.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "mapper/error.h"
@@ -115,9 +119,17 @@ void StrictConfig::MergeText(const std::string& yaml, const std::string& source)
 
 void StrictConfig::MergeNode(const YAML::Node& user, YAML::Node target, const std::string& prefix,
                              const std::string& source) {
+  std::vector<std::string> seen;
   for (const auto& kv : user) {
+    if (!kv.first.IsScalar())
+      throw InputError(source + LineOf(kv.first) + ": a key must be a name");
     const std::string key = kv.first.Scalar();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (key.empty() || key.find('.') != std::string::npos)
+      throw InputError(source + LineOf(kv.first) + ": invalid key '" + path + "'");
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError(source + LineOf(kv.first) + ": key '" + path + "' is given twice");
+    seen.push_back(key);
     const YAML::Node def = Lookup(path);
     if (!def) throw InputError(source + LineOf(kv.first) + ": unknown key '" + path + "'");
     if (def.IsMap()) {
@@ -223,10 +235,48 @@ double StrictConfig::GetDouble(const std::string& path) const {
   return v;
 }
 int StrictConfig::GetInt(const std::string& path) const {
+  return GetInt(path, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+}
+
+namespace {
+std::string Text(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+}  // namespace
+
+int StrictConfig::GetInt(const std::string& path, long lo, long hi) const {
   long v = 0;
-  if (!ParseLong(Descend(merged_, path).Scalar(), &v))
-    throw InputError(Where(path) + " must be an integer");
+  const std::string text = Descend(merged_, path).Scalar();
+  if (!ParseLong(text, &v)) {
+    if (Matches(Kind::kInt, text) || !text.empty())  // out of long's range, or not an integer
+      throw InputError(Where(path) + " must be an integer in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "], got '" + text + "'");
+  }
+  lo = std::max<long>(lo, std::numeric_limits<int>::min());
+  hi = std::min<long>(hi, std::numeric_limits<int>::max());
+  if (v < lo || v > hi)
+    throw InputError(Where(path) + " must be in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got " + text);
   return static_cast<int>(v);
+}
+
+double StrictConfig::GetDouble(const std::string& path, double lo, double hi) const {
+  const double v = GetDouble(path);
+  if (!(v >= lo && v <= hi))
+    throw InputError(Where(path) + " must be in [" + Text(lo) + ", " + Text(hi) + "], got " +
+                     Descend(merged_, path).Scalar());
+  return v;
+}
+
+std::uint64_t StrictConfig::GetSeed(const std::string& path) const {
+  const std::string text = Descend(merged_, path).Scalar();
+  long v = 0;
+  if (!ParseLong(text, &v) || v < 0)
+    throw InputError(Where(path) + " must be an integer in [0, 9223372036854775807], got '" + text +
+                     "'");
+  return static_cast<std::uint64_t>(v);
 }
 bool StrictConfig::GetBool(const std::string& path) const {
   return Descend(merged_, path).Scalar() == "true";

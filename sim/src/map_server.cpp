@@ -3,12 +3,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "mapper/error.h"
 #include "sim/truth_map.h"
+#include "sim/world.h"
 
 namespace rbpf::sim {
 
@@ -55,6 +58,20 @@ int PgmNumber(std::istream& in, const std::string& path, const char* what) {
   return static_cast<int>(v);
 }
 
+// A world's preprocessing and the loop's grids take about kBytesPerWorldCell bytes per cell of
+// the world map (a 20,000 x 20,000 map grew rbpf-explore to 8.6 GB before its first scan), so
+// the size is checked from the image's header, before anything is allocated for it.
+void CheckMapSize(const std::string& path, long long width, long long height) {
+  const double cells = static_cast<double>(width) * static_cast<double>(height);
+  if (cells <= kMaxWorldCells) return;
+  char b[200];
+  std::snprintf(b, sizeof b,
+                ": a %lld x %lld map is larger than a world may be (%.0f M cells; this one "
+                "would need about %.1f GB): crop it or coarsen its resolution",
+                width, height, kMaxWorldCells / 1e6, cells * kBytesPerWorldCell / 1e9);
+  throw InputError(path + b);
+}
+
 GreyImage ReadPgm(const std::string& path, std::ifstream& in) {
   std::string magic;
   PgmToken(in, &magic);
@@ -65,10 +82,25 @@ GreyImage ReadPgm(const std::string& path, std::ifstream& in) {
   img.height = PgmNumber(in, path, "height");
   const int maxval = PgmNumber(in, path, "maxval");
   if (maxval > 65535) throw InputError(path + ": malformed PGM header: maxval > 65535");
-  if (static_cast<long long>(img.width) * img.height > 400LL * 1000 * 1000)
-    throw InputError(path + ": image too large (" + std::to_string(img.width) + "x" +
-                     std::to_string(img.height) + ")");
+  CheckMapSize(path, img.width, img.height);
   const size_t n = static_cast<size_t>(img.width) * static_cast<size_t>(img.height);
+  // The raster must be in the file before anything is allocated for it: a P5 raster holds n
+  // pixels of 1 or 2 bytes, a P2 one at least a digit and a separator per pixel but the last.
+  {
+    const std::streamoff here = in.tellg();
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && here >= 0) {
+      const unsigned long long left = size - static_cast<unsigned long long>(here);
+      const unsigned long long need =
+          magic == "P5" ? n * (maxval < 256 ? 1ull : 2ull) : (n > 0 ? 2ull * n - 1 : 0);
+      if (left < need)
+        throw InputError(path + ": truncated PGM: a " + std::to_string(img.width) + "x" +
+                         std::to_string(img.height) + " raster needs at least " +
+                         std::to_string(need) + " bytes, the file has " + std::to_string(left) +
+                         " after its header");
+    }
+  }
   img.grey.resize(n);
   img.alpha.assign(n, 255);
   auto scale = [&](long v) {
@@ -107,9 +139,11 @@ GreyImage ReadPng(const std::string& path) {
   if (!png_image_begin_read_from_file(&image, path.c_str()))
     throw InputError(path + ": unreadable PNG: " + image.message);
   image.format = PNG_FORMAT_RGBA;
-  if (static_cast<long long>(image.width) * image.height > 400LL * 1000 * 1000) {
+  try {
+    CheckMapSize(path, static_cast<long long>(image.width), static_cast<long long>(image.height));
+  } catch (...) {
     png_image_free(&image);
-    throw InputError(path + ": image too large");
+    throw;
   }
   std::vector<png_byte> rgba(PNG_IMAGE_SIZE(image));
   if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {

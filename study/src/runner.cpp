@@ -3,15 +3,18 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +23,7 @@
 
 #include "mapper/error.h"
 #include "mapper/map_io.h"
+#include "mapper/output_dir.h"
 
 namespace rbpf::study {
 namespace {
@@ -81,6 +85,9 @@ std::string LastLine(const std::string& text) {
 bool Finished(const fs::path& dir, const Study& study, const StudyRun& run) {
   const fs::path json = dir / "run.json";
   if (!fs::is_regular_file(json) || !fs::is_regular_file(dir / "summary.json")) return false;
+  // The outputs rbpf-explore committed are all there and whole (a truncated summary.json, a
+  // missing map.pgm): otherwise the run is done again.
+  if (!mapper::VerifyOutputs(dir.string()).empty()) return false;
   try {
     const YAML::Node n = YAML::LoadFile(json.string());
     if (!n["fingerprint"]) return false;
@@ -142,40 +149,11 @@ pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args, c
   if (devnull >= 0) dup2(devnull, STDIN_FILENO);
   setenv("OMP_NUM_THREADS", threads_s.c_str(), 1);
   execv(explorer.c_str(), argv.data());
-  std::fprintf(stderr, "rbpf-study: cannot run %s\n", explorer.c_str());
+  std::fprintf(stderr, "rbpf-study: cannot run %s: %s\n", explorer.c_str(), std::strerror(errno));
   _exit(127);
 }
 
 }  // namespace
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          out += b;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 std::string RunFingerprint(const StudyRun& r) {
   std::string f = r.world + "|" + r.label + "|" + r.strategy + "|" + std::to_string(r.seed) + "|" +
@@ -241,6 +219,19 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
   fs::create_directories(failed_dir, ec);
   if (!fs::is_directory(runs_dir) || !fs::is_directory(failed_dir))
     throw InputError(options.out_dir + ": cannot create the study's output folders");
+  // One runner per folder: a second one would remove the first one's runs in progress.
+  const int lock_fd =
+      open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (lock_fd < 0)
+    throw InputError((out / ".lock").string() + ": cannot open: " + std::strerror(errno));
+  struct LockFile {
+    int fd;
+    ~LockFile() { close(fd); }
+  } lock{lock_fd};
+  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
+    throw InputError(options.out_dir +
+                     ": another rbpf-study is running in this folder; give each runner (each "
+                     "shard) its own --out");
   mapper::WriteFileAtomic((out / "study.yaml").string(), ReadFile(study.path));
 
   // Leftovers of interrupted invocations: their runs were never committed.

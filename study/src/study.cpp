@@ -232,6 +232,16 @@ Study LoadStudy(const std::string& path) {
       std::vector<std::string> sets = study_sets;
       sets.insert(sets.end(), w.sets.begin(), w.sets.end());
       sets.insert(sets.end(), s.sets.begin(), s.sets.end());
+      // Every run passes its overrides to rbpf-explore as arguments: bounded well below the
+      // kernel's limit on a command line (ARG_MAX, 2 MB here).
+      size_t bytes = 0;
+      for (const auto& a : sets) bytes += a.size() + 8;
+      if (sets.size() > kMaxRunSets || bytes > kMaxRunSetBytes)
+        throw InputError(Line(path, s.node) + ": world '" + w.name + "', strategy '" + s.label +
+                         "': " + std::to_string(sets.size()) + " set items (" +
+                         std::to_string(bytes) + " bytes) for one run, more than " +
+                         std::to_string(kMaxRunSets) + " items or " +
+                         std::to_string(kMaxRunSetBytes) + " bytes");
       const exploration::SetAssignments routed = exploration::RouteSetAssignments(sets);
       std::vector<std::string> explore = routed.explore;
       explore.push_back("strategy=" + s.strategy);

@@ -96,7 +96,7 @@ TEST(CarmenLog, EachKindOfBadLine) {
   EXPECT_NE(Reason(Flaser(3, "abc")).find("range 0 is not a number"), std::string::npos);
   EXPECT_NE(Reason(Flaser(3, "nan")).find("must be finite"), std::string::npos);
   EXPECT_NE(Reason(Flaser(3, "inf")).find("must be finite"), std::string::npos);
-  EXPECT_NE(Reason(Flaser(3, "-1.0")).find("must be finite and >= 0"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "-1.0")).find("must be finite and in [0, 1e5] m"), std::string::npos);
   EXPECT_NE(Reason(Flaser(3, "1.0", "12:30")).find("ipc_timestamp"), std::string::npos);
   EXPECT_NE(Reason("ODOM 1 2 3").find("expected 10 tokens"), std::string::npos);
   EXPECT_NE(Reason("ROBOTLASER1 0 -1.5 3.1 0.01 80 0.01 0 2 1.0 1.0 0 1 2").find("ROBOTLASER1"),

@@ -66,7 +66,7 @@ TEST(Options, TypeAndRangeErrors) {
                 .find("'odometryCorrection.iterations' must be in [0, 30]"),
             std::string::npos);
   EXPECT_NE(Message("", {"odometryCalibration.window=0"})
-                .find("'odometryCalibration.window' must be > 0"),
+                .find("'odometryCalibration.window' must be in (0, 1e6] m"),
             std::string::npos);
   EXPECT_NE(Message("odometryCalibration: {enabled: maybe}\n").find("odometryCalibration.enabled"),
             std::string::npos);

@@ -49,6 +49,8 @@ printf '{"termination": "%s", "time_s": 9, "coverage": 0.9%d, "distance_m": %d.5
   "$termination" "$seed" "$((10 * seed + extra))" "$seed" "$extra" "$extra" "$((1000 - seed))" "$strategy" "$seed" "$d95" "$maxd" > "$out/summary.json"
 printf 'time_s,distance_m,map_entropy_bits,coverage,ate_m,trajectory_entropy_bits,joint_entropy_bits\n0,0,2000,0.1,0,-3,1997\n5,%d,1500,0.5,0,-4,1496\n9,%d,1000,0.9,0,-5,995\n' \
   "$((5 * seed))" "$((10 * seed + extra))" > "$out/entropy.csv"
+)SH" + std::string(RBPF_COMMIT_OUTPUTS_BIN) +
+                   R"SH( "$out" summary.json entropy.csv || exit 1
 echo "fake run done"
 )SH");
   fs::permissions(p, fs::perms::owner_all);

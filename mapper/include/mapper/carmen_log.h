@@ -14,13 +14,22 @@ struct CarmenReaderOptions {
   BeamAngles beam_angles = BeamAngles::kCarmen;
   std::optional<double> laser_offset_m;  // overrides PARAM robot_frontlaser_offset for FLASER
   bool strict = false;                   // the first malformed line is an InputError
+  // A laser line whose odometry moved more than this from the previous one is malformed, and the
+  // odometry after it is re-based to continue from before the jump [m].
+  double max_odometry_step_m = 5.0;
 };
+
+// Coordinates and ranges beyond these are malformed (no robot's odometry leaves a 1000 km box;
+// no laser reads 100 km): they keep every cell index and map size far from overflow.
+inline constexpr double kMaxPlausibleCoordinate = 1e6;
+inline constexpr double kMaxPlausibleRange = 1e5;
 
 // Streaming reader of CARMEN logs (FORMATS.md §1): FLASER and ROBOTLASER1 scans, ODOM lines
 // (validated and counted), PARAM robot_frontlaser_offset and robot_front_laser_max; comments, blank
 // lines and other messages are skipped. Lines are delivered in file order (real logs are not in
 // time order). A malformed line (wrong token count, count that disagrees with the tokens,
-// non-numbers, NaN/inf/negative range) is skipped and counted; in strict mode it throws InputError.
+// non-numbers, NaN/inf/negative or implausible values, an odometry jump) is skipped and counted;
+// in strict mode it throws InputError. A line longer than kMaxLineBytes is an InputError.
 class CarmenReader {
  public:
   // Throws InputError when the file cannot be opened.
@@ -42,6 +51,8 @@ class CarmenReader {
   std::optional<LaserScan> ParseLine(const std::string& line);
 
  private:
+  void CheckOdometryStep(LaserScan* scan);
+
   std::string path_;
   CarmenReaderOptions options_;
   std::ifstream in_;
@@ -51,6 +62,9 @@ class CarmenReader {
   double param_laser_max_m_ = 0.0;  // PARAM robot_front_laser_max, 0 if absent
   std::size_t scans_read_ = 0, odom_read_ = 0, malformed_ = 0;
   std::string first_malformed_;
+  std::optional<Pose2> previous_raw_;  // odometry of the previous laser line, as read
+  Pose2 rebase_;                       // applied to the odometry after a jump
+  bool rebased_ = false;
 };
 
 // Beam angles for an n-beam scan without geometry (FLASER), per `convention` (FORMATS.md §1).

@@ -86,6 +86,8 @@ struct MapperOptions {
   double temporal_update_s;   // temporalUpdate (< 0: off)
   double resample_threshold;  // resampleThreshold, fraction of particles
   double octomap_height_m;    // octomapHeight
+  double max_odometry_step_m =
+      5.0;  // maxOdometryStep: a larger jump between laser lines is malformed
   TrajectoryEstimate trajectory_estimate = TrajectoryEstimate::kMean;  // trajectoryEstimate
 
   // Throws InputError naming the key of the first out-of-range value.

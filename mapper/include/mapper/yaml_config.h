@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,15 @@ class StrictConfig {
 
   // Typed access by dotted path into the merged document. The path must exist in the defaults.
   double GetDouble(const std::string& path) const;
+  // An integer that fits an int (a larger one is an InputError, never wrapped).
   int GetInt(const std::string& path) const;
+  // The same within [lo, hi]: InputError "<where>: key 'path' must be in [lo, hi], got v".
+  // Every numeric setting is read through these, so a value that would make a computation
+  // unbounded (a search box of 1e300 m, a noise of 1e10) is refused at load time.
+  double GetDouble(const std::string& path, double lo, double hi) const;
+  int GetInt(const std::string& path, long lo, long hi) const;
+  // A seed: an integer in [0, 2^63 - 1].
+  std::uint64_t GetSeed(const std::string& path) const;
   bool GetBool(const std::string& path) const;
   std::string GetString(const std::string& path) const;
   // The merged node at `path` (for lists, whose items the caller validates).

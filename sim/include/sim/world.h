@@ -134,6 +134,11 @@ class World {
   std::vector<float> edt2_;
 };
 
+// The largest world map LoadWorld accepts (6,000 x 6,000 cells: 300 m square at 0.05 m), and the
+// memory an exploration needs per cell of it (docs: memory bounds).
+inline constexpr double kMaxWorldCells = 36e6;
+inline constexpr double kBytesPerWorldCell = 22.0;
+
 // LoadWorldOptions + LoadMapServer + World, and checks the start pose (inside the map, the
 // robot disc clear of obstacles). Throws InputError.
 World LoadWorld(const std::string& world_path, const std::vector<std::string>& sets);

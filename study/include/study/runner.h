@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "mapper/text.h"
 #include "study/study.h"
 
 namespace rbpf::study {
@@ -62,6 +63,6 @@ std::string RunJson(const Study& study, const StudyRun& run, const RunOutcome& o
 std::string RunFingerprint(const StudyRun& run);
 
 // JSON string literal of s (quotes, backslashes and control characters escaped).
-std::string JsonString(const std::string& s);
+using mapper::JsonString;
 
 }  // namespace rbpf::study

@@ -39,6 +39,11 @@ struct Study {
 // key.
 Study LoadStudy(const std::string& path);
 
+// The most `set` items (study, world and strategy ones together) one run may have, and their
+// bytes on rbpf-explore's command line.
+inline constexpr size_t kMaxRunSets = 1000;
+inline constexpr size_t kMaxRunSetBytes = 256 * 1024;
+
 // "K/N" (1 <= K <= N) -> {K, N}; InputError otherwise.
 std::pair<int, int> ParseShard(const std::string& text);
 // The K-th of N disjoint slices of the runs (run i belongs to slice i mod N + 1, so slow and
