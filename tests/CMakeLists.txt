@@ -7,6 +7,7 @@ add_executable(mapper_tests
   mapper/odometry_calibration_test.cpp
   mapper/occupancy_grid_test.cpp
   mapper/options_test.cpp
+  mapper/output_dir_test.cpp
   mapper/proposal_test.cpp
   mapper/rbpf_test.cpp
   mapper/relations_test.cpp
@@ -112,6 +113,14 @@ target_link_libraries(study_tests PRIVATE rbpf::study rbpf::mapper yaml-cpp::yam
   GTest::gtest_main)
 add_dependencies(study_tests rbpf-explore commit-outputs)
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+# Hostile input end to end (tests/reliability_test.sh): every defect of the reliability review
+# reproduced against the built tools, each with the exit code and message it must give.
+add_executable(json-check json_check.cpp)
+target_link_libraries(json-check PRIVATE nlohmann_json::nlohmann_json rbpf_warnings)
+add_test(NAME apps.reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh
+  $<TARGET_FILE_DIR:rbpf-slam> $<TARGET_FILE:json-check> ${PROJECT_SOURCE_DIR} ${bin}/reliability)
+set_tests_properties(apps.reliability PROPERTIES TIMEOUT 600)
 
 # rbpf-study: a bad study file is one clear line and exit code 2, before any run starts.
 set(studies ${CMAKE_CURRENT_SOURCE_DIR}/data/studies)

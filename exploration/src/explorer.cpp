@@ -33,18 +33,6 @@ mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_pat
 
 namespace {
 
-double Positive(const mapper::StrictConfig& cfg, const std::string& key) {
-  const double v = cfg.GetDouble(key);
-  if (!(v > 0.0)) throw InputError(cfg.Where(key) + " must be > 0");
-  return v;
-}
-
-double NonNegative(const mapper::StrictConfig& cfg, const std::string& key) {
-  const double v = cfg.GetDouble(key);
-  if (v < 0.0) throw InputError(cfg.Where(key) + " must be >= 0");
-  return v;
-}
-
 std::string Num(double v) {
   if (!std::isfinite(v)) return "null";
   char b[40];
@@ -112,55 +100,46 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
       o.strategy != "ig")
     throw InputError(cfg.Where("strategy") + ": unknown strategy '" + o.strategy +
                      "' (frontier, explore-lite, ig-map, ig)");
-  o.max_distance_m = Positive(cfg, "maxDistance");
-  o.max_time_s = Positive(cfg, "maxTime");
-  o.planner.frontier.min_size_m = NonNegative(cfg, "frontier.minSize");
-  o.planner.frontier.cluster_gap_m = NonNegative(cfg, "frontier.clusterGap");
-  o.planner.frontier.min_unknown_area_m2 = NonNegative(cfg, "frontier.minUnknownArea");
-  o.planner.frontier.reach_extra_m = NonNegative(cfg, "frontier.reachExtra");
-  const int iterations = cfg.GetInt("planner.maxIterations");
-  if (iterations < 1) throw InputError(cfg.Where("planner.maxIterations") + " must be >= 1");
-  o.planner.path.max_iterations = static_cast<unsigned>(iterations);
-  o.planner.path.guide_tube_m = NonNegative(cfg, "planner.guideTube");
-  o.planner.path_attempts = cfg.GetInt("planner.attempts");
-  if (o.planner.path_attempts < 1)
-    throw InputError(cfg.Where("planner.attempts") + " must be >= 1");
-  o.planner.set_aside_window_m = Positive(cfg, "planner.setAsideWindow");
-  o.planner.safety_margin_m = NonNegative(cfg, "safetyMargin");
-  o.hysteresis = cfg.GetDouble("replan.hysteresis");
-  o.ratio = cfg.GetDouble("replan.ratio");
-  if (o.hysteresis < 0.0 || o.ratio < 0.0)
-    throw InputError(cfg.Where("replan.hysteresis") + " and replan.ratio must be >= 0");
-  o.progress_timeout_s = Positive(cfg, "progressTimeout");
-  o.view_margin_rad = NonNegative(cfg, "viewMargin") * M_PI / 180.0;
-  o.retry_rounds = cfg.GetInt("retryFailed");
-  if (o.retry_rounds < 0) throw InputError(cfg.Where("retryFailed") + " must be >= 0");
-  o.explore_lite.potential_scale = cfg.GetDouble("exploreLite.potentialScale");
-  o.explore_lite.gain_scale = cfg.GetDouble("exploreLite.gainScale");
-  o.explore_lite.progress_timeout_s = Positive(cfg, "exploreLite.progressTimeout");
+  // Every number within a range that keeps a decision's work and a run's length bounded
+  // (wide: 10x and more what any world or study of the project uses).
+  const auto D = [&](const char* key, double lo, double hi) { return cfg.GetDouble(key, lo, hi); };
+  const auto I = [&](const char* key, long lo, long hi) { return cfg.GetInt(key, lo, hi); };
+  constexpr double kTiny = 1e-9;  // the lower bound of a setting that must be > 0
+  o.max_distance_m = D("maxDistance", kTiny, 1e6);
+  o.max_time_s = D("maxTime", kTiny, 1e7);
+  o.planner.frontier.min_size_m = D("frontier.minSize", 0.0, 100.0);
+  o.planner.frontier.cluster_gap_m = D("frontier.clusterGap", 0.0, 10.0);
+  o.planner.frontier.min_unknown_area_m2 = D("frontier.minUnknownArea", 0.0, 1e4);
+  o.planner.frontier.reach_extra_m = D("frontier.reachExtra", 0.0, 10.0);
+  o.planner.path.max_iterations = static_cast<unsigned>(I("planner.maxIterations", 1, 10000000));
+  o.planner.path.guide_tube_m = D("planner.guideTube", 0.0, 1000.0);
+  o.planner.path_attempts = I("planner.attempts", 1, 10000);
+  o.planner.set_aside_window_m = D("planner.setAsideWindow", kTiny, 1000.0);
+  o.planner.safety_margin_m = D("safetyMargin", 0.0, 10.0);
+  o.hysteresis = D("replan.hysteresis", 0.0, 1e6);
+  o.ratio = D("replan.ratio", 0.0, 1e3);
+  o.progress_timeout_s = D("progressTimeout", kTiny, 1e6);
+  o.view_margin_rad = D("viewMargin", 0.0, 180.0) * M_PI / 180.0;
+  o.retry_rounds = I("retryFailed", 0, 1000);
+  o.explore_lite.potential_scale = D("exploreLite.potentialScale", -1e6, 1e6);
+  o.explore_lite.gain_scale = D("exploreLite.gainScale", -1e6, 1e6);
+  o.explore_lite.progress_timeout_s = D("exploreLite.progressTimeout", kTiny, 1e6);
   InformationGainOptions& ig = o.ig;
-  ig.alpha = NonNegative(cfg, "ig.alpha");
-  ig.beams = cfg.GetInt("ig.beams");
-  if (ig.beams < 1) throw InputError(cfg.Where("ig.beams") + " must be >= 1");
-  ig.path_step_m = Positive(cfg, "ig.pathStep");
-  ig.turn_step_rad = Positive(cfg, "ig.turnStep");
-  ig.unknown_free_path_m = Positive(cfg, "ig.unknownFreePath");
-  ig.particle_mass = Positive(cfg, "ig.particleMass");
-  if (ig.particle_mass > 1.0) throw InputError(cfg.Where("ig.particleMass") + " must be <= 1");
-  ig.max_particles = cfg.GetInt("ig.maxParticles");
-  if (ig.max_particles < 1) throw InputError(cfg.Where("ig.maxParticles") + " must be >= 1");
-  ig.max_candidates = cfg.GetInt("ig.maxCandidates");
-  if (ig.max_candidates < 1) throw InputError(cfg.Where("ig.maxCandidates") + " must be >= 1");
-  ig.budget_s = NonNegative(cfg, "ig.budget");
-  ig.trajectory_steps = cfg.GetInt("ig.trajectorySteps");
-  if (ig.trajectory_steps < 1) throw InputError(cfg.Where("ig.trajectorySteps") + " must be >= 1");
-  ig.loop_min_m = NonNegative(cfg, "ig.loopMin");
-  ig.loop_ratio = Positive(cfg, "ig.loopRatio");
-  ig.max_loop_actions = cfg.GetInt("ig.maxLoopActions");
-  ig.max_revisit_actions = cfg.GetInt("ig.maxRevisitActions");
-  if (ig.max_loop_actions < 0 || ig.max_revisit_actions < 0)
-    throw InputError(cfg.Where("ig.maxLoopActions") + " and ig.maxRevisitActions must be >= 0");
-  ig.revisit_spacing_m = Positive(cfg, "ig.revisitSpacing");
+  ig.alpha = D("ig.alpha", 0.0, 1e9);
+  ig.beams = I("ig.beams", 1, 10000);
+  ig.path_step_m = D("ig.pathStep", 0.01, 1000.0);
+  ig.turn_step_rad = D("ig.turnStep", 0.01, 2.0 * M_PI);
+  ig.unknown_free_path_m = D("ig.unknownFreePath", kTiny, 1000.0);
+  ig.particle_mass = D("ig.particleMass", kTiny, 1.0);
+  ig.max_particles = I("ig.maxParticles", 1, 10000);
+  ig.max_candidates = I("ig.maxCandidates", 1, 10000);
+  ig.budget_s = D("ig.budget", 0.0, 1e6);
+  ig.trajectory_steps = I("ig.trajectorySteps", 1, 100000);
+  ig.loop_min_m = D("ig.loopMin", 0.0, 1e6);
+  ig.loop_ratio = D("ig.loopRatio", kTiny, 1e3);
+  ig.max_loop_actions = I("ig.maxLoopActions", 0, 10000);
+  ig.max_revisit_actions = I("ig.maxRevisitActions", 0, 10000);
+  ig.revisit_spacing_m = D("ig.revisitSpacing", 0.01, 1e6);
   return o;
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "mapper/error.h"
+#include "mapper/text.h"
 
 namespace rbpf::mapper {
 namespace {
@@ -98,11 +99,7 @@ void StrictConfig::MergeFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a directory, not a YAML file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open config file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  MergeText(ss.str(), path);
+  MergeText(ReadTextFile(path, "config file"), path);
 }
 
 void StrictConfig::MergeText(const std::string& yaml, const std::string& source) {

@@ -92,11 +92,9 @@ WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<s
   o.occupied_threshold = cfg.GetInt("occupiedThreshold");
   if (o.occupied_threshold < 1 || o.occupied_threshold > 100)
     throw InputError(cfg.Where("occupiedThreshold") + " must be in [1, 100]");
-  const int seed = cfg.GetInt("seed");
-  if (seed < 0) throw InputError(cfg.Where("seed") + " must be >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
-  o.start = {cfg.GetDouble("start.x"), cfg.GetDouble("start.y"),
-             mapper::NormalizeAngle(cfg.GetDouble("start.theta"))};
+  o.seed = cfg.GetSeed("seed");
+  o.start = {cfg.GetDouble("start.x", -1e6, 1e6), cfg.GetDouble("start.y", -1e6, 1e6),
+             mapper::NormalizeAngle(cfg.GetDouble("start.theta", -1e6, 1e6))};
 
   o.robot.radius_m = c.Positive("robot.radius", 10.0);
   o.robot.max_speed = c.Positive("robot.maxSpeed", 20.0);

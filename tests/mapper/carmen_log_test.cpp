@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mapper/error.h"
+#include "mapper/text.h"
 
 namespace rbpf::mapper {
 namespace {
@@ -122,6 +123,59 @@ TEST(CarmenLog, StreamCountsBadLinesOrThrowsInStrictMode) {
 }
 
 // DirectionsOf keeps the last angles' cosines and sines, and recomputes them for other angles.
+// A FLASER line with odometry (x, 2.1, 0.6).
+std::string FlaserAt(double x) {
+  std::ostringstream s;
+  s << "FLASER 3 1 1 1 1.0 2.0 0.5 " << x << " 2.1 0.6 976052857.3 nohost 0.1";
+  return s.str();
+}
+
+TEST(CarmenLog, ImplausiblePosesAndRangesAreMalformed) {
+  EXPECT_NE(Reason(FlaserAt(1e9)).find("farther than 1e6 m"), std::string::npos);
+  EXPECT_NE(Reason(FlaserAt(-1e308)).find("farther than 1e6 m"), std::string::npos);
+  EXPECT_NE(Reason(Flaser(3, "2e5")).find("must be finite and in [0, 1e5] m"), std::string::npos);
+  EXPECT_NE(Reason("PARAM robot_frontlaser_offset 1e4").find("outside [-10, 10]"),
+            std::string::npos);
+  EXPECT_NE(Reason("PARAM robot_front_laser_max -1").find("outside"), std::string::npos);
+  EXPECT_EQ(Reason("PARAM robot_frontlaser_offset 0.1"), "");
+}
+
+TEST(CarmenLog, AnOdometryJumpIsMalformedAndTheOdometryAfterItIsRebased) {
+  CarmenReader r("/dev/null", {});
+  EXPECT_DOUBLE_EQ(r.ParseLine(FlaserAt(1.1))->odom.x, 1.1);
+  EXPECT_DOUBLE_EQ(r.ParseLine(FlaserAt(1.2))->odom.x, 1.2);
+  // A reset to a far frame: the jump is one malformed line, the lines after it go on from 1.2.
+  EXPECT_THROW(r.ParseLine(FlaserAt(1001.2)), std::invalid_argument);
+  EXPECT_NEAR(r.ParseLine(FlaserAt(1001.5))->odom.x, 1.5, 1e-9);
+  EXPECT_NEAR(r.ParseLine(FlaserAt(1001.6))->odom.x, 1.6, 1e-9);
+  // One wild line: it and the line jumping back are malformed; the frame is the same after them.
+  CarmenReader w("/dev/null", {});
+  w.ParseLine(FlaserAt(1.1));
+  EXPECT_THROW(w.ParseLine(FlaserAt(1e3)), std::invalid_argument);
+  EXPECT_THROW(w.ParseLine(FlaserAt(1.3)), std::invalid_argument);
+  EXPECT_NEAR(w.ParseLine(FlaserAt(1.4))->odom.x, 1.2, 1e-9);  // 0.1 on from 1.1 + no motion
+  // The limit is the reader's option.
+  CarmenReader loose("/dev/null", {BeamAngles::kCarmen, std::nullopt, false, 2000.0});
+  loose.ParseLine(FlaserAt(1.1));
+  EXPECT_DOUBLE_EQ(loose.ParseLine(FlaserAt(1001.1))->odom.x, 1001.1);
+}
+
+TEST(CarmenLog, ALineLongerThanTheBoundIsAnErrorAfterABoundedRead) {
+  const std::string path = ::testing::TempDir() + "/long_line.clf";
+  {
+    std::ofstream out(path);
+    out << FlaserAt(1.0) << "\n" << std::string(kMaxLineBytes + 10, 'x') << "\n";
+  }
+  CarmenReader r(path, {});
+  EXPECT_TRUE(r.Next());
+  try {
+    r.Next();
+    FAIL() << "no error for a long line";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("long_line.clf:2: line longer than"), std::string::npos);
+  }
+}
+
 TEST(LaserScan, DirectionsFollowTheAngles) {
   LaserScan a, b;
   a.angles_rad = {-1.5f, 0.0f, 0.25f};

@@ -74,6 +74,38 @@ TEST(Options, TypeAndRangeErrors) {
   EXPECT_EQ(Message("# only a comment\n"), "");
 }
 
+TEST(Options, EveryNumberHasABoundedRange) {
+  // Values of the right type that would crash, hang or exhaust memory (the reliability review).
+  for (const char* kv :
+       {"srt=1e10", "srr=1e7", "lstep=1e300", "astep=10", "proposal.xyRange=1e300",
+        "proposal.thetaRange=7", "octomapHeight=1e300", "maxRange=1e9", "maxUrange=500",
+        "sigma=1e9", "ogain=1e9", "particles=100001", "maxOdometryStep=0"}) {
+    const std::string key = std::string(kv).substr(0, std::string(kv).find('='));
+    EXPECT_NE(Message("", {kv}).find("'" + key + "' must be in"), std::string::npos) << kv;
+  }
+}
+
+TEST(Options, IntegersAreNeverWrapped) {
+  EXPECT_NE(Message("", {"particles=4294967297"}).find("key 'particles' must be in"),
+            std::string::npos);
+  EXPECT_NE(Message("", {"threads=99999999999999999999"}).find("key 'threads' must be"),
+            std::string::npos);
+  EXPECT_EQ(LoadMapperOptions("", {"seed=4294967296"}).seed, 4294967296ull);
+  EXPECT_EQ(LoadMapperOptions("", {"seed=9223372036854775807"}).seed, 9223372036854775807ull);
+  EXPECT_NE(Message("", {"seed=9223372036854775808"}).find("key 'seed' must be"),
+            std::string::npos);
+  EXPECT_NE(Message("", {"seed=-1"}).find("key 'seed' must be"), std::string::npos);
+}
+
+TEST(Options, EmptyAndDuplicateKeysAreErrors) {
+  EXPECT_NE(Message("\"\": 3\n").find(":1: invalid key ''"), std::string::npos);
+  EXPECT_NE(Message("particles: 3\nparticles: 5\n").find(":2: key 'particles' is given twice"),
+            std::string::npos);
+  EXPECT_NE(Message("proposal:\n  samples: 9\n  samples: 11\n")
+                .find(":3: key 'proposal.samples' is given twice"),
+            std::string::npos);
+}
+
 TEST(Options, MissingConfigFile) {
   EXPECT_THROW(LoadMapperOptions("/nonexistent/config.yaml", {}), InputError);
 }

@@ -198,6 +198,50 @@ TEST(Runner, FailedRunsKeepTheirLogAndAreRedone) {
   EXPECT_FALSE(fs::exists(out / "failed/tiny.frontier.s2.log"));
 }
 
+TEST(Runner, BrokenRunsAreRedone) {
+  // A run whose outputs are not what its manifest says (a truncated summary.json, a missing
+  // output) is not finished: resume runs it again instead of reporting from it.
+  const auto dir = TempDir("broken");
+  const std::string explorer = FakeExplorer(dir);
+  const fs::path out = dir / "out";
+  const Study s =
+      LoadStudy(StudyFile(dir, "worlds: [tiny]\nstrategies: [frontier]\nseeds: [1-3]\n"));
+  EXPECT_EQ(RunStudy(s, s.runs, Options(out, explorer, 1), nullptr, nullptr).done, 3u);
+  const fs::path s1 = out / "runs/tiny.frontier.s1", s2 = out / "runs/tiny.frontier.s2";
+  const std::string summary = ReadText(s1 / "summary.json");
+  WriteText(s1 / "summary.json", summary.substr(0, summary.size() / 2));
+  fs::remove(s2 / "entropy.csv");
+  fs::remove(dir / "started.txt");
+  const RunnerStatus st = RunStudy(s, s.runs, Options(out, explorer, 1), nullptr, nullptr);
+  EXPECT_EQ(st.skipped, 1u);
+  EXPECT_EQ(st.done, 2u);
+  const std::string started = ReadText(dir / "started.txt");
+  EXPECT_EQ(CountLines(started, "frontier.1"), 1u);
+  EXPECT_EQ(CountLines(started, "frontier.2"), 1u);
+  EXPECT_EQ(CountLines(started, "frontier.3"), 0u);
+  EXPECT_EQ(ReadText(s1 / "summary.json"), summary);
+}
+
+TEST(Runner, ASecondRunnerInTheSameFolderIsRefused) {
+  const auto dir = TempDir("locked");
+  const std::string explorer = FakeExplorer(dir);
+  const fs::path out = dir / "out";
+  const Study s = LoadStudy(StudyFile(dir, "worlds: [tiny]\nstrategies: [frontier]\nseeds: [1]\n"));
+  WriteText(dir / "hang.1", "");
+  std::thread first([&] { RunStudy(s, s.runs, Options(out, explorer, 1), nullptr, nullptr); });
+  for (int i = 0; i < 200 && !fs::exists(dir / "started.txt"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  try {
+    RunStudy(s, s.runs, Options(out, explorer, 1), nullptr, nullptr);
+    ADD_FAILURE() << "a second runner was let in";
+  } catch (const mapper::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("another rbpf-study is running in this folder"),
+              std::string::npos);
+  }
+  ::kill(getpid(), SIGINT);  // stops the first runner (its handler), which kills its child
+  first.join();
+}
+
 TEST(Runner, ChangedParametersAreRedoneAndAMissingExplorerIsAnInputError) {
   const auto dir = TempDir("changed");
   const std::string explorer = FakeExplorer(dir);
