@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "mapper/error.h"
+#include "mapper/text.h"
 #include "sim/truth_map.h"
 #include "sim/world.h"
 
@@ -43,6 +44,7 @@ bool PgmToken(std::istream& in, std::string* token) {
       if (!token->empty()) return true;
       continue;
     }
+    if (token->size() >= 32) return false;  // no PGM token is this long (a map at /dev/zero)
     token->push_back(static_cast<char>(c));
   }
   return !token->empty();
@@ -197,12 +199,9 @@ GreyImage ReadGreyImage(const std::string& path) {
 MapServerParams ReadMapServerYaml(const std::string& yaml_path) {
   YAML::Node doc;
   {
-    std::ifstream in(yaml_path);
-    if (!in) throw InputError(yaml_path + ": cannot open map YAML");
-    std::stringstream ss;
-    ss << in.rdbuf();
+    const std::string text = mapper::ReadTextFile(yaml_path, "map YAML");
     try {
-      doc = YAML::Load(ss.str());
+      doc = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       throw InputError(yaml_path + ":" + std::to_string(e.mark.line + 1) +
                        ": malformed YAML: " + e.msg);

@@ -1,0 +1,12 @@
+# libFuzzer targets, one per reader of outside data (RBPF_FUZZ=ON, clang only; scripts/fuzz.sh).
+foreach(target carmen_log map_server world study relations config)
+  add_executable(${target}_fuzz ${target}_fuzz.cpp)
+  target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${target}_fuzz PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+target_link_libraries(carmen_log_fuzz PRIVATE rbpf::mapper)
+target_link_libraries(map_server_fuzz PRIVATE rbpf::sim)
+target_link_libraries(world_fuzz PRIVATE rbpf::sim)
+target_link_libraries(study_fuzz PRIVATE rbpf::study rbpf::mapper)
+target_link_libraries(relations_fuzz PRIVATE rbpf::mapper)
+target_link_libraries(config_fuzz PRIVATE rbpf::exploration rbpf::mapper)

@@ -1,0 +1,5 @@
+name: bad
+worldsDir: ../../../worlds
+worlds: [tiny]
+strategies: [frontier]
+seeds: []

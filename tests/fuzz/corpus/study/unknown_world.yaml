@@ -1,0 +1,5 @@
+name: bad
+worldsDir: ../../../worlds
+worlds: [tiny, atlantis]
+strategies: [frontier]
+seeds: [1]
