@@ -173,5 +173,17 @@ fi
 { head -7 d8.yaml | sed 's/seeds: \[1-40\]/seeds: [1]/'; echo "set:"; for i in $(seq 2000); do echo "  - mapper.seed=$i"; done; } > big.yaml
 check "study with 2000 set items" run 2 'big.yaml:[0-9]+: .*2000 set items' "$bin/rbpf-study" run big.yaml --out big
 
+# Memory bounds (docs/reliability.md): an exploration of a 2,000 x 2,000 world peaks within the
+# documented ~22 bytes per world cell (88 MB) plus the process's base (30 MB). Not under the
+# sanitizers, whose shadow memory is not the tools'.
+if [ -x /usr/bin/time ] && [ -z "${ASAN_OPTIONS:-}" ]; then
+  { printf 'P5\n2000 2000\n255\n'; head -c 4000000 /dev/zero | tr '\0' '\376'; } > bigmap.pgm
+  sed "s/huge.pgm/bigmap.pgm/" huge.yaml > bigmap.yaml
+  printf 'map: bigmap.yaml\nstart: {x: 5, y: 5, theta: 0}\n' > big_world.yaml
+  /usr/bin/time -f '%M' -o big_rss.txt "$bin/rbpf-explore" --world big_world.yaml --max-distance 1 \
+    --out big_out > /dev/null 2>&1
+  check "memory of a 2000 x 2000 world ($(cat big_rss.txt) KB)" test "$(cat big_rss.txt)" -le 120000
+fi
+
 echo "reliability: $passed passed, $failed failed"
 [ "$failed" = 0 ]
