@@ -194,13 +194,12 @@ void CarmenReader::CheckOdometryStep(LaserScan* scan) {
   // reset) makes the line malformed. The odometry after it is re-based so that the jump counts
   // as no motion: a reset costs one line, a single wild line two (it and the one jumping back).
   const Pose2 raw = scan->odom;
-  const bool jump = previous_raw_ && Between(*previous_raw_, raw).translation().norm() >
-                                         options_.max_odometry_step_m;
+  const double step = previous_raw_ ? Between(*previous_raw_, raw).translation().norm() : 0.0;
+  const bool jump = step > options_.max_odometry_step_m;
   if (jump) {
     rebase_ = rebase_ * *previous_raw_ * raw.inverse();
     rebased_ = true;
   }
-  const double step = previous_raw_ ? Between(*previous_raw_, raw).translation().norm() : 0.0;
   previous_raw_ = raw;
   if (jump) {
     char b[160];
