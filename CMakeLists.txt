@@ -52,6 +52,7 @@ if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
   endforeach()
 endif()
 
+add_subdirectory(stats)
 add_subdirectory(mapper)
 add_subdirectory(sim)
 add_subdirectory(exploration)

@@ -4,6 +4,7 @@
 
 #include "cli.h"
 #include "exploration/explorer.h"
+#include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/options.h"
 #include "mapper/output_dir.h"
@@ -18,8 +19,8 @@ constexpr const char* kUsage =
     "                    [--set KEY=VALUE]... [--strategy S] [--seed N] [--max-distance M]\n"
     "                    [--max-time T] [--frames] [--log] --out DIR\n"
     "Explores the world from an empty map until no reachable frontier is left (complete), the\n"
-    "budget is spent, or the robot cannot move. Strategies: frontier, explore-lite, ig-map\n"
-    "(expected map information gain), ig (map + trajectory gain, loop-closing actions).\n"
+    "budget is spent, or the robot cannot move. --strategy (default frontier), one of:\n"
+    "%STRATEGIES%"
     "--set explore.KEY=V sets a loop key (exploration/config/default.yaml), --set mapper.KEY=V a\n"
     "mapper key (mapper/config/default.yaml; rbpf-explore runs the profile\n"
     "exploration/config/mapper.yaml over it, then --mapper-config), --set KEY=V a world key\n"
@@ -36,12 +37,14 @@ int Run(int argc, char** argv) {
                         {"--world", "--config", "--mapper-config", "--set", "--strategy", "--seed",
                          "--max-distance", "--max-time", "--out"},
                         {"--frames", "--log", "--help", "-h"});
+  std::string usage = kUsage;
+  usage.replace(usage.find("%STRATEGIES%"), 12, exploration::StrategyUsage());
   if (args.Has("--help") || args.Has("-h")) {
-    std::cout << kUsage;
+    std::cout << usage;
     return 0;
   }
   if (!args.Has("--world") || !args.Has("--out"))
-    throw mapper::InputError(std::string("usage: --world and --out are required\n") + kUsage);
+    throw mapper::InputError("usage: --world and --out are required\n" + usage);
   exploration::SetAssignments sets = exploration::RouteSetAssignments(args.GetAll("--set"));
   std::vector<std::string>& explore_sets = sets.explore;
   if (args.Has("--strategy")) explore_sets.push_back("strategy=" + args.Get("--strategy"));
@@ -82,8 +85,8 @@ int Run(int argc, char** argv) {
   const bool plotted = run.Write(out, r);
   out_dir.Commit();
   std::printf("%s: %s, coverage %.3f, %.1f m, %.0f s, %ld decisions, %ld collisions\n",
-              r.strategy.c_str(), r.termination.c_str(), r.coverage, r.distance_m, r.time_s,
-              r.decisions, r.collisions);
+              r.strategy.c_str(), exploration::ToString(r.termination), r.coverage, r.distance_m,
+              r.time_s, r.decisions, r.collisions);
   std::printf(
       "ATE %.3f m, map accuracy %.3f, map entropy %.0f bits, decision p50 %.1f ms, p95 %.1f ms, "
       "wall %.1f s\n",

@@ -11,10 +11,11 @@ add_library(rbpf_exploration
   src/ompl_path_planner.cpp
   src/planner.cpp
   src/strategy.cpp
+  src/strategy_registry.cpp
   ${explorer_default_yaml_cpp}
   ${explorer_mapper_yaml_cpp})
 add_library(rbpf::exploration ALIAS rbpf_exploration)
 target_include_directories(rbpf_exploration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_exploration
   PUBLIC rbpf::mapper rbpf::sim Eigen3::Eigen
-  PRIVATE rbpf_warnings ompl::ompl OpenMP::OpenMP_CXX)
+  PRIVATE rbpf::stats rbpf_warnings ompl::ompl)

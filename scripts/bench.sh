@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmark behind the README's figures: rbpf-slam on the shared logs, one row per run
+# The benchmark behind the mapper's figures (README, docs/benchmarks.md): rbpf-slam on the shared logs, one row per run
 # (log, particles, threads, error, wall, peak RSS), plus the micro-benchmarks.
 #   scripts/bench.sh [--scale]     --scale adds 1000 particles on intel.clf
 source "$(dirname "$0")/common.sh"

@@ -25,12 +25,17 @@ ensure_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# ensure_build [TARGET...]: configures once, then builds the given targets (default: all).
 ensure_build() {
   ensure_deps
   if [ ! -f "$BUILD_DIR/build.ninja" ]; then
     cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${CMAKE_EXTRA:-}
   fi
-  cmake --build "$BUILD_DIR" -j"$JOBS"
+  if [ $# -gt 0 ]; then
+    cmake --build "$BUILD_DIR" -j"$JOBS" --target "$@"
+  else
+    cmake --build "$BUILD_DIR" -j"$JOBS"
+  fi
 }
 
 shared_dir() {

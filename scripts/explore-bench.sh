@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Exploration runs behind the README's exploration table: rbpf-explore per world, strategy and
+# Exploration runs per world and strategy (docs/experiments/2026-12-14-exploration-bench-*): rbpf-explore per world, strategy and
 # seed (default noise and parameters), one row per run from its summary.json.
 #   scripts/explore-bench.sh [--worlds "a b"] [--strategies "s t"] [--seeds "1 2"] [--max-distance M]
 source "$(dirname "$0")/common.sh"

@@ -4,7 +4,7 @@
 # its figures; pictures and logs go to out/explore-office.
 #   scripts/explore.sh [WORLD] [extra rbpf-explore flags...]   WORLD: a folder of worlds/ (office)
 source "$(dirname "$0")/common.sh"
-ensure_build
+ensure_build rbpf-explore
 name=${1:-office}
 [ $# -gt 0 ] && shift
 world="$ROOT/worlds/$name/world.yaml"

@@ -17,7 +17,8 @@ fi
 cmake --build "$FUZZ_DIR" -j"$JOBS"
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(carmen_log map_server world study relations config)
-export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+# A smaller quarantine than ASan's 256 MB, so that the 512 MB limit per input measures the input.
+export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:quarantine_size_mb=64
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for t in "${targets[@]}"; do
   seeds=$ROOT/tests/fuzz/corpus/$t
@@ -42,6 +43,9 @@ for t in "${targets[@]}"; do
   }
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$FUZZ_DIR/$t.log" | grep -o '[0-9]*$')
   cov=$(grep -o 'cov: [0-9]*' "$FUZZ_DIR/$t.log" | tail -1)
+  rss=$(grep -o 'stat::peak_rss_mb: *[0-9]*' "$FUZZ_DIR/$t.log" | grep -o '[0-9]*$')
+  slowest=$(grep -o 'stat::slowest_unit_time_sec: *[0-9]*' "$FUZZ_DIR/$t.log" | grep -o '[0-9]*$')
   secs=$(( $(date +%s) - start ))
-  echo "$t: $execs executions in ${secs} s ($(( execs / (secs > 0 ? secs : 1) ))/s), $cov edges, no crash"
+  echo "$t: $execs executions in ${secs} s ($(( execs / (secs > 0 ? secs : 1) ))/s), $cov edges," \
+    "peak RSS ${rss} MB, slowest input ${slowest} s, no crash"
 done

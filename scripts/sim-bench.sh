@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The simulator's figures in the README: per world and seed, the route driven by rbpf-sim, then
+# The simulator's route figures (docs/experiments/2026-12-14-simulated-routes.md): per world and seed, the route driven by rbpf-sim, then
 # rbpf-slam on its log (default parameters; with odometryCorrection.surfaceGap 0.25; and with
 # rbpf-explore's mapper profile, exploration/config/mapper.yaml); ATE of raw odometry and of the
 # mapper against the ground truth; then the simulator micro-benchmarks.

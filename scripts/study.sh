@@ -3,7 +3,7 @@
 # what is missing, builds, runs (resumable: rerun to continue an interrupted study), reports.
 #   scripts/study.sh [STUDY.yaml] [--jobs J] [--shard K/N] [--report-only]
 # Runs go to out/study-<name>/, the report to docs/study/ for the example study (the tables
-# and plots the README shows) and to out/study-<name>-report/ for any other.
+# and plots docs/studies.md shows) and to out/study-<name>-report/ for any other.
 source "$(dirname "$0")/common.sh"
 study="$ROOT/studies/example.yaml"
 run_args=()

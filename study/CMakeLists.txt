@@ -3,11 +3,10 @@ rbpf_embed_text(study_default_yaml_cpp config/default.yaml rbpf::study kDefaultS
 add_library(rbpf_study
   src/report.cpp
   src/runner.cpp
-  src/stats.cpp
   src/study.cpp
   ${study_default_yaml_cpp})
 add_library(rbpf::study ALIAS rbpf_study)
 target_include_directories(rbpf_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_study
   PUBLIC yaml-cpp::yaml-cpp
-  PRIVATE rbpf::exploration rbpf::mapper rbpf::sim rbpf_warnings)
+  PRIVATE rbpf::exploration rbpf::mapper rbpf::sim rbpf::stats rbpf_warnings)

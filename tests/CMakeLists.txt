@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(mapper_tests
   mapper/carmen_log_test.cpp
+  mapper/laser_odometry_test.cpp
   mapper/map_io_test.cpp
   mapper/motion_model_test.cpp
   mapper/odometry_calibration_test.cpp
@@ -14,7 +15,8 @@ add_executable(mapper_tests
   mapper/resampling_test.cpp
   mapper/scan_matcher_test.cpp
   mapper/trajectory_tree_test.cpp
-  mapper/worker_pool_test.cpp)
+  mapper/worker_pool_test.cpp
+  mapper/yaml_config_test.cpp)
 target_include_directories(mapper_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mapper_tests PRIVATE
   RBPF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -36,8 +38,10 @@ target_compile_definitions(sim_tests PRIVATE
 target_link_libraries(sim_tests PRIVATE rbpf::sim rbpf::mapper rbpf_warnings GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
-add_executable(exploration_tests exploration/exploration_test.cpp exploration/navigation_test.cpp
-  exploration/entropy_test.cpp exploration/information_gain_test.cpp)
+add_executable(exploration_tests exploration/frontier_test.cpp exploration/path_planner_test.cpp
+  exploration/planner_test.cpp exploration/explorer_test.cpp exploration/navigation_test.cpp
+  exploration/entropy_test.cpp exploration/information_gain_test.cpp
+  exploration/strategy_kit_test.cpp)
 target_include_directories(exploration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(exploration_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf_warnings GTest::gtest_main)
@@ -62,7 +66,7 @@ rbpf_app_test(apps.slam_tiny_log 0 "scans read 3, processed [0-9]+, malformed 1"
   $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --particles 3 --out ${bin}/tiny)
 rbpf_app_test(apps.eval_missing_file 2 "none.relations: cannot open file"
   $<TARGET_FILE:rbpf-eval> --relations ${bin}/none.relations --trajectory ${bin}/none.txt)
-rbpf_app_test(apps.sim_missing_world 2 "nowhere.yaml: cannot open config file"
+rbpf_app_test(apps.sim_missing_world 2 "nowhere.yaml: cannot open world file"
   $<TARGET_FILE:rbpf-sim> --world ${bin}/nowhere.yaml --route ${worlds}/tiny/route.yaml --out ${bin}/sim0)
 rbpf_app_test(apps.sim_bad_set 2 "key 'laser.noise' must be >= 0"
   $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
@@ -101,15 +105,18 @@ if(RBPF_BUILD_BENCHMARKS)
   target_link_libraries(exploration_bench PRIVATE rbpf::exploration benchmark::benchmark_main)
 endif()
 
-add_executable(study_tests study/stats_test.cpp study/study_test.cpp study/runner_test.cpp
-  study/report_test.cpp)
+add_executable(stats_tests stats/statistics_test.cpp)
+target_link_libraries(stats_tests PRIVATE rbpf::stats rbpf_warnings GTest::gtest_main)
+gtest_discover_tests(stats_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+add_executable(study_tests study/study_test.cpp study/runner_test.cpp study/report_test.cpp)
 target_include_directories(study_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(commit-outputs study/commit_outputs.cpp)
 target_link_libraries(commit-outputs PRIVATE rbpf::mapper rbpf_warnings)
 target_compile_definitions(study_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RBPF_EXPLORE_BIN="$<TARGET_FILE:rbpf-explore>"
   RBPF_COMMIT_OUTPUTS_BIN="$<TARGET_FILE:commit-outputs>")
-target_link_libraries(study_tests PRIVATE rbpf::study rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings
+target_link_libraries(study_tests PRIVATE rbpf::study rbpf::stats rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings
   GTest::gtest_main)
 add_dependencies(study_tests rbpf-explore commit-outputs)
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)

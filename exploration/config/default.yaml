@@ -37,7 +37,7 @@ viewMargin: 30.0         # at a goal the robot turns in place toward the goal's 
                          # laser's field of view [deg]; a 360-degree laser never turns. Turning
                          # all the way (a large margin) faces the walls beside a corridor, where
                          # the 180-degree scan cannot tell how far along it the robot is: the
-                         # README's "Turning at the goal" measures the drift that causes
+                         # drift this causes is measured in docs/experiments/2026-12-14-exploration-*
 
 exploreLite:             # explore_lite's parameters and defaults
   potentialScale: 0.001
@@ -45,12 +45,11 @@ exploreLite:             # explore_lite's parameters and defaults
   progressTimeout: 30.0
 
 ig:                      # information-gain planner (Stachniss, Grisetti, Burgard, RSS 2005)
-  alpha: 300.0           # utility = expected gain [bits] - alpha * path length [m]; 50 (until
-                         # session 7) drove across the map after larger gains: office seed 1
-                         # complete after 610 m with 50, 369 m with 200 (README, "Figures");
-                         # 200 until session 19, whose profile (odometry calibration) keeps
-                         # hall-poles' maps at 300: to 95 % within 1.1x frontier's distance on
-                         # every world (README, "Studies")
+  alpha: 300.0           # utility = expected gain [bits] - alpha * path length [m]. 50 drove
+                         # across the map after larger gains (office seed 1 complete after 610 m
+                         # with 50, 369 m with 200); with the profile's odometry calibration 300
+                         # keeps hall-poles' maps and reaches 95 % within 1.1x frontier's distance
+                         # on every world (docs/experiments/2026-12-17-odometry-calibration-*)
   beams: 61              # simulated beams per scan, evenly picked from the laser's
   pathStep: 1.0          # one simulated scan per this much path [m] (the mapper's linearUpdate)
   turnStep: 0.5          # ... and per this much turn at the goal [rad] (its angularUpdate)

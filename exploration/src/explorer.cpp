@@ -8,9 +8,11 @@
 #include <optional>
 
 #include "exploration/entropy.h"
+#include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/map_io.h"
 #include "mapper/yaml_config.h"
+#include "stats/statistics.h"
 
 namespace rbpf::exploration {
 
@@ -27,8 +29,8 @@ const std::string& DefaultExplorerYaml() {
 
 mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_path,
                                                    const std::vector<std::string>& sets) {
-  return mapper::LoadMapperOptions({kExplorationMapperYaml, "exploration/config/mapper.yaml"},
-                                   config_path, sets);
+  return mapper::LoadMapperOptions(
+      {kExplorationMapperYaml, "exploration/config/mapper.yaml", "mapper."}, config_path, sets);
 }
 
 namespace {
@@ -44,62 +46,33 @@ std::string PoseJson(const Pose2& p) {
   return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";
 }
 
-std::vector<double> Ranks(const std::vector<double>& v) {
-  std::vector<size_t> order(v.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
-  std::vector<double> rank(v.size());
-  for (size_t i = 0; i < order.size();) {
-    size_t j = i;
-    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
-    for (size_t k = i; k <= j; ++k) rank[order[k]] = 0.5 * static_cast<double>(i + j);  // ties
-    i = j + 1;
-  }
-  return rank;
+// Decision-time percentiles: 0 when no decision was timed.
+double Percentile(const std::vector<double>& v, double q) {
+  return v.empty() ? 0.0 : stats::Quantile(v, q);
 }
 
 }  // namespace
 
-double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs) {
-  if (pairs.size() < 3) return std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> a, b;
-  for (const auto& [x, y] : pairs) a.push_back(x), b.push_back(y);
-  const std::vector<double> ra = Ranks(a), rb = Ranks(b);
-  const double n = static_cast<double>(pairs.size()), mean = 0.5 * (n - 1.0);
-  double sab = 0.0, saa = 0.0, sbb = 0.0;
-  for (size_t i = 0; i < ra.size(); ++i) {
-    sab += (ra[i] - mean) * (rb[i] - mean);
-    saa += (ra[i] - mean) * (ra[i] - mean);
-    sbb += (rb[i] - mean) * (rb[i] - mean);
-  }
-  return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb)
-                                : std::numeric_limits<double>::quiet_NaN();
+const char* ToString(Termination t) {
+  static constexpr const char* kNames[] = {"complete", "budget", "stuck", "no-reachable-goal"};
+  return kNames[static_cast<int>(t)];
 }
 
-namespace {
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos));
-  const size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+Termination TerminationOf(DecisionStatus s) {
+  return s == DecisionStatus::kComplete ? Termination::kComplete : Termination::kNoReachableGoal;
 }
-
-}  // namespace
 
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                                     const std::vector<std::string>& sets) {
   mapper::StrictConfig cfg(DefaultExplorerYaml(), "exploration/config/default.yaml");
+  cfg.SetPrefix("explore.");
   if (!config_path.empty()) cfg.MergeFile(config_path);
   for (const auto& s : sets) cfg.Set(s);
   ExplorerOptions o;
   o.strategy = cfg.GetString("strategy");
-  if (o.strategy != "frontier" && o.strategy != "explore-lite" && o.strategy != "ig-map" &&
-      o.strategy != "ig")
-    throw InputError(cfg.Where("strategy") + ": unknown strategy '" + o.strategy +
-                     "' (frontier, explore-lite, ig-map, ig)");
+  if (!FindStrategy(o.strategy))
+    throw InputError(cfg.Where("strategy") + ": unknown strategy '" + o.strategy + "' (" +
+                     StrategyNameList() + ")");
   // Every number within a range that keeps a decision's work and a run's length bounded
   // (wide: 10x and more what any world or study of the project uses).
   const auto D = [&](const char* key, double lo, double hi) { return cfg.GetDouble(key, lo, hi); };
@@ -157,11 +130,9 @@ SetAssignments RouteSetAssignments(const std::vector<std::string>& sets) {
 }
 
 std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& o) {
-  if (o.strategy == "frontier") return MakeFrontierStrategy(o.progress_timeout_s);
-  if (o.strategy == "explore-lite") return MakeExploreLiteStrategy(o.explore_lite);
-  if (o.strategy == "ig-map") return MakeInformationGainMapStrategy(o.ig, o.progress_timeout_s);
-  if (o.strategy == "ig") return MakeInformationGainStrategy(o.ig, o.progress_timeout_s);
-  throw InputError("unknown strategy '" + o.strategy + "' (frontier, explore-lite, ig-map, ig)");
+  const StrategyInfo* s = FindStrategy(o.strategy);
+  if (!s) throw InputError("unknown strategy '" + o.strategy + "' (" + StrategyNameList() + ")");
+  return s->make(o);
 }
 
 ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOptions& mapper,
@@ -178,7 +149,10 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
   options_.planner.path.seed = static_cast<std::uint32_t>(seed);
   const double fov = world.options().laser.fov_rad;
   options_.ig.turn_tolerance_rad =
-      fov >= 2.0 * M_PI - 1e-9 ? M_PI : std::max(0.15, 0.5 * fov - options_.view_margin_rad);
+      fov >= 2.0 * M_PI - 1e-9
+          ? M_PI
+          : std::max(kMinTurnTolerance_rad, 0.5 * fov - options_.view_margin_rad);
+  options_.ig.threads = m.threads;  // the mapper's threads decide too
   planner_ = std::make_unique<ExplorationPlanner>(options_.planner, MakeStrategy(options_));
   reachable_ = sim::ComputeReachable(world, world.options().start);
   // The region whose entropy is reported: the world's map, in the mapper's cells (the mapper's
@@ -215,7 +189,7 @@ void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot) const {
     }
   for (const auto& rc : d.ranked) {
     const Pose2& g = rc.candidate.goal;
-    c.Dot(g.x, g.y, 2, rc.rejected.empty() ? mapper::Rgb{120, 120, 120} : mapper::Rgb{220, 30, 30});
+    c.Dot(g.x, g.y, 2, rc.usable() ? mapper::Rgb{120, 120, 120} : mapper::Rgb{220, 30, 30});
   }
   std::vector<Pose2> path;
   for (const auto& p : d.path) path.push_back({p.x(), p.y(), 0.0});
@@ -240,12 +214,12 @@ void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, c
   for (size_t i = 0; i < d.ranked.size(); ++i) {
     const Candidate& c = d.ranked[i].candidate;
     if (i) s += ", ";
-    s += "{\"type\": \"" + c.type + "\", \"target\": " + PoseJson(c.goal) +
+    s += "{\"type\": \"" + std::string(ToString(c.type)) + "\", \"target\": " + PoseJson(c.goal) +
          ", \"cost_m\": " + Num(c.path_m) + ", \"score\": " + Num(c.score) + ", \"terms\": {";
     for (size_t k = 0; k < c.terms.size(); ++k)
       s += (k ? ", \"" : "\"") + c.terms[k].first + "\": " + Num(c.terms[k].second);
     s += "}";
-    if (!d.ranked[i].rejected.empty()) s += ", \"rejected\": \"" + d.ranked[i].rejected + "\"";
+    if (!d.ranked[i].usable()) s += ", \"rejected\": \"" + d.ranked[i].RejectionText() + "\"";
     s += "}";
   }
   double len = 0.0;
@@ -305,11 +279,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   const double radius = wo.robot.radius_m;
   // Free for the follower: a passable cell of the current costmap (clear of walls by the radius,
   // half the safety margin and half a cell, as the paths are), or on
-  // the way out of the tight spot the goal was sent from: the path's first 0.6 m, or its first
-  // leg (to where the wavefront started, up to 1 m away) and 0.2 m more.
+  // the way out of the tight spot the goal was sent from: the path's first kExemptStart_m, or its
+  // first leg (to where the wavefront started, up to 1 m away) and kExemptBeyondLeg_m more.
+  constexpr double kExemptStart_m = 0.6, kExemptBeyondLeg_m = 0.2;
   Eigen::Vector2d goal_start(0.0, 0.0);
   Pose2 odom_at_send;  // where the current goal was sent from (odometry frame)
-  double exempt_m = 0.6;
+  double exempt_m = kExemptStart_m;
   // The costmap cell under (x, y), or -1 where there is no map to say (then anything goes).
   auto cell_at = [&](double x, double y) -> long {
     const Costmap& cm = planner_->costmap();
@@ -339,8 +314,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   auto send = [&](const Decision& d, const std::string& reason) {
     close_goal();
     LogDecision(d, reason, est_now);
-    for (const auto& [name, value] : d.best()->terms)
-      if (name == "map_gain_bits") predicted = value;
+    predicted = d.best()->predicted_map_gain_bits;
     entropy_at_send = last_uncertainty_.map_bits;
     ++decisions_count_;
     current = *d.best();
@@ -349,7 +323,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     collided = false;  // a contact before this goal is not this goal's failure
     goal_start = est_now.translation();
     odom_at_send = sim_->odometry();
-    exempt_m = d.path.size() > 1 ? std::max(0.6, (d.path[1] - d.path[0]).norm() + 0.2) : 0.6;
+    exempt_m = d.path.size() > 1
+                   ? std::max(kExemptStart_m, (d.path[1] - d.path[0]).norm() + kExemptBeyondLeg_m)
+                   : kExemptStart_m;
   };
   // What the recent scans saw, for the follower's arcs: a map point goes to the odometry frame
   // through the current estimate (the estimate's error cancels: the robot, the arc and the hits
@@ -363,7 +339,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   ContactRecovery recovery(radius, wo.robot.max_turn_rate);
   std::optional<mapper::LaserScan> last_scan;
   const mapper::LaserScan* fresh_scan = nullptr;
-  Eigen::Vector2d contact_goal(1e9, 1e9);
+  // The goal of the last contact, if it was not yet the second contact on the way to it; goals
+  // within kSameGoal_m of each other are the same goal.
+  std::optional<Eigen::Vector2d> contact_goal;
+  constexpr double kSameGoal_m = 0.3;
+  // A goal that ends stuck having brought the robot less than this far starts an escape.
+  constexpr double kNoProgress_m = 0.25;
   int failed_escapes = 0, no_goal_escapes = 0;
   int retry_rounds = options_.retry_rounds;
   // Every remaining frontier was tried while the robot stood where plans start, in this run of
@@ -374,7 +355,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   while (true) {
     if (sim_->time() >= options_.max_time_s ||
         sim_->robot().distance() >= options_.max_distance_m) {
-      result.termination = "budget";
+      result.termination = Termination::kBudget;
       break;
     }
     sim::Twist cmd;
@@ -384,7 +365,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         ++escapes_;
         failed_escapes = recovery.succeeded() ? 0 : failed_escapes + 1;
         if (failed_escapes >= 5) {
-          result.termination = "stuck";
+          result.termination = Termination::kStuck;
           break;
         }
         need_decision = true;
@@ -404,8 +385,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       bool set_aside = nav.status() != NavStatus::kPreemptedByUs;
       if ((collided || nav.too_close()) && nav.status() == NavStatus::kAbortedUnreachable) {
         end_reason = collided ? "contact" : "too-close";
-        const bool again = (current.goal.translation() - contact_goal).norm() < 0.3;
-        contact_goal = again ? Eigen::Vector2d(1e9, 1e9) : current.goal.translation();
+        const bool again =
+            contact_goal && (current.goal.translation() - *contact_goal).norm() < kSameGoal_m;
+        if (again)
+          contact_goal.reset();
+        else
+          contact_goal = current.goal.translation();
         set_aside = again;
         if (last_scan) recovery.Start(*last_scan, sim_->odometry());
       }
@@ -413,7 +398,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       // turns away and back): the escape gets the robot out of the spot first, or the next goal
       // would start there again.
       if (nav.status() == NavStatus::kAbortedStuck && last_scan &&
-          (sim_->odometry().translation() - odom_at_send.translation()).norm() < 0.25)
+          (sim_->odometry().translation() - odom_at_send.translation()).norm() < kNoProgress_m)
         recovery.Start(*last_scan, sim_->odometry());
       // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
       // cannot resolve from there is not chosen again until the map around it changes.
@@ -492,7 +477,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
                                 : trail.HeadingBack(sim_->odometry().translation(), 1.0));
         end_reason = "no-reachable-goal";
         if (!recovery.active()) {
-          result.termination = ToString(d.status);
+          result.termination = TerminationOf(d.status);
           break;
         }
       } else {
@@ -514,7 +499,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
           need_decision = true;
           continue;
         }
-        result.termination = tried_all ? "complete" : ToString(d.status);
+        result.termination = tried_all ? Termination::kComplete : TerminationOf(d.status);
         break;
       }
       continue;
@@ -533,7 +518,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     // exploration itself is over.
     if (current.frontier < 0 && !d.ranked.empty()) continue;
     for (const auto& rc : d.ranked) {
-      if (!rc.rejected.empty() || rc.candidate.frontier < 0) continue;
+      if (!rc.usable() || rc.candidate.frontier < 0) continue;
       const Frontier& f = planner_->frontiers()[static_cast<size_t>(rc.candidate.frontier)];
       for (const auto& cell : f.cells)
         if ((planner_->snapshot().Center(cell.x(), cell.y()) - current.goal.translation()).norm() <
@@ -581,7 +566,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.trajectory_entropy_bits = u.trajectory_bits;
   result.joint_entropy_bits = u.joint_bits;
   result.gain_pairs = gains_.size();
-  result.gain_rank_correlation = SpearmanCorrelation(gains_);
+  result.gain_rank_correlation = stats::SpearmanCorrelation(gains_);
   result.decision_time_p50_s = Percentile(decision_times_, 0.5);
   result.decision_time_p95_s = Percentile(decision_times_, 0.95);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -631,25 +616,25 @@ void ExplorationRun::RecordLog(const std::vector<std::string>& header) {
 }
 
 bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
-  std::string s = "{\"termination\": \"" + r.termination + "\", \"coverage\": " + Num(r.coverage) +
-                  ", \"distance_m\": " + Num(r.distance_m) + ", \"time_s\": " + Num(r.time_s) +
-                  ", \"decisions\": " + std::to_string(r.decisions) +
-                  ", \"collisions\": " + std::to_string(r.collisions) +
-                  ", \"escapes\": " + std::to_string(r.escapes) +
-                  ", \"frontiers_left\": " + std::to_string(r.frontiers_left) +
-                  ", \"frontiers_tried\": " + std::to_string(r.frontiers_tried) +
-                  ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) +
-                  ", \"map_accuracy\": " + Num(r.map_accuracy) +
-                  ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +
-                  ", \"map_entropy_bits_per_m2\": " + Num(r.map_entropy_bits_per_m2) +
-                  ", \"trajectory_entropy_bits\": " + Num(r.trajectory_entropy_bits) +
-                  ", \"joint_entropy_bits\": " + Num(r.joint_entropy_bits) +
-                  ", \"gain_rank_correlation\": " + Num(r.gain_rank_correlation) +
-                  ", \"gain_pairs\": " + std::to_string(r.gain_pairs) +
-                  ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
-                  ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +
-                  ", \"wall_s\": " + Num(r.wall_s) + ", \"strategy\": \"" + r.strategy +
-                  "\", \"seed\": " + std::to_string(r.seed);
+  std::string s =
+      "{\"termination\": \"" + std::string(ToString(r.termination)) +
+      "\", \"coverage\": " + Num(r.coverage) + ", \"distance_m\": " + Num(r.distance_m) +
+      ", \"time_s\": " + Num(r.time_s) + ", \"decisions\": " + std::to_string(r.decisions) +
+      ", \"collisions\": " + std::to_string(r.collisions) +
+      ", \"escapes\": " + std::to_string(r.escapes) +
+      ", \"frontiers_left\": " + std::to_string(r.frontiers_left) +
+      ", \"frontiers_tried\": " + std::to_string(r.frontiers_tried) +
+      ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) + ", \"map_accuracy\": " + Num(r.map_accuracy) +
+      ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +
+      ", \"map_entropy_bits_per_m2\": " + Num(r.map_entropy_bits_per_m2) +
+      ", \"trajectory_entropy_bits\": " + Num(r.trajectory_entropy_bits) +
+      ", \"joint_entropy_bits\": " + Num(r.joint_entropy_bits) +
+      ", \"gain_rank_correlation\": " + Num(r.gain_rank_correlation) +
+      ", \"gain_pairs\": " + std::to_string(r.gain_pairs) +
+      ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
+      ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +
+      ", \"wall_s\": " + Num(r.wall_s) + ", \"strategy\": \"" + r.strategy +
+      "\", \"seed\": " + std::to_string(r.seed);
   for (const auto& m : r.milestones) {
     const std::string pct = std::to_string(static_cast<int>(std::lround(m.coverage * 100)));
     s += ", \"distance_to_" + pct + "_m\": " + (m.distance_m < 0 ? "null" : Num(m.distance_m)) +
@@ -661,7 +646,7 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   mapper::WriteFileAtomic(dir + "/decisions.jsonl", decisions_);
   // trajectory.tum: the best particle's path, one pose per mapper update, in the frame of its
   // map (map.yaml's); truth.tum: the true poses at the same updates, in the world's frame
-  // (TUM: timestamp tx ty tz qx qy qz qw, ../shared/docs/FORMATS.md §5). `evo_ape tum truth.tum
+  // (TUM: timestamp tx ty tz qx qy qz qw, docs/formats.md §2.2). `evo_ape tum truth.tum
   // trajectory.tum -a` aligns them as summary.json's ate_rmse_m does.
   {
     const PathPairs p = BestPathWithTruth();
@@ -699,7 +684,8 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
     }
   for (const auto& p : slam_->particles()) canvas.Dot(p.pose.x, p.pose.y, 1, {255, 140, 0});
   canvas.WritePng(dir + "/final.png");
-  return PlotEntropy(dir, r.strategy + ", seed " + std::to_string(r.seed) + ": " + r.termination);
+  return PlotEntropy(
+      dir, r.strategy + ", seed " + std::to_string(r.seed) + ": " + ToString(r.termination));
 }
 
 }  // namespace rbpf::exploration

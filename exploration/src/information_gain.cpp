@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <optional>
 
@@ -21,6 +23,9 @@ namespace {
 
 // No slot: the key of cell (INT32_MIN, 0), which no map reaches.
 constexpr std::int64_t kEmpty = std::numeric_limits<std::int64_t>::min();
+// The score of an action no tier evaluated (budget): below every evaluated one, the shorter path
+// first.
+constexpr double kUnevaluatedScore = -1e12;
 
 std::int64_t Key(int i, int j) {  // (i, j) packed without shifting a negative value
   return static_cast<std::int64_t>(
@@ -357,7 +362,8 @@ TrajectoryGain::PoseTerms TrajectoryGain::Evaluate(const Pose2& pose) const {
 }
 
 void TrajectoryGain::Prepare(const std::vector<const std::vector<Pose2>*>& pose_lists,
-                             const std::chrono::steady_clock::time_point* deadline) {
+                             const std::chrono::steady_clock::time_point* deadline,
+                             mapper::WorkerPool* pool) {
   if (subset_.size() < 2) return;
   const size_t base = terms_.size();  // poses of an earlier call stay
   std::vector<Pose2> distinct;
@@ -366,12 +372,16 @@ void TrajectoryGain::Prepare(const std::vector<const std::vector<Pose2>*>& pose_
       if (prepared_.emplace(p, base + distinct.size()).second) distinct.push_back(p);
   terms_.resize(base + distinct.size());
   std::vector<char> done(distinct.size(), 0);
-#pragma omp parallel for schedule(dynamic, 4)
-  for (size_t k = 0; k < distinct.size(); ++k) {
-    if (deadline && std::chrono::steady_clock::now() > *deadline) continue;
+  const auto evaluate = [&](int i) {  // each result in its own slot: any thread count
+    const size_t k = static_cast<size_t>(i);
+    if (deadline && std::chrono::steady_clock::now() > *deadline) return;
     terms_[base + k] = Evaluate(distinct[k]);
     done[k] = 1;
-  }
+  };
+  if (pool)
+    pool->ParallelFor(static_cast<int>(distinct.size()), evaluate);
+  else
+    for (size_t k = 0; k < distinct.size(); ++k) evaluate(static_cast<int>(k));
   for (size_t k = 0; k < distinct.size(); ++k)  // left to Bits
     if (!done[k]) prepared_.erase(distinct[k]);
 }
@@ -434,7 +444,10 @@ namespace {
 class InformationGainStrategy : public Strategy {
  public:
   InformationGainStrategy(const InformationGainOptions& o, double timeout, bool full)
-      : o_(o), timeout_(timeout), full_(full) {}
+      : o_(o),
+        timeout_(timeout),
+        full_(full),
+        pool_(std::make_unique<mapper::WorkerPool>(mapper::ResolveThreads(o.threads))) {}
   std::string name() const override { return full_ ? "ig" : "ig-map"; }
   double progress_timeout_s() const override { return timeout_; }
   bool preempts() const override { return false; }
@@ -446,17 +459,19 @@ class InformationGainStrategy : public Strategy {
       std::vector<Pose2> path_poses, goal_poses;
     };
     std::vector<Action> actions;
-    auto add = [&](const std::string& type, int frontier, const Eigen::Vector2i& cell,
-                   double heading, double cost) {
+    auto add = [&](CandidateType type, int frontier, const Eigen::Vector2i& cell, double heading,
+                   double cost) {
       actions.push_back({CandidateAt(*in.map, type, frontier, cell, heading, cost), {}, {}});
     };
     // Exploratory actions: each reachable frontier's goal cells (nearest and centroid).
     for (size_t f = 0; f < in.frontiers->size(); ++f) {
       const Frontier& fr = (*in.frontiers)[f];
       if (!fr.reachable()) continue;
-      add("frontier", static_cast<int>(f), fr.nearest_goal, fr.heading, fr.nearest_cost_m);
+      add(CandidateType::kFrontier, static_cast<int>(f), fr.nearest_goal, fr.heading,
+          fr.nearest_cost_m);
       if (fr.centroid_goal.x() >= 0 && fr.centroid_goal != fr.nearest_goal)
-        add("frontier", static_cast<int>(f), fr.centroid_goal, fr.heading, fr.centroid_cost_m);
+        add(CandidateType::kFrontier, static_cast<int>(f), fr.centroid_goal, fr.heading,
+            fr.centroid_cost_m);
     }
     // No frontier left: exploration is over, whatever loops could still be closed.
     if (actions.empty()) return {};
@@ -520,7 +535,7 @@ class InformationGainStrategy : public Strategy {
           lists.push_back(&a.path_poses);
           lists.push_back(&a.goal_poses);
         }
-        trajectory->Prepare(lists, budget > 0.0 ? &deadline : nullptr);
+        trajectory->Prepare(lists, budget > 0.0 ? &deadline : nullptr, pool_.get());
       }
       // One task per (action, particle), and the trajectory term one per action, handed out
       // longest path first (actions are sorted shortest first), so that the threads finish
@@ -539,12 +554,13 @@ class InformationGainStrategy : public Strategy {
         scan_poses[k].insert(scan_poses[k].end(), actions[k].goal_poses.begin(),
                              actions[k].goal_poses.end());
       }
-#pragma omp parallel
-      {
+      // Each of the pool's threads takes tasks from the counters until none is left: first the
+      // map term's pairs, then (without waiting for the others) the trajectory term's actions.
+      std::atomic<size_t> next_pair{0}, next_action{0};
+      pool_->ParallelFor(pool_->threads(), [&](int) {
         CellOverlay overlay;
         overlay.SetWindow(window);
-#pragma omp for schedule(dynamic, 1) nowait
-        for (size_t r = 0; r < pairs; ++r) {
+        for (size_t r; (r = next_pair.fetch_add(1)) < pairs;) {
           const size_t q = pairs - 1 - r, k = q / np;
           if (over_budget()) continue;
           const ParticleView& p = particles[q % np];
@@ -557,15 +573,14 @@ class InformationGainStrategy : public Strategy {
           pair_done[q] = 1;
         }
         if (with_bits) {
-#pragma omp for schedule(dynamic, 1)
-          for (size_t r = 0; r < actions.size(); ++r) {
+          for (size_t r; (r = next_action.fetch_add(1)) < actions.size();) {
             const size_t k = actions.size() - 1 - r;
             if (over_budget()) continue;
             bits[k] = trajectory->Bits(scan_poses[k]);
             bits_done[k] = 1;
           }
         }
-      }
+      });
       for (size_t k = 0; k < actions.size(); ++k) {  // actions this tier finished
         bool done = !with_bits || bits_done[k];
         for (size_t n = 0; n < np; ++n) done = done && pair_done[k * np + n];
@@ -590,9 +605,10 @@ class InformationGainStrategy : public Strategy {
       // to every frontier to finish exploring, whatever their utility, but not to these. Taking
       // the least negative one instead keeps the robot closing loops worth nothing once the map
       // is done (measured on cave: 230 m after full coverage).
-      if (c.type != "frontier" && tier[k] > 0 && !in.ranking_only && utility <= 0.0) continue;
+      if (c.type != CandidateType::kFrontier && tier[k] > 0 && !in.ranking_only && utility <= 0.0)
+        continue;
       // Actions no tier reached (budget) rank below every evaluated one.
-      c.score = tier[k] > 0 ? utility : -1e12 - c.path_m;
+      c.score = tier[k] > 0 ? utility : kUnevaluatedScore - c.path_m;
       if (in.ranking_only) c.score = -c.path_m;
       c.terms = {{"map_gain_bits", gain[k]},
                  {"trajectory_gain_bits", traj[k]},
@@ -601,6 +617,7 @@ class InformationGainStrategy : public Strategy {
                  {"tier", tier[k]},
                  {"particles", static_cast<double>(particles.size())},
                  {"ray_cells", static_cast<double>(cells[k])}};
+      c.predicted_map_gain_bits = gain[k];
       out.push_back(std::move(c));
     }
     return out;
@@ -636,7 +653,7 @@ class InformationGainStrategy : public Strategy {
         next_revisit = back[t] + o_.revisit_spacing_m;
       }
     }
-    auto pick = [&](std::vector<Place>& places, int max, const std::string& type,
+    auto pick = [&](std::vector<Place>& places, int max, CandidateType type,
                     std::vector<Eigen::Vector2d>& taken) {
       std::stable_sort(places.begin(), places.end(),
                        [](const Place& a, const Place& b) { return a.cost < b.cost; });
@@ -653,13 +670,14 @@ class InformationGainStrategy : public Strategy {
       }
     };
     std::vector<Eigen::Vector2d> taken;
-    pick(loops, o_.max_loop_actions, "loop-closing", taken);
-    pick(revisits, o_.max_revisit_actions, "revisit", taken);
+    pick(loops, o_.max_loop_actions, CandidateType::kLoopClosing, taken);
+    pick(revisits, o_.max_revisit_actions, CandidateType::kRevisit, taken);
   }
 
   InformationGainOptions o_;
   double timeout_;
   bool full_;
+  std::unique_ptr<mapper::WorkerPool> pool_;  // a decision's threads (sleeping between them)
 };
 
 }  // namespace

@@ -42,7 +42,7 @@ SimNavigation::SimNavigation(const sim::FollowerOptions& follower, const sim::Ro
                              double heading_tolerance)
     : follower_(WithTimeout(follower, progress_timeout_s), robot, check_step_m),
       max_turn_rate_(robot.max_turn_rate),
-      heading_tolerance_(std::max(0.15, heading_tolerance)) {}
+      heading_tolerance_(std::max(kMinTurnTolerance_rad, heading_tolerance)) {}
 
 void SimNavigation::SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2d>& path) {
   follower_.SetPath(path, now_s_);

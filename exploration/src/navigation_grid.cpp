@@ -18,8 +18,7 @@ MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin, double kno
   s.height = hi.y() - lo.y() + 1;
   s.origin = {lo.x() * s.resolution, lo.y() * s.resolution};
   s.state.assign(static_cast<size_t>(s.width) * static_cast<size_t>(s.height), CellState::kUnknown);
-  const double known_lo =
-      std::log((0.5 + known_threshold) / (0.5 - known_threshold)) * mapper::kLogOddsScale;
+  const double known_lo = mapper::KnownLogOdds(known_threshold);
   for (int r = 0; r < s.height; ++r)
     for (int c = 0; c < s.width; ++c) {
       const mapper::GridCell& cell = grid.At(lo.x() + c, lo.y() + r);

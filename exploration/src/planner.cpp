@@ -10,6 +10,12 @@ namespace {
 // A set-aside goal returns when at least this many cells around it changed from unknown to
 // known (or back): a single new cell is noise, not a new view.
 constexpr long kChangedCells = 20;
+// The places the robot has been (one per metre) are kept up to kMaxVisited, the older half
+// dropped when it is reached.
+constexpr size_t kMaxVisited = 4000;
+// Each path planning attempt gets its own OMPL seed from the run's seed, the decision and the
+// attempt, mixed by two primes so that neighbouring decisions get unrelated streams.
+constexpr std::uint32_t kSeedPrimeRun = 7919u, kSeedPrimeDecision = 104729u;
 
 // Appends p when it is at least 1 m from the last point kept.
 void AppendSpaced(std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p) {
@@ -31,6 +37,18 @@ bool CutOff(const Costmap& costmap, const MapSnapshot& snapshot, const Wavefront
   return considered >= 5 && 2 * reached < considered;
 }
 }  // namespace
+
+std::string RankedCandidate::RejectionText() const {
+  switch (rejected) {
+    case Rejection::kNone:
+      return "";
+    case Rejection::kSetAside:
+      return "set-aside: " + set_aside_why;
+    case Rejection::kNoExactPath:
+      return "no-exact-path";
+  }
+  return "?";
+}
 
 const char* ToString(DecisionStatus s) {
   switch (s) {
@@ -87,7 +105,8 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
     source_ok = source.x() >= 0;
     const Wavefront wf = ComputeWavefront(costmap_, source);
     AppendSpaced(visited_, rp);
-    if (visited_.size() > 4000) visited_.erase(visited_.begin(), visited_.begin() + 2000);
+    if (visited_.size() > kMaxVisited)
+      visited_.erase(visited_.begin(), visited_.begin() + kMaxVisited / 2);
     // Goals set aside come back when the map around them has changed.
     set_aside_.erase(std::remove_if(set_aside_.begin(), set_aside_.end(),
                                     [&](const SetAsideGoal& g) {
@@ -107,17 +126,20 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
                      [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
     int attempts = 0;
     for (auto& c : candidates) {
-      RankedCandidate rc{std::move(c), ""};
+      RankedCandidate rc{std::move(c), Rejection::kNone, ""};
       const Eigen::Vector2d goal = rc.candidate.goal.translation();
       for (const auto& g : set_aside_)
-        if ((g.goal - goal).norm() < 0.5) rc.rejected = "set-aside: " + g.why;
-      if (rc.rejected.empty() && d.chosen < 0) {
+        if ((g.goal - goal).norm() < 0.5) {
+          rc.rejected = Rejection::kSetAside;
+          rc.set_aside_why = g.why;
+        }
+      if (rc.usable() && d.chosen < 0) {
         if (!plan_path) {
           d.chosen = static_cast<int>(d.ranked.size());
         } else if (attempts < config_.path_attempts && source.x() >= 0) {
           ++attempts;
           PathPlannerOptions po = config_.path;
-          po.seed = config_.path.seed * 7919u + decisions_ * 104729u +
+          po.seed = config_.path.seed * kSeedPrimeRun + decisions_ * kSeedPrimeDecision +
                     static_cast<std::uint32_t>(attempts);
           const Eigen::Vector2d start = snapshot_.Center(source.x(), source.y());
           const Eigen::Vector2i gc = snapshot_.CellOf(goal);
@@ -127,7 +149,7 @@ Decision ExplorationPlanner::Decide(const mapper::OccupancyGrid& map, const Pose
             d.path = std::move(*path);
             d.chosen = static_cast<int>(d.ranked.size());
           } else {
-            rc.rejected = "no-exact-path";
+            rc.rejected = Rejection::kNoExactPath;
             set_aside_.push_back({goal, KnownAround(goal), "no-exact-path"});
           }
         }

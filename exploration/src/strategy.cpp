@@ -4,7 +4,12 @@
 
 namespace rbpf::exploration {
 
-Candidate CandidateAt(const MapSnapshot& map, const std::string& type, int frontier,
+const char* ToString(CandidateType t) {
+  static constexpr const char* kNames[] = {"frontier", "loop-closing", "revisit"};
+  return kNames[static_cast<int>(t)];
+}
+
+Candidate CandidateAt(const MapSnapshot& map, CandidateType type, int frontier,
                       const Eigen::Vector2i& cell, double heading, double cost) {
   Candidate c;
   c.type = type;
@@ -21,7 +26,7 @@ namespace {
 Candidate FromFrontier(const DecisionInput& in, int index, const Eigen::Vector2i& cell,
                        double cost) {
   const Frontier& f = (*in.frontiers)[static_cast<size_t>(index)];
-  return CandidateAt(*in.map, "frontier", index, cell, f.heading, cost);
+  return CandidateAt(*in.map, CandidateType::kFrontier, index, cell, f.heading, cost);
 }
 
 class FrontierStrategy : public Strategy {

@@ -1,6 +1,6 @@
 // CARMEN log reader. Message layouts: CARMEN's logger headers and
 // carmen_string_to_robot_laser_message_orig; beam geometry of FLASER lines:
-// carmen_laser_guess_fov / carmen_laser_guess_angle_increment (see shared docs FORMATS.md §1).
+// carmen_laser_guess_fov / carmen_laser_guess_angle_increment (docs/formats.md §1.1).
 #include "mapper/carmen_log.h"
 
 #include <charconv>

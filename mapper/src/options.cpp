@@ -118,6 +118,7 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
 MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string& config_path,
                                 const std::vector<std::string>& sets) {
   StrictConfig cfg(DefaultMapperConfigYaml(), "mapper/config/default.yaml");
+  cfg.SetPrefix(profile.set_prefix);
   if (!profile.yaml.empty()) cfg.MergeText(profile.yaml, profile.name);
   if (!config_path.empty()) cfg.MergeFile(config_path);
   for (const auto& s : sets) cfg.Set(s);

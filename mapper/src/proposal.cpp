@@ -104,7 +104,7 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
   // score (modePrior 0, the default), or the log of the tempered target τ with the motion prior
   // weighted by modePrior. The latter holds the odometry where the scan is degenerate (a corridor
   // seen lengthwise) and cuts the simulated routes' ATE 1.3-6.5x; on the real logs, whose odometry
-  // is biased, it loses FR079's loops (README, "Exploration"), hence off by default.
+  // is biased, it loses FR079's loops (docs/mapper.md), hence off by default.
   const MotionModel::Density prior(motion_, prev, odom_increment);
   MatchScore at_mode;
   Pose2 mode;
@@ -121,8 +121,8 @@ ProposalDraw ImprovedProposal::Draw(const OccupancyGrid& map, const Pose2& prev,
     return Fallback(map, prev, odom_increment, points, rng);
 
   // τ_j with the observation likelihood tempered by 1/ogain (default 1: the paper's τ; GMapping
-  // uses 3). The fit and the weight η take the same τ. Measured (session 13, README
-  // "Benchmark"): untempered fit with tempered weights loses FR079's first loop on 3 of 4
+  // uses 3). The fit and the weight η take the same τ. Measured on the shared
+  // logs: untempered fit with tempered weights loses FR079's first loop on 3 of 4
   // seeds; tempered fit with untempered weights loses Intel's loops on 2 of 4; both tempered
   // (ogain 3) lose FR079's on 2 of 8; both untempered close it on every seed.
   std::vector<double> log_tau(offsets_.size());

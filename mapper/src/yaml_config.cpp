@@ -1,6 +1,7 @@
 #include "mapper/yaml_config.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -95,11 +96,11 @@ StrictConfig::StrictConfig(const std::string& defaults_yaml, const std::string& 
   merged_ = YAML::Clone(defaults_);
 }
 
-void StrictConfig::MergeFile(const std::string& path) {
+void StrictConfig::MergeFile(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a directory, not a YAML file");
-  MergeText(ReadTextFile(path, "config file"), path);
+  MergeText(ReadTextFile(path, what), path);
 }
 
 void StrictConfig::MergeText(const std::string& yaml, const std::string& source) {
@@ -128,7 +129,9 @@ void StrictConfig::MergeNode(const YAML::Node& user, YAML::Node target, const st
       throw InputError(source + LineOf(kv.first) + ": key '" + path + "' is given twice");
     seen.push_back(key);
     const YAML::Node def = Lookup(path);
-    if (!def) throw InputError(source + LineOf(kv.first) + ": unknown key '" + path + "'");
+    if (!def)
+      throw InputError(source + LineOf(kv.first) + ": unknown key '" + path + "'" +
+                       Suggestion(path, ""));
     if (def.IsMap()) {
       if (!kv.second.IsMap())
         throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be a mapping");
@@ -139,7 +142,7 @@ void StrictConfig::MergeNode(const YAML::Node& user, YAML::Node target, const st
       if (!kv.second.IsSequence())
         throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be a list");
       target[key] = kv.second;
-      origin_.emplace_back(path, source + LineOf(kv.second));
+      origin_.push_back({path, source + LineOf(kv.second), path});
       continue;
     }
     if (!kv.second.IsScalar())
@@ -149,18 +152,19 @@ void StrictConfig::MergeNode(const YAML::Node& user, YAML::Node target, const st
       throw InputError(source + LineOf(kv.second) + ": key '" + path + "' must be " +
                        KindName(kind) + ", got '" + kv.second.Scalar() + "'");
     target[key] = kv.second.Scalar();
-    origin_.emplace_back(path, source + LineOf(kv.second));
+    origin_.push_back({path, source + LineOf(kv.second), path});
   }
 }
 
 void StrictConfig::Set(const std::string& assignment) {
+  const std::string set = "--set " + set_prefix_ + assignment;  // as the user wrote it
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment + ": expected KEY=VALUE");
+  if (eq == std::string::npos || eq == 0) throw InputError(set + ": expected KEY=VALUE");
   const std::string path = assignment.substr(0, eq);
+  const std::string shown = set_prefix_ + path;
   const std::string value = assignment.substr(eq + 1);
   const YAML::Node def = Lookup(path);
-  if (!def) throw InputError("--set " + assignment + ": unknown key '" + path + "'");
+  if (!def) throw InputError(set + ": unknown key '" + shown + "'" + Suggestion(path, set_prefix_));
   std::vector<std::string> parts;
   {
     std::stringstream ss(path);
@@ -174,22 +178,20 @@ void StrictConfig::Set(const std::string& assignment) {
     try {
       list = YAML::Load(value);
     } catch (const YAML::Exception& e) {
-      throw InputError("--set " + assignment + ": malformed YAML list: " + e.msg);
+      throw InputError(set + ": malformed YAML list: " + e.msg);
     }
-    if (!list.IsSequence())
-      throw InputError("--set " + assignment + ": key '" + path + "' must be a list");
+    if (!list.IsSequence()) throw InputError(set + ": key '" + shown + "' must be a list");
     node[parts.back()] = list;
-    origin_.emplace_back(path, "--set " + assignment);
+    origin_.push_back({path, set, shown});
     return;
   }
-  if (!def.IsScalar())
-    throw InputError("--set " + assignment + ": key '" + path + "' is a mapping, not a value");
+  if (!def.IsScalar()) throw InputError(set + ": key '" + shown + "' is a mapping, not a value");
   const Kind kind = KindOf(def.Scalar());
   if (!Matches(kind, value))
-    throw InputError("--set " + assignment + ": key '" + path + "' must be " + KindName(kind) +
-                     ", got '" + value + "'");
+    throw InputError(set + ": key '" + shown + "' must be " + KindName(kind) + ", got '" + value +
+                     "'");
   node[parts.back()] = value;
-  origin_.emplace_back(path, "--set " + assignment);
+  origin_.push_back({path, set, shown});
 }
 
 YAML::Node StrictConfig::Lookup(const std::string& path) const {
@@ -207,8 +209,53 @@ YAML::Node StrictConfig::Lookup(const std::string& path) const {
 
 std::string StrictConfig::Where(const std::string& path) const {
   for (auto it = origin_.rbegin(); it != origin_.rend(); ++it)
-    if (it->first == path) return it->second + ": key '" + path + "'";
+    if (it->path == path) return it->where + ": key '" + it->shown_key + "'";
   return "defaults: key '" + path + "'";
+}
+
+namespace {
+
+// Levenshtein distance (insertions, deletions, substitutions), case-insensitive.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+void LeafPaths(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* out) {
+  for (const auto& kv : node) {
+    const std::string path = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+    if (kv.second.IsMap())
+      LeafPaths(kv.second, path, out);
+    else
+      out->push_back(path);
+  }
+}
+
+}  // namespace
+
+std::string StrictConfig::Suggestion(const std::string& path,
+                                     const std::string& shown_prefix) const {
+  std::vector<std::string> known;
+  if (defaults_.IsMap()) LeafPaths(defaults_, "", &known);
+  std::string best;
+  size_t best_d = std::max<size_t>(2, path.size() / 4) + 1;  // farther is no suggestion
+  for (const auto& k : known) {
+    const size_t d = EditDistance(path, k);
+    if (d < best_d) best_d = d, best = k;
+  }
+  return best.empty() ? "" : " (did you mean '" + shown_prefix + best + "'?)";
 }
 
 namespace {

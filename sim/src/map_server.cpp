@@ -1,4 +1,4 @@
-// ROS map_server / nav2 map loading (FORMATS.md §4, nav2_map_server/src/map_io.cpp).
+// ROS map_server / nav2 map loading (docs/formats.md §1.3; nav2_map_server/src/map_io.cpp).
 #include <png.h>
 #include <yaml-cpp/yaml.h>
 

@@ -69,8 +69,7 @@ ReachableArea ComputeReachable(const World& world, const Pose2& start) {
 
 namespace {
 
-const double kKnownLogOdds =
-    std::log((0.5 + kKnownThreshold) / (0.5 - kKnownThreshold)) * mapper::kLogOddsScale;
+const double kKnownLogOdds = mapper::KnownLogOdds();
 
 int StateOf(const mapper::GridCell& cell) {
   if (!cell.known() || std::abs(cell.log_odds) < kKnownLogOdds) return -1;

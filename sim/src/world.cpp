@@ -77,7 +77,7 @@ class Checker {
 
 WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<std::string>& sets) {
   StrictConfig cfg(DefaultWorldYaml(), "sim/config/world_default.yaml");
-  cfg.MergeFile(world_path);
+  cfg.MergeFile(world_path, "world file");
   for (const auto& s : sets) cfg.Set(s);
   const Checker c(cfg);
 

@@ -18,12 +18,17 @@
 
 #include "mapper/error.h"
 #include "mapper/map_io.h"
-#include "study/stats.h"
+#include "stats/statistics.h"
 
 namespace rbpf::study {
 namespace {
 
 using mapper::InputError;
+using stats::Quantile;
+using stats::Spread;
+using stats::SpreadOf;
+using stats::WilcoxonResult;
+using stats::WilcoxonSignedRank;
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -125,14 +125,13 @@ struct Child {
   Clock::time_point start;
 };
 
-pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args, const fs::path& log,
-            int threads) {
+pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args,
+            const fs::path& log) {
   std::vector<std::string> argv_s = {explorer};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : argv_s) argv.push_back(s.data());
   argv.push_back(nullptr);
-  const std::string threads_s = std::to_string(threads);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid != 0) return pid;  // parent (or -1)
@@ -147,7 +146,6 @@ pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args, c
   }
   const int devnull = open("/dev/null", O_RDONLY);
   if (devnull >= 0) dup2(devnull, STDIN_FILENO);
-  setenv("OMP_NUM_THREADS", threads_s.c_str(), 1);
   execv(explorer.c_str(), argv.data());
   std::fprintf(stderr, "rbpf-study: cannot run %s: %s\n", explorer.c_str(), std::strerror(errno));
   _exit(127);
@@ -297,7 +295,7 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
       if (!fs::is_directory(tmp)) throw InputError(tmp.string() + ": cannot create run folder");
       std::vector<std::string> args = r.ExploreArgs(tmp.string());
       args.insert(args.end() - 2, {"--set", "mapper.threads=" + std::to_string(threads)});
-      const pid_t pid = Spawn(options.explorer, args, tmp / "log.txt", threads);
+      const pid_t pid = Spawn(options.explorer, args, tmp / "log.txt");
       if (pid < 0) throw std::runtime_error("fork failed");
       children[pid] = Child{std::move(r), tmp, Clock::now()};
     }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "exploration/explorer.h"
+#include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/yaml_config.h"
 #include "sim/world.h"
@@ -132,7 +133,7 @@ std::vector<std::string> StudyRun::ExploreArgs(const std::string& out_dir) const
 
 Study LoadStudy(const std::string& path) {
   mapper::StrictConfig cfg(kDefaultStudyYaml, "study/config/default.yaml");
-  cfg.MergeFile(path);
+  cfg.MergeFile(path, "study file");
   Study study;
   study.path = path;
   study.name = cfg.GetString("name");
@@ -187,10 +188,9 @@ Study LoadStudy(const std::string& path) {
     } else {
       throw InputError(Line(path, n) + ": a strategies item must be a name or a mapping");
     }
-    if (s.strategy != "frontier" && s.strategy != "explore-lite" && s.strategy != "ig-map" &&
-        s.strategy != "ig")
-      throw InputError(Line(path, n) + ": unknown strategy '" + s.strategy +
-                       "' (frontier, explore-lite, ig-map, ig)");
+    if (!exploration::FindStrategy(s.strategy))
+      throw InputError(Line(path, n) + ": unknown strategy '" + s.strategy + "' (" +
+                       exploration::StrategyNameList() + ")");
     CheckName(path, n, "strategy label", s.label);
     for (const auto& o : strategies)
       if (o.label == s.label)

@@ -1,8 +1,8 @@
 // Decision time of the information-gain planner (issue: 30 particles, <= 64 candidates, 0.05 m
 // grid, 8 m laser, p95 <= 1 s on 2 cores) and how it grows with particles and candidates. The
 // filter state is made once, reproducibly: the office explored with ig-map for 450 simulated
-// seconds (seed 1, rbpf-explore's mapper profile, 30 particles, alpha 50: the default until
-// session 7, whose route leaves many frontiers open), when its map offers 64 candidate goals.
+// seconds (seed 1, rbpf-explore's mapper profile, 30 particles, alpha 50, whose route leaves
+// many frontiers open), when its map offers 64 candidate goals.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

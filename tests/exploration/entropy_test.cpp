@@ -73,16 +73,5 @@ TEST(Entropy, TrajectoryEntropyMatchesPerStepGaussiansOfThePaths) {
               GaussianEntropyBits(PoseCovariance({Pose2{}}, {1.0}, floor)), 1e-9);
 }
 
-// Spearman's rho against values computed by hand (and scipy.stats.spearmanr).
-TEST(Spearman, MatchesKnownValues) {
-  EXPECT_NEAR(SpearmanCorrelation({{1, 2}, {2, 4}, {3, 9}, {4, 16}}), 1.0, 1e-12);
-  EXPECT_NEAR(SpearmanCorrelation({{1, 4}, {2, 3}, {3, 2}, {4, 1}}), -1.0, 1e-12);
-  // x = 1..5, y = 2 1 4 3 5: d^2 = 1+1+1+1+0 = 4, rho = 1 - 6*4/(5*24) = 0.8.
-  EXPECT_NEAR(SpearmanCorrelation({{1, 2}, {2, 1}, {3, 4}, {4, 3}, {5, 5}}), 0.8, 1e-12);
-  // Ties: x = 1 2 2 3, y = 1 3 2 4 -> spearmanr = 0.9486832980505138.
-  EXPECT_NEAR(SpearmanCorrelation({{1, 1}, {2, 3}, {2, 2}, {3, 4}}), 0.9486832980505138, 1e-12);
-  EXPECT_TRUE(std::isnan(SpearmanCorrelation({{1, 1}, {2, 2}})));
-}
-
 }  // namespace
 }  // namespace rbpf::exploration

@@ -276,8 +276,8 @@ TEST(TrajectoryGain, ObservingWhereTheMapsDisagreeConcentratesTheParticles) {
 // Every entropy after re-weighting is at least the floor's (the floor's variances are added to
 // each step's fit), so an action's trajectory term is at most the trajectory entropy above the
 // floor, whatever the maps: particles whose paths coincide give 0 even where their maps disagree.
-// This bounds what the term can be worth when the filter's clouds are collapsed (README,
-// "Session 21").
+// This bounds what the term can be worth when the filter's clouds are collapsed
+// (docs/experiments/2026-12-18-why-ig-does-not-lower-the-ate.md).
 TEST(TrajectoryGain, IsAtMostTheTrajectoryEntropyAboveTheFloor) {
   const mapper::MapperOptions mo = mapper::LoadMapperOptions("", {"ogain=3"});
   const SensorModel sensor = HalfCircleLaser();

@@ -5,19 +5,30 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
 namespace rbpf::fuzz {
 
-// A folder of this process for the files an input becomes (made once, reused by every input).
+// A folder of this process for the files an input becomes (made once, reused by every input,
+// removed when the fuzzer exits normally; after a crash it stays, beside the crash's input).
 inline const std::string& WorkDir() {
-  static const std::string dir = [] {
-    std::string t = "/tmp/rbpf-fuzz-" + std::to_string(getpid()) + "-XXXXXX";
-    if (mkdtemp(t.data()) == nullptr) std::abort();
-    return t;
-  }();
-  return dir;
+  struct Dir {
+    std::string path;
+    Dir() {
+      const char* tmp = std::getenv("TMPDIR");
+      path = std::string(tmp && *tmp ? tmp : "/tmp") + "/rbpf-fuzz-" + std::to_string(getpid()) +
+             "-XXXXXX";
+      if (mkdtemp(path.data()) == nullptr) std::abort();
+    }
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
 }
 
 // Writes bytes to WorkDir()/name and returns the path.

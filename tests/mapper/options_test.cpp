@@ -110,5 +110,17 @@ TEST(Options, MissingConfigFile) {
   EXPECT_THROW(LoadMapperOptions("/nonexistent/config.yaml", {}), InputError);
 }
 
+// MapperOptions declares its defaults in mapper/config/default.yaml; the few fields that carry an
+// in-struct default too must agree with it.
+TEST(Options, TheStructsOwnDefaultsAreTheYamlDefaults) {
+  const MapperOptions y = LoadMapperOptions("", {});
+  const MapperOptions s{};
+  EXPECT_DOUBLE_EQ(y.range_margin_m, s.range_margin_m);
+  EXPECT_DOUBLE_EQ(y.odometry_correction.surface_gap, s.odometry_correction.surface_gap);
+  EXPECT_EQ(y.odometry_correction.iterations, s.odometry_correction.iterations);
+  EXPECT_DOUBLE_EQ(y.max_odometry_step_m, s.max_odometry_step_m);
+  EXPECT_EQ(y.trajectory_estimate, s.trajectory_estimate);
+}
+
 }  // namespace
 }  // namespace rbpf::mapper

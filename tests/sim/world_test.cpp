@@ -128,7 +128,7 @@ TEST(World, BadWorldFilesNameTheFileAndKey) {
   WriteText(f,
             "map: map.yaml\nstart: {x: 3, y: 3, theta: 0}\nlandmarks:\n  - {x: 1, y: 2, r: 1}\n");
   ExpectWorldError(f, {}, "unknown landmark key 'r'");
-  ExpectWorldError(dir + "/missing.yaml", {}, "missing.yaml: cannot open config file");
+  ExpectWorldError(dir + "/missing.yaml", {}, "missing.yaml: cannot open world file");
   ExpectWorldError(dir, {}, ": is a directory, not a YAML file");
 }
 
@@ -143,6 +143,46 @@ TEST(World, SetOverridesAnyKeyIncludingLists) {
   EXPECT_DOUBLE_EQ(w.options().landmarks[0].radius, 0.1);
   const auto a = w.options().laser.Angles();
   EXPECT_NEAR(a[1] - a[0], 2 * M_PI / 360, 1e-6);
+}
+
+// The struct defaults of WorldOptions are sim/config/world_default.yaml's: a program that fills
+// the options itself gets the world a file without those keys gives.
+TEST(World, StructDefaultsAreTheYamlDefaults) {
+  const WorldOptions y =
+      LoadWorldOptions(std::string(RBPF_SOURCE_DIR) + "/worlds/tiny/world.yaml", {});
+  const WorldOptions s;
+  EXPECT_EQ(y.unknown_is_occupied, s.unknown_is_occupied);
+  EXPECT_EQ(y.occupied_threshold, s.occupied_threshold);
+  EXPECT_EQ(y.seed, s.seed);  // tiny sets 1, the default
+  EXPECT_DOUBLE_EQ(y.robot.radius_m, s.robot.radius_m);
+  EXPECT_DOUBLE_EQ(y.robot.max_speed, s.robot.max_speed);
+  EXPECT_DOUBLE_EQ(y.robot.max_turn_rate, s.robot.max_turn_rate);
+  EXPECT_DOUBLE_EQ(y.robot.max_accel, s.robot.max_accel);
+  EXPECT_DOUBLE_EQ(y.robot.max_turn_accel, s.robot.max_turn_accel);
+  EXPECT_EQ(y.laser.beams, s.laser.beams);
+  EXPECT_DOUBLE_EQ(y.laser.fov_rad, s.laser.fov_rad);
+  EXPECT_DOUBLE_EQ(y.laser.max_range_m, s.laser.max_range_m);
+  EXPECT_DOUBLE_EQ(y.laser.noise_m, s.laser.noise_m);
+  EXPECT_DOUBLE_EQ(y.laser.drop_probability, s.laser.drop_probability);
+  EXPECT_DOUBLE_EQ(y.laser.rate_hz, s.laser.rate_hz);
+  EXPECT_DOUBLE_EQ(y.laser.offset_x_m, s.laser.offset_x_m);
+  EXPECT_DOUBLE_EQ(y.odometry.alpha1, s.odometry.alpha1);
+  EXPECT_DOUBLE_EQ(y.odometry.alpha2, s.odometry.alpha2);
+  EXPECT_DOUBLE_EQ(y.odometry.alpha3, s.odometry.alpha3);
+  EXPECT_DOUBLE_EQ(y.odometry.alpha4, s.odometry.alpha4);
+  EXPECT_DOUBLE_EQ(y.odometry.rate_hz, s.odometry.rate_hz);
+  EXPECT_DOUBLE_EQ(y.odometry.scale_error, s.odometry.scale_error);
+  EXPECT_DOUBLE_EQ(y.odometry.heading_drift_rad_per_m, s.odometry.heading_drift_rad_per_m);
+  EXPECT_DOUBLE_EQ(y.follower.lookahead_m, s.follower.lookahead_m);
+  EXPECT_DOUBLE_EQ(y.follower.goal_tolerance_m, s.follower.goal_tolerance_m);
+  EXPECT_DOUBLE_EQ(y.follower.turn_in_place_rad, s.follower.turn_in_place_rad);
+  EXPECT_DOUBLE_EQ(y.follower.stuck_time_s, s.follower.stuck_time_s);
+  EXPECT_DOUBLE_EQ(y.follower.stuck_progress_m, s.follower.stuck_progress_m);
+  EXPECT_DOUBLE_EQ(y.follower.blocked_lookahead_m, s.follower.blocked_lookahead_m);
+  EXPECT_DOUBLE_EQ(y.follower.arc_check_s, s.follower.arc_check_s);
+  EXPECT_DOUBLE_EQ(y.follower.scan_clearance_m, s.follower.scan_clearance_m);
+  EXPECT_EQ(y.landmarks.size(), s.landmarks.size());
+  EXPECT_DOUBLE_EQ(y.step_s, s.step_s);
 }
 
 }  // namespace

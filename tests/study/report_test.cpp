@@ -8,14 +8,16 @@
 
 #include <cstdio>
 
+#include "stats/statistics.h"
 #include "study/runner.h"
-#include "study/stats.h"
 #include "study/study_test_util.h"
 
 namespace rbpf::study {
 namespace {
 
 namespace fs = std::filesystem;
+using stats::Spread;
+using stats::SpreadOf;
 using testing::ReadText;
 using testing::TempDir;
 

@@ -77,7 +77,7 @@ TEST(LoadStudy, BadFilesNameTheProblem) {
   ExpectBad("worlds: [tiny]\nstrategies: [frontier, frontier]\nseeds: [1]\n",
             "strategy label 'frontier' twice");
   ExpectBad("worlds: [tiny]\n" + ok_rest + "set: [explore.ig.nosuch=1]\n",
-            "unknown key 'ig.nosuch'");
+            "unknown key 'explore.ig.nosuch'");
   ExpectBad("worlds: [tiny]\n" + ok_rest + "set: [mapper.particles=-3]\n", "particles");
   ExpectBad("worlds: [tiny]\n" + ok_rest + "set: [laser.colour=1]\n", "unknown key 'laser.colour'");
   ExpectBad("worlds: [tiny]\n" + ok_rest + "maxDistance: -1\n", "maxDistance");

@@ -28,7 +28,7 @@ struct ExplorerOptions {
   double progress_timeout_s = 15.0;
   // At a goal the robot turns in place only until the goal's heading (a frontier goal faces the
   // unknown) is this far inside the laser's field of view: fov/2 - view_margin_rad from its own
-  // (at least 0.15 rad); with a 360-degree laser it never turns.
+  // (at least kMinTurnTolerance_rad); with a 360-degree laser it never turns.
   double view_margin_rad = 30.0 * M_PI / 180.0;
   // When every remaining frontier was tried, the goals set aside after failures get this many
   // more rounds (from wherever the robot is then) before the run ends `complete`.
@@ -53,10 +53,6 @@ struct SetAssignments {
 };
 SetAssignments RouteSetAssignments(const std::vector<std::string>& sets);
 
-// Spearman's rank correlation of (x, y) pairs, ties ranked by their mean rank; NaN for fewer than
-// three pairs or a constant variable.
-double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs);
-
 // The strategy named in the options; InputError for an unknown name.
 std::unique_ptr<Strategy> MakeStrategy(const ExplorerOptions& options);
 
@@ -65,8 +61,16 @@ struct CoverageMilestone {
   double distance_m = -1.0, time_s = -1.0;  // -1: not reached
 };
 
+// How a run ended: no reachable frontier of useful size left untried (complete), the distance or
+// time budget spent, no progress after repeated escapes (stuck), or the robot standing where no
+// plan can start after the escapes (no-reachable-goal).
+enum class Termination { kComplete, kBudget, kStuck, kNoReachableGoal };
+const char* ToString(Termination t);  // "complete", "budget", "stuck", "no-reachable-goal"
+// A decision without a goal as a run's end (kGoal is not an end).
+Termination TerminationOf(DecisionStatus s);
+
 struct ExplorationResult {
-  std::string termination;  // complete | budget | stuck | no-reachable-goal
+  Termination termination = Termination::kBudget;  // set when the run ends
   // At the end: frontiers left on the best particle's map, and how many of them were tried
   // (every goal serving them set aside; `complete` then means "nothing left untried").
   std::size_t frontiers_left = 0, frontiers_tried = 0;

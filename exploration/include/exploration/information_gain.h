@@ -9,20 +9,24 @@
 
 #include "exploration/entropy.h"
 #include "exploration/strategy.h"
+#include "exploration/turn.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_matcher.h"
+#include "mapper/worker_pool.h"
 
 namespace rbpf::exploration {
 
 // Options of the information-gain planner (exploration/config/default.yaml, "ig").
 struct InformationGainOptions {
-  double alpha = 200.0;              // utility = expected gain [bits] - alpha * path length [m]
-  int beams = 61;                    // simulated beams per scan (evenly picked from the laser's)
-  double path_step_m = 1.0;          // one simulated scan per this much path (the mapper's
-                                     // linearUpdate), plus the goal and its turn in place
-  double turn_step_rad = 0.5;        // scans during the turn at the goal (the angularUpdate)
-  double turn_tolerance_rad = 0.15;  // the turn at the goal stops this far from the goal's
-                                     // heading (the loop sets it: see TurnInPlaceTarget)
+  int threads = 0;           // threads of a decision (0: the cores); any count gives the same terms
+  double alpha = 300.0;      // utility = expected gain [bits] - alpha * path length [m]
+  int beams = 61;            // simulated beams per scan (evenly picked from the laser's)
+  double path_step_m = 1.0;  // one simulated scan per this much path (the mapper's
+                             // linearUpdate), plus the goal and its turn in place
+  double turn_step_rad = 0.5;  // scans during the turn at the goal (the angularUpdate)
+  double turn_tolerance_rad = kMinTurnTolerance_rad;  // the turn at the goal stops this far
+                                                      // from the goal's heading (the loop sets it:
+                                                      // see TurnInPlaceTarget)
   double unknown_free_path_m = 3.0;  // mean distance a beam travels through unknown cells
   double particle_mass = 0.9;        // particles, heaviest first, until this weight is covered ...
   int max_particles = 10;            // ... but at most this many
@@ -153,10 +157,12 @@ class TrajectoryGain {
   // Evaluates, once for every distinct pose of `pose_lists` (actions' paths share their first
   // stretch, and their scan poses there are the same numbers), what Bits needs of it: the
   // scan each particle's map gives there and its log-likelihood in every particle's map. Runs
-  // on all threads; past `deadline` (if set) it leaves the remaining poses to Bits. Optional:
-  // Bits gives the same result (bit for bit) with or without it.
+  // on the pool's threads (serially without one); past `deadline` (if set) it leaves the
+  // remaining poses to Bits. Optional: Bits gives the same result (bit for bit) with or without
+  // it.
   void Prepare(const std::vector<const std::vector<Pose2>*>& pose_lists,
-               const std::chrono::steady_clock::time_point* deadline = nullptr);
+               const std::chrono::steady_clock::time_point* deadline = nullptr,
+               mapper::WorkerPool* pool = nullptr);
   double Bits(const std::vector<Pose2>& poses) const;
 
  private:

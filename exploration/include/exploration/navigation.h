@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "exploration/turn.h"
 #include "mapper/laser_scan.h"
 #include "mapper/pose2.h"
 #include "sim/follower.h"
@@ -48,7 +49,8 @@ double TurnInPlaceTarget(double heading, double goal_heading, double tolerance);
 class SimNavigation : public Navigation {
  public:
   SimNavigation(const sim::FollowerOptions& follower, const sim::RobotOptions& robot,
-                double check_step_m, double progress_timeout_s, double heading_tolerance = 0.15);
+                double check_step_m, double progress_timeout_s,
+                double heading_tolerance = kMinTurnTolerance_rad);
 
   void SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2d>& path) override;
   void Cancel() override;

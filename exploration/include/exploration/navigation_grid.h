@@ -46,7 +46,7 @@ std::vector<float> SquaredCellDistanceTo(const MapSnapshot& map,
 
 // The observed part of `grid` plus `margin` cells of unknown around it.
 MapSnapshot SnapshotOf(const mapper::OccupancyGrid& grid, int margin = 3,
-                       double known_threshold = 0.05);
+                       double known_threshold = mapper::kKnownThreshold);
 
 // Where the robot's centre may be, in two tiers: a cell is safe when it is known free and its
 // centre is at least radius + margin + half a cell from every occupied cell centre (the map

@@ -17,10 +17,21 @@ namespace rbpf::exploration {
 enum class DecisionStatus { kGoal, kComplete, kNoReachableGoal };
 const char* ToString(DecisionStatus s);
 
+// Why a ranked candidate was not taken.
+enum class Rejection {
+  kNone,        // usable (taken, or ranked below the one taken)
+  kSetAside,    // a goal near it was set aside (set_aside_why says why that goal ended)
+  kNoExactPath  // OMPL found no exact path to it
+};
+
 // A candidate as ranked, and what became of it.
 struct RankedCandidate {
   Candidate candidate;
-  std::string rejected;  // "" (usable), "set-aside: <why>", "no-exact-path"
+  Rejection rejected = Rejection::kNone;
+  std::string set_aside_why;  // with kSetAside: how the goal set aside ended ("aborted-stuck", ...)
+  bool usable() const { return rejected == Rejection::kNone; }
+  // As decisions.jsonl writes it: "" (usable), "set-aside: <why>", "no-exact-path".
+  std::string RejectionText() const;
 };
 
 // The answer to "where next?".

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -12,19 +13,28 @@
 
 namespace rbpf::exploration {
 
+// What a candidate action is for (Stachniss et al., RSS 2005): exploring a frontier, closing a
+// loop, or revisiting a known place.
+enum class CandidateType { kFrontier, kLoopClosing, kRevisit };
+const char* ToString(CandidateType t);  // "frontier", "loop-closing", "revisit"
+
 // One candidate action: where to go, what it costs, and the terms of the strategy's score.
 struct Candidate {
-  std::string type = "frontier";
+  CandidateType type = CandidateType::kFrontier;
   int frontier = -1;  // index into the decision's frontiers
   Eigen::Vector2i goal_cell{-1, -1};
   Pose2 goal;           // goal pose (heading: into the unknown)
   double path_m = 0.0;  // exact path length from the robot (wavefront)
   double score = 0.0;   // larger is better
+  // The strategy's terms as logged in decisions.jsonl (name, value), in its order.
   std::vector<std::pair<std::string, double>> terms;
+  // The expected map information gain [bits] where the strategy predicts one (NaN otherwise):
+  // the loop compares it with the realized drop of the map entropy.
+  double predicted_map_gain_bits = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A candidate at a goal cell of `map`: goal at the cell centre with `heading`, path cost `cost`.
-Candidate CandidateAt(const MapSnapshot& map, const std::string& type, int frontier,
+Candidate CandidateAt(const MapSnapshot& map, CandidateType type, int frontier,
                       const Eigen::Vector2i& cell, double heading, double cost);
 
 // The laser as the planner models it for simulated observations.

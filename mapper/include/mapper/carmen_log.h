@@ -24,7 +24,7 @@ struct CarmenReaderOptions {
 inline constexpr double kMaxPlausibleCoordinate = 1e6;
 inline constexpr double kMaxPlausibleRange = 1e5;
 
-// Streaming reader of CARMEN logs (FORMATS.md §1): FLASER and ROBOTLASER1 scans, ODOM lines
+// Streaming reader of CARMEN logs (docs/formats.md §1.1): FLASER and ROBOTLASER1 scans, ODOM lines
 // (validated and counted), PARAM robot_frontlaser_offset and robot_front_laser_max; comments, blank
 // lines and other messages are skipped. Lines are delivered in file order (real logs are not in
 // time order). A malformed line (wrong token count, count that disagrees with the tokens,
@@ -67,7 +67,8 @@ class CarmenReader {
   bool rebased_ = false;
 };
 
-// Beam angles for an n-beam scan without geometry (FLASER), per `convention` (FORMATS.md §1).
+// Beam angles for an n-beam scan without geometry (FLASER), per `convention` (docs/formats.md
+// §1.1).
 std::vector<float> DefaultBeamAngles(std::size_t n, BeamAngles convention);
 
 }  // namespace rbpf::mapper

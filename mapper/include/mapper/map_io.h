@@ -26,7 +26,7 @@ struct GridImage {
 // free (observed, p <= 0.5) -> 254, never observed -> 205.
 GridImage RasterizeTrinary(const OccupancyGrid& grid, int margin = 5);
 
-// ROS map_server / nav2 format (FORMATS.md §4): DIR/STEM.pgm (P5) and DIR/STEM.yaml with
+// ROS map_server / nav2 format (docs/formats.md §2.1): DIR/STEM.pgm (P5) and DIR/STEM.yaml with
 // image, mode trinary, resolution, origin, negate 0, occupied_thresh 0.65, free_thresh 0.196.
 void WriteMapServer(const GridImage& image, const std::string& dir, const std::string& stem);
 

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -27,6 +28,15 @@ struct GridCell {
 static_assert(sizeof(GridCell) == 2, "cells are packed");
 
 constexpr double kLogOddsScale = 20.0;  // 0.05 log-odds steps; int8 spans +-6.35
+
+// A cell is known when it was observed and |p - 0.5| >= kKnownThreshold: one beam through it
+// (p = 0.4) or ending in it (p = 0.7) makes it known. The planner's map snapshot and the
+// simulator's coverage both count known cells by it.
+constexpr double kKnownThreshold = 0.05;
+// The |log_odds| (in cell units) from which an observed cell is known at `threshold`.
+inline double KnownLogOdds(double threshold = kKnownThreshold) {
+  return std::log((0.5 + threshold) / (0.5 - threshold)) * kLogOddsScale;
+}
 constexpr int kTileBits = 4;
 constexpr int kTileSize = 1 << kTileBits;  // 16 x 16 cells per tile
 constexpr int kTileMask = kTileSize - 1;

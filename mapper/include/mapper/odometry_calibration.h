@@ -21,7 +21,7 @@ namespace rbpf::mapper {
 // by exp(−d / window_m) per step (the estimate follows a bias that changes over the run). The
 // corrected increment turns dθ by −b·d and its translation by −b·d/2 (the heading error at the
 // middle of the step) and divides it by 1 + s (to first order in s the exact 1 − s: 6·10⁻⁵ apart
-// at s = 0.008; the closed-loop studies of session 19 ran this form).
+// at s = 0.008).
 //
 // The scale is optional (odometryCalibration.scale): along a corridor seen lengthwise the scan
 // matcher lags the robot a little, and the scale estimate takes that lag for odometry error.

@@ -107,6 +107,7 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
 struct MapperProfile {
   std::string yaml;
   std::string name;
+  std::string set_prefix;  // how the tool's users write a mapper --set key ("mapper." or "")
 };
 MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string& config_path,
                                 const std::vector<std::string>& sets);

@@ -15,7 +15,7 @@ namespace rbpf::mapper {
 // condition variable instead of spinning: libgomp's workers spin between parallel regions (its
 // default GOMP_SPINCOUNT, set only through the environment), which on a 2-core machine took a
 // core from rbpf-slam's reader thread (log parsing and laser odometry) while the filter's calling
-// thread did its serial part (README, "Benchmark").
+// thread did its serial part. The exploration planner's decisions use it too: one thread model.
 class WorkerPool {
  public:
   // threads >= 1 threads work on each loop: threads - 1 workers and the calling thread.

@@ -19,12 +19,16 @@ class StrictConfig {
   // `defaults_yaml` is trusted text; `defaults_name` names it in messages.
   StrictConfig(const std::string& defaults_yaml, const std::string& defaults_name);
 
-  // Overlays a user YAML file. Throws InputError (missing file, bad YAML, unknown key, bad type).
-  void MergeFile(const std::string& path);
+  // Overlays a user YAML file. Throws InputError (missing file, bad YAML, unknown key, bad type);
+  // `what` names the file's role in messages ("cannot open world file ...").
+  void MergeFile(const std::string& path, const std::string& what = "config file");
   // Overlays YAML text, `source` names it in messages.
   void MergeText(const std::string& yaml, const std::string& source);
   // Applies one "key.path=value" override (value parsed as a YAML scalar).
   void Set(const std::string& assignment);
+  // How the tool's users write this layer's --set keys ("explore." for rbpf-explore's loop
+  // keys): messages about a --set name the key as they wrote it.
+  void SetPrefix(const std::string& prefix) { set_prefix_ = prefix; }
 
   // Typed access by dotted path into the merged document. The path must exist in the defaults.
   double GetDouble(const std::string& path) const;
@@ -51,10 +55,16 @@ class StrictConfig {
   void MergeNode(const YAML::Node& user, YAML::Node target, const std::string& prefix,
                  const std::string& source);
   YAML::Node Lookup(const std::string& path) const;
+  // " (did you mean 'K'?)" for the known key nearest to `path`, or "".
+  std::string Suggestion(const std::string& path, const std::string& shown_prefix) const;
 
   YAML::Node defaults_;
   YAML::Node merged_;
-  std::vector<std::pair<std::string, std::string>> origin_;  // key path -> where it was set
+  struct Origin {
+    std::string path, where, shown_key;  // the key, where it was set, and as written there
+  };
+  std::vector<Origin> origin_;
+  std::string set_prefix_;
 };
 
 }  // namespace rbpf::mapper

@@ -6,8 +6,8 @@
 
 namespace rbpf::sim {
 
-// Writes simulator output as a CARMEN log (FORMATS.md §1): a header, PARAM lines for the laser
-// offset and maximum range, ODOM lines, and per scan a FLASER line (when the beams follow
+// Writes simulator output as a CARMEN log (docs/formats.md §2.3): a header, PARAM lines for the
+// laser offset and maximum range, ODOM lines, and per scan a FLASER line (when the beams follow
 // CARMEN's FLASER convention for their count, e.g. 181 beams over 180 deg) or a ROBOTLASER1 line
 // carrying the beam geometry, each followed by TRUEPOS with the true pose. Every number is
 // printed with a fixed format, so equal input gives byte-identical text.

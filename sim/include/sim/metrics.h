@@ -21,10 +21,7 @@ struct ReachableArea {
 };
 ReachableArea ComputeReachable(const World& world, const Pose2& start);
 
-// A cell of an estimated map is known when it was observed and |p - 0.5| >= kKnownThreshold
-// (one beam through a cell, p = 0.4, or ending in it, p = 0.7, makes it known).
-constexpr double kKnownThreshold = 0.05;
-
+// A cell of an estimated map counts as known by mapper::kKnownThreshold.
 // world_T_map: the estimated map's frame in the world; the exploration loop uses the
 // least-squares rigid alignment of the best particle's path to the true one, the alignment of
 // its ATE (AlignRigid), so that a map that drifted as a whole is scored where it fits best.

@@ -63,7 +63,6 @@ class Simulator {
   std::vector<float> angles_;
   long steps_ = 0;
   long odom_period_, laser_period_;
-  bool collided_ = false;
 };
 
 // A scripted route: waypoints (world frame) driven in order from the start pose.

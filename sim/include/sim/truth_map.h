@@ -10,9 +10,9 @@ namespace rbpf::sim {
 
 using mapper::Pose2;
 
-// A ROS map_server occupancy map as nav2 loads it (FORMATS.md §4; nav2_map_server map_io.cpp):
-// cells hold -1 (unknown) or 0..100 (occupancy in percent). Row 0 is the BOTTOM row of the
-// map (the image's last row); cell (col, row) covers [col, col+1) x [row, row+1) times
+// A ROS map_server occupancy map as nav2 loads it (docs/formats.md §1.3; nav2_map_server
+// map_io.cpp): cells hold -1 (unknown) or 0..100 (occupancy in percent). Row 0 is the BOTTOM row of
+// the map (the image's last row); cell (col, row) covers [col, col+1) x [row, row+1) times
 // `resolution` in the grid frame, which sits at `origin` (x, y, yaw) in the world frame.
 struct TruthMap {
   int width = 0, height = 0;

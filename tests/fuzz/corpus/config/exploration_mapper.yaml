@@ -1,7 +1,7 @@
 # rbpf-explore's mapper profile: the mapper keys exploration runs with, over the mapper's
 # defaults (mapper/config/default.yaml, tuned for the real logs). Compiled into the library.
 # --mapper-config M.yaml overrides any of these (and any other mapper key), --set mapper.KEY=V
-# one key. Measured with scripts/sim-bench.sh (README, "Simulator"), against the defaults, on
+# one key. Measured with scripts/sim-bench.sh (docs/experiments/2026-12-14-simulated-routes.md), against the defaults, on
 # the routes of office, corridor-loop, cave and hall-poles; on FR079 they lose the loops (the
 # real odometry is biased), hence not the mapper's defaults.
 
@@ -21,13 +21,13 @@ proposal:
   outsideMassMargin: 10.0  # counted only where the floor is within e^10 of the box's integral (a
                          # few beams hit): with e^20 and lsigma 0.01 the hall lost runs
 lsigma: 0.01             # a sharp beam likelihood: the mode search climbs it, and a turn's small
-                         # heading error shows. Session 12's study (README, "The example study"),
-                         # against lsigma 0.02 with e^20: complete >= 0.99 with 0 collisions in
+                         # heading error shows. The example study against lsigma 0.02 with e^20
+                         # (docs/experiments/2026-12-15-lsigma-0.01-with-*): complete >= 0.99 with 0 collisions in
                          # 70 of 70 frontier runs (64), 70 of 70 explore-lite (70), 69 of 70 ig (68)
 
 odometryCalibration:      # the filter learns the odometry's systematic heading drift (the
   enabled: true            # simulator's 0.01 rad/m, which a zero-mean motion model cannot know)
-                           # and removes it. Session 19 (README, "Studies"): frontier's median ATE
+                           # and removes it (docs/experiments/2026-12-17-odometry-*): frontier's ATE
                            # 0.60-0.89x on office, cave, corridor-loop, hall-poles and house; with
                            # it, ig at alpha 300 keeps hall-poles' maps (10 of 10 complete, ATE
                            # 0.137 m; 8 of 10 and 0.349 m without)
@@ -39,9 +39,9 @@ odometryCalibration:      # the filter learns the odometry's systematic heading 
 # simulator's heading drift: where the scan is degenerate (the open hall of hall-poles, where the
 # 8 m laser sees little but poles) the proposal falls back to the motion model, and its spread
 # then decides the heading (route ATE 3.0-12.6 m with them, 0.08-0.27 m with these).
-# Sessions 9-12's studies ran with the mapper's defaults of then; the mapper's defaults moved for
-# the real logs in session 13 (ogain 1, linearUpdate 0.75), and exploration keeps the old ones
-# until a study measures the new.
+# The mapper's defaults for real logs (ogain 1, linearUpdate 0.75) are worse here: ogain 1 lost
+# corridor-loop and office runs (docs/experiments/2026-12-15-untempered-*), so exploration keeps
+# GMapping's.
 ogain: 3.0
 linearUpdate: 1.0
 

@@ -36,7 +36,7 @@ lsigma: 0.075            # beam log-likelihood: -d^2 / lsigma; -0.5 when no hit 
 ogain: 1.0               # observation log-likelihood is divided by ogain, in the proposal and in
                          # the weights alike. 1 = the paper's p(z|m,x). GMapping's 3 flattens the
                          # weights: FR079 then loses its first loop on 8 of 20 seeds (0.68-0.89 m),
-                         # and on none with 1 (session 13, README "Benchmark")
+                         # and on none with 1 (docs/experiments/2026-12-15-*)
 lskip: 0                 # use every (lskip+1)-th beam
 minimumScore: 0.0        # a match scoring below this falls back to the motion model
 unknownScore: 0.0        # score of an endpoint in a never-observed cell, as a fraction of a hit's
@@ -66,7 +66,7 @@ proposal:
                          # one that fell back. Off: eta is the box's integral alone (the paper's);
                          # with the real logs' biased odometry the prior's draws mislead (with
                          # ogain 3, Intel scored 0.046-0.051 m instead of 0.045-0.047 m on
-                         # seeds 1-5; README)
+                         # seeds 1-5)
   outsideMassMargin: 20.0  # ... "makes it count": the floor is within e^outsideMassMargin of the
                          # box's integral
 
@@ -84,7 +84,7 @@ odometryCorrection:      # every incoming scan is matched once against a local m
   surfaceGap: 0.0        # > 0: the local maps also get the surface between neighbouring beams
                          # whose endpoints are closer than surfaceGap x range (0.25 removes most
                          # of the lag in long corridors seen lengthwise by a short-range laser;
-                         # see the README's simulator figures). 0: hits only
+                         # docs/experiments/2026-12-14-simulated-routes.md). 0: hits only
   minSigmaXy: 0.05       # floors of the motion prior's std for one scan's step [m] ...
   minSigmaTheta: 0.05    # ... and [rad]: real odometry slips far beyond the motion model
 
@@ -98,7 +98,7 @@ odometryCalibration:     # a systematic heading drift [rad/m] and translation sc
   prior: 10.0            # ... and starts from "no error", weighted as this much travel [m]
   scale: false           # also remove the translation scale error. Off: along a corridor seen
                          # lengthwise the matcher lags the robot and the estimate takes the lag for
-                         # odometry error (corridor-loop replays, session 19: median ATE 0.131 m
+                         # odometry error (corridor-loop replays: median ATE 0.131 m
                          # with it, 0.076 m without, 0.088 m with no calibration)
 
 # --- Filter schedule ---

@@ -1,11 +1,12 @@
-// Order statistics and the Wilcoxon signed-rank test. References in study/stats.h.
-#include "study/stats.h"
+// Order statistics, ranks, Spearman's correlation and the Wilcoxon signed-rank test.
+// References in stats/statistics.h.
+#include "stats/statistics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace rbpf::study {
+namespace rbpf::stats {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -31,6 +32,35 @@ Spread SpreadOf(const std::vector<double>& values) {
   s.n = static_cast<size_t>(
       std::count_if(values.begin(), values.end(), [](double v) { return !std::isnan(v); }));
   return s;
+}
+
+std::vector<double> MeanRanks(const std::vector<double>& v) {
+  std::vector<size_t> order(v.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> rank(v.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (size_t k = i; k <= j; ++k) rank[order[k]] = 0.5 * static_cast<double>(i + j);
+    i = j + 1;
+  }
+  return rank;
+}
+
+double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs) {
+  if (pairs.size() < 3) return kNaN;
+  std::vector<double> a, b;
+  for (const auto& [x, y] : pairs) a.push_back(x), b.push_back(y);
+  const std::vector<double> ra = MeanRanks(a), rb = MeanRanks(b);
+  const double n = static_cast<double>(pairs.size()), mean = 0.5 * (n - 1.0);
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (size_t i = 0; i < ra.size(); ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb) : kNaN;
 }
 
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
@@ -86,4 +116,4 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
   return r;
 }
 
-}  // namespace rbpf::study
+}  // namespace rbpf::stats

@@ -1,9 +1,12 @@
 #pragma once
+// Statistics shared by the exploration loop (decision times, predicted against realized gain)
+// and the study reports: order statistics, ranks, Spearman's correlation, Wilcoxon's test.
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
-namespace rbpf::study {
+namespace rbpf::stats {
 
 // Quantile q in [0, 1] of the values by linear interpolation between order statistics
 // (Hyndman & Fan 1996, definition 7: numpy's and R's default). NaN values are dropped; an
@@ -16,6 +19,13 @@ struct Spread {
   size_t n;  // values counted
 };
 Spread SpreadOf(const std::vector<double>& values);
+
+// The rank of each value among them, 0-based, tied values getting their mean rank.
+std::vector<double> MeanRanks(const std::vector<double>& values);
+
+// Spearman's rank correlation of (x, y) pairs: Pearson's correlation of their mean ranks
+// (Spearman 1904). NaN for fewer than three pairs or a constant variable.
+double SpearmanCorrelation(const std::vector<std::pair<double, double>>& pairs);
 
 // Wilcoxon signed-rank test of paired differences d_i = a_i - b_i against a median of zero,
 // two-sided (Wilcoxon 1945; Hollander & Wolfe, Nonparametric Statistical Methods, 3rd ed.,
@@ -35,4 +45,4 @@ struct WilcoxonResult {
 };
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences);
 
-}  // namespace rbpf::study
+}  // namespace rbpf::stats

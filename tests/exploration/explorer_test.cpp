@@ -1,0 +1,124 @@
+// The exploration loop (explorer.cpp): the recorded log replays, bad options are input errors.
+#include "exploration/explorer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "mapper/carmen_log.h"
+#include "mapper/error.h"
+#include "mapper/options.h"
+#include "sim/sim_test_util.h"
+#include "sim/world.h"
+
+namespace rbpf::exploration {
+namespace {
+
+// --log records what the mapper was given: replaying log.clf in a fresh filter with the run's
+// options and seed gives the run's filter again (the ranges are written to 1 mm, the poses to
+// 1 um; on `tiny` that moves the final pose by less than a centimetre).
+TEST(Explorer, TheRecordedLogReplaysToTheSameFilter) {
+  const std::string worlds = std::string(RBPF_SOURCE_DIR) + "/worlds";
+  const sim::World world = sim::LoadWorld(worlds + "/tiny/world.yaml", {});
+  mapper::MapperOptions mo = LoadExplorationMapperOptions("", {"particles=10"});
+  const ExplorerOptions eo = LoadExplorerOptions("", {"maxTime=120", "strategy=frontier"});
+  ExplorationRun run(world, mo, eo, 3);
+  run.RecordLog({"test"});
+  const ExplorationResult r = run.Run();
+  const std::string dir = sim::testing::TempDir("log");
+  run.Write(dir, r);
+  mo.seed = 3;
+  mapper::RbpfSlam replay(mo);
+  mapper::CarmenReader reader(dir + "/log.clf", {mo.beam_angles, std::nullopt, true});
+  std::size_t scans = 0;
+  while (auto scan = reader.Next()) {
+    replay.AddScan(*scan);
+    ++scans;
+  }
+  EXPECT_EQ(reader.malformed(), 0u);
+  EXPECT_GT(scans, 50u);  // a whole exploration of tiny, not a few scans
+  EXPECT_EQ(replay.stats().updates, run.slam().stats().updates);
+  const Pose2 a = replay.best().pose, b = run.slam().best().pose;
+  EXPECT_NEAR(a.x, b.x, 0.01);
+  EXPECT_NEAR(a.y, b.y, 0.01);
+  EXPECT_NEAR(a.theta, b.theta, 0.005);
+
+  // trajectory.tum and truth.tum: one pose per update each, and aligned they give the run's ATE.
+  auto read_tum = [](const std::string& path) {
+    std::vector<Pose2> poses;
+    std::FILE* f = std::fopen(path.c_str(), "r");
+    EXPECT_NE(f, nullptr) << path;
+    if (!f) return poses;
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+      double t, x, y, z, qx, qy, qz, qw;
+      if (line[0] == '#') continue;
+      EXPECT_EQ(
+          std::sscanf(line, "%lf %lf %lf %lf %lf %lf %lf %lf", &t, &x, &y, &z, &qx, &qy, &qz, &qw),
+          8)
+          << line;
+      EXPECT_NEAR(qz * qz + qw * qw, 1.0, 1e-6);
+      poses.push_back({x, y, 2.0 * std::atan2(qz, qw)});
+    }
+    std::fclose(f);
+    return poses;
+  };
+  const std::vector<Pose2> est = read_tum(dir + "/trajectory.tum");
+  const std::vector<Pose2> truth = read_tum(dir + "/truth.tum");
+  ASSERT_EQ(est.size(), truth.size());
+  EXPECT_EQ(est.size(), run.slam().stats().updates);
+  EXPECT_NEAR(sim::EvaluateTrajectory(truth, est).ate_rmse_m, r.ate_rmse_m, 1e-5);
+}
+
+TEST(Explorer, BadOptionsAreInputErrors) {
+  EXPECT_THROW(LoadExplorerOptions("", {"strategy=magic"}), mapper::InputError);
+  EXPECT_THROW(LoadExplorerOptions("", {"nosuch=1"}), mapper::InputError);
+  EXPECT_THROW(LoadExplorerOptions("", {"maxDistance=-1"}), mapper::InputError);
+}
+
+// The struct defaults of ExplorerOptions are exploration/config/default.yaml's: a robot's program
+// that fills the options itself gets what rbpf-explore loads.
+TEST(Explorer, StructDefaultsAreTheYamlDefaults) {
+  const ExplorerOptions y = LoadExplorerOptions("", {});
+  const ExplorerOptions s;
+  EXPECT_EQ(y.strategy, s.strategy);
+  EXPECT_DOUBLE_EQ(y.max_distance_m, s.max_distance_m);
+  EXPECT_DOUBLE_EQ(y.max_time_s, s.max_time_s);
+  EXPECT_DOUBLE_EQ(y.planner.frontier.min_size_m, s.planner.frontier.min_size_m);
+  EXPECT_DOUBLE_EQ(y.planner.frontier.cluster_gap_m, s.planner.frontier.cluster_gap_m);
+  EXPECT_DOUBLE_EQ(y.planner.frontier.min_unknown_area_m2, s.planner.frontier.min_unknown_area_m2);
+  EXPECT_DOUBLE_EQ(y.planner.frontier.reach_extra_m, s.planner.frontier.reach_extra_m);
+  EXPECT_EQ(y.planner.path.max_iterations, s.planner.path.max_iterations);
+  EXPECT_DOUBLE_EQ(y.planner.path.guide_tube_m, s.planner.path.guide_tube_m);
+  EXPECT_EQ(y.planner.path_attempts, s.planner.path_attempts);
+  EXPECT_DOUBLE_EQ(y.planner.set_aside_window_m, s.planner.set_aside_window_m);
+  EXPECT_DOUBLE_EQ(y.planner.safety_margin_m, s.planner.safety_margin_m);
+  EXPECT_DOUBLE_EQ(y.hysteresis, s.hysteresis);
+  EXPECT_DOUBLE_EQ(y.ratio, s.ratio);
+  EXPECT_DOUBLE_EQ(y.progress_timeout_s, s.progress_timeout_s);
+  EXPECT_DOUBLE_EQ(y.view_margin_rad, s.view_margin_rad);
+  EXPECT_EQ(y.retry_rounds, s.retry_rounds);
+  EXPECT_DOUBLE_EQ(y.explore_lite.potential_scale, s.explore_lite.potential_scale);
+  EXPECT_DOUBLE_EQ(y.explore_lite.gain_scale, s.explore_lite.gain_scale);
+  EXPECT_DOUBLE_EQ(y.explore_lite.progress_timeout_s, s.explore_lite.progress_timeout_s);
+  const InformationGainOptions &yi = y.ig, &si = s.ig;
+  EXPECT_DOUBLE_EQ(yi.alpha, si.alpha);
+  EXPECT_EQ(yi.beams, si.beams);
+  EXPECT_DOUBLE_EQ(yi.path_step_m, si.path_step_m);
+  EXPECT_DOUBLE_EQ(yi.turn_step_rad, si.turn_step_rad);
+  EXPECT_DOUBLE_EQ(yi.unknown_free_path_m, si.unknown_free_path_m);
+  EXPECT_DOUBLE_EQ(yi.particle_mass, si.particle_mass);
+  EXPECT_EQ(yi.max_particles, si.max_particles);
+  EXPECT_EQ(yi.max_candidates, si.max_candidates);
+  EXPECT_DOUBLE_EQ(yi.budget_s, si.budget_s);
+  EXPECT_EQ(yi.trajectory_steps, si.trajectory_steps);
+  EXPECT_DOUBLE_EQ(yi.loop_min_m, si.loop_min_m);
+  EXPECT_DOUBLE_EQ(yi.loop_ratio, si.loop_ratio);
+  EXPECT_EQ(yi.max_loop_actions, si.max_loop_actions);
+  EXPECT_EQ(yi.max_revisit_actions, si.max_revisit_actions);
+  EXPECT_DOUBLE_EQ(yi.revisit_spacing_m, si.revisit_spacing_m);
+}
+
+}  // namespace
+}  // namespace rbpf::exploration
