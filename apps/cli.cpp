@@ -67,27 +67,34 @@ std::vector<std::string> Args::GetAll(const std::string& flag) const {
   return out;
 }
 
-Progress::Progress(std::string label)
+Progress::Progress(std::string label, std::string remaining)
     : label_(std::move(label)),
+      remaining_(std::move(remaining)),
       tty_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
 void Progress::Update(double fraction, const std::string& detail, double eta_s) {
-  if (!tty_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_ < std::chrono::milliseconds(100)) return;
+  if (now - last_ < (tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(10000)))
+    return;
   last_ = now;
   fraction = std::clamp(fraction, 0.0, 1.0);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = eta_s >= 0.0      ? eta_s
                      : fraction > 1e-3 ? elapsed * (1.0 - fraction) / fraction
                                        : 0.0;
+  if (!tty_) {  // a log: one plain line every 10 s
+    std::fprintf(stderr, "%s: %3.0f%%  %s  wall %.0f s, %s %.0f s\n", label_.c_str(),
+                 100.0 * fraction, detail.c_str(), elapsed, remaining_.c_str(), eta);
+    std::fflush(stderr);
+    return;
+  }
   const int width = 30, filled = static_cast<int>(fraction * width);
-  std::fprintf(stderr, "\r%s [%s%s] %3.0f%%  %s  ETA %.0fs   ", label_.c_str(),
+  std::fprintf(stderr, "\r%s [%s%s] %3.0f%%  %s  wall %.0f s, %s %.0f s   ", label_.c_str(),
                std::string(static_cast<size_t>(filled), '#').c_str(),
                std::string(static_cast<size_t>(width - filled), '.').c_str(), 100.0 * fraction,
-               detail.c_str(), eta);
+               detail.c_str(), elapsed, remaining_.c_str(), eta);
   std::fflush(stderr);
 }
 

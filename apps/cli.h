@@ -28,10 +28,13 @@ class Args {
   std::vector<std::string> positional_;
 };
 
-// A progress bar on stderr, drawn only when stderr is a terminal; at most ~10 redraws/s.
+// A progress bar on stderr when it is a terminal (at most ~10 redraws/s), else one plain line
+// every 10 s, so that a log shows progress. Both give the wall time so far and the time left:
+// `remaining` names it ("ETA"; "at most" where the fraction is of a budget the run may not use
+// up, such as an exploration's distance and time).
 class Progress {
  public:
-  explicit Progress(std::string label);
+  explicit Progress(std::string label, std::string remaining = "ETA");
   // eta_s < 0: estimated from the elapsed time and the fraction done.
   void Update(double fraction, const std::string& detail, double eta_s = -1.0);
   // Prints one line on stdout above the bar (the bar is redrawn by the next Update).
@@ -39,7 +42,7 @@ class Progress {
   void Finish();
 
  private:
-  std::string label_;
+  std::string label_, remaining_;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_;
 };

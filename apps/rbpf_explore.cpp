@@ -1,4 +1,6 @@
 // rbpf-explore: a simulated robot explores a world on its own, mapping with the RBPF.
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -13,6 +15,10 @@
 namespace {
 
 using namespace rbpf;
+
+// Ctrl-C ends the run where it is; the outputs so far are written (termination `interrupted`).
+std::atomic<bool> g_interrupted{false};
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
 
 constexpr const char* kUsage =
     "usage: rbpf-explore --world W.yaml [--config C.yaml] [--mapper-config M.yaml]\n"
@@ -74,14 +80,18 @@ int Run(int argc, char** argv) {
   if (args.Has("--log"))
     run.RecordLog({"written by rbpf-explore: world " + args.Get("--world") + ", strategy " +
                    options.strategy + ", seed " + std::to_string(seed)});
-  apps::Progress progress("rbpf-explore");
+  run.SetStopFlag(&g_interrupted);
+  std::signal(SIGINT, OnInterrupt);
+  // The fraction is of the budget, which a run that completes does not use up.
+  apps::Progress progress("rbpf-explore", "budget left at most");
   const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
     char b[160];
-    std::snprintf(b, sizeof b, "coverage %3.0f%%, %.1f m, %.0f s, goal (%.1f, %.1f)",
+    std::snprintf(b, sizeof b, "coverage %3.0f%%, %.1f m, simulated %.0f s, goal (%.1f, %.1f)",
                   100.0 * p.coverage, p.distance_m, p.time_s, p.goal.x, p.goal.y);
     progress.Update(p.fraction, b);
   });
   progress.Finish();
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C while writing stops at once
   const bool plotted = run.Write(out, r);
   out_dir.Commit();
   std::printf("%s: %s, coverage %.3f, %.1f m, %.0f s, %ld decisions, %ld collisions\n",
@@ -100,6 +110,10 @@ int Run(int argc, char** argv) {
   if (!plotted)
     std::printf(
         "(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");
+  if (r.termination == exploration::Termination::kInterrupted) {
+    std::printf("interrupted: the outputs so far are in %s\n", out_dir.dir().c_str());
+    return 130;
+  }
   return 0;
 }
 

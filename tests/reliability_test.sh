@@ -146,6 +146,16 @@ wait "$first" 2> /dev/null
 
 # Unbounded input ends with a clear error after a bounded read.
 check "/dev/zero" run 2 '/dev/zero:1: line longer than 4194304 bytes' slam --log /dev/zero --out dz
+# A 10 GB line (a sparse file: no disk used) gives the same error, and the reader's memory shows
+# that it read a bounded amount of it, not the file (not under the sanitizers).
+truncate -s 10G ten_gb.clf
+check "10 GB line" run 2 'ten_gb.clf:1: line longer than 4194304 bytes' slam --log ten_gb.clf --out tg
+if [ -x /usr/bin/time ] && [ -z "${ASAN_OPTIONS:-}" ]; then
+  /usr/bin/time -f '%M %e' -o tg_rss.txt "$bin/rbpf-slam" --log ten_gb.clf --out tg > /dev/null 2>&1
+  tg=$(tail -1 tg_rss.txt)  # "KB s" (time writes the exit status above it)
+  check "10 GB line read bounded (${tg% *} KB, ${tg#* } s)" test "${tg% *}" -le 60000
+fi
+rm -f ten_gb.clf
 printf 'P5\n20000 20000\n255\n' > huge.pgm && head -c 9600 /dev/zero >> huge.pgm
 printf 'image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' > huge.yaml
 printf 'map: huge.yaml\nstart: {x: 1, y: 1, theta: 0}\n' > huge_world.yaml
@@ -172,6 +182,19 @@ else
 fi
 { head -7 d8.yaml | sed 's/seeds: \[1-40\]/seeds: [1]/'; echo "set:"; for i in $(seq 2000); do echo "  - mapper.seed=$i"; done; } > big.yaml
 check "study with 2000 set items" run 2 'big.yaml:[0-9]+: .*2000 set items' "$bin/rbpf-study" run big.yaml --out big
+
+# Ctrl-C: the exploration stops where it is, writes the outputs so far (termination
+# `interrupted`, a manifest that matches them), says where, and exits 130.
+"$bin/rbpf-explore" --world "$worlds/office/world.yaml" --out intr > intr.txt 2>&1 &
+intr_pid=$!
+sleep 3
+kill -INT "$intr_pid"
+wait "$intr_pid"
+intr_rc=$?
+check "Ctrl-C exits 130 (got $intr_rc)" test "$intr_rc" = 130
+check "Ctrl-C says where the outputs are" grep -q 'interrupted: the outputs so far are in' intr.txt
+check "Ctrl-C writes the summary" grep -q '"termination": "interrupted"' intr/summary.json
+check "Ctrl-C's manifest matches" test -s intr/manifest.txt -a -s intr/map.pgm -a -s intr/decisions.jsonl
 
 # Memory bounds (docs/reliability.md): an exploration of a 2,000 x 2,000 world peaks within the
 # documented ~22 bytes per world cell (88 MB) plus the process's base (30 MB). Not under the

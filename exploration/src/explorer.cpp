@@ -54,7 +54,8 @@ double Percentile(const std::vector<double>& v, double q) {
 }  // namespace
 
 const char* ToString(Termination t) {
-  static constexpr const char* kNames[] = {"complete", "budget", "stuck", "no-reachable-goal"};
+  static constexpr const char* kNames[] = {"complete", "budget", "stuck", "no-reachable-goal",
+                                           "interrupted"};
   return kNames[static_cast<int>(t)];
 }
 
@@ -353,6 +354,10 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   SensorModel sensor;  // the laser, from its first scan
   OdometryTrail trail;
   while (true) {
+    if (stop_ && stop_->load(std::memory_order_relaxed)) {
+      result.termination = Termination::kInterrupted;
+      break;
+    }
     if (sim_->time() >= options_.max_time_s ||
         sim_->robot().distance() >= options_.max_distance_m) {
       result.termination = Termination::kBudget;

@@ -135,7 +135,9 @@ pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args,
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid != 0) return pid;  // parent (or -1)
-  // Child: die with the runner; stdout and stderr into the run's log.
+  // Child: die with the runner; stdout and stderr into the run's log. In a process group of its
+  // own, so that a Ctrl-C at the terminal reaches the runner alone, which stops the runs.
+  setpgid(0, 0);
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(128 + SIGKILL);
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "mapper/carmen_log.h"
@@ -118,6 +121,26 @@ TEST(Explorer, StructDefaultsAreTheYamlDefaults) {
   EXPECT_EQ(yi.max_loop_actions, si.max_loop_actions);
   EXPECT_EQ(yi.max_revisit_actions, si.max_revisit_actions);
   EXPECT_DOUBLE_EQ(yi.revisit_spacing_m, si.revisit_spacing_m);
+}
+
+// A run whose stop flag is set ends `interrupted` at once, and its outputs can still be written.
+TEST(Explorer, TheStopFlagEndsTheRunInterrupted) {
+  const sim::World world =
+      sim::LoadWorld(std::string(RBPF_SOURCE_DIR) + "/worlds/tiny/world.yaml", {});
+  const mapper::MapperOptions mo = LoadExplorationMapperOptions("", {"particles=5"});
+  const ExplorerOptions eo = LoadExplorerOptions("", {"strategy=frontier"});
+  ExplorationRun run(world, mo, eo, 1);
+  std::atomic<bool> stop{true};
+  run.SetStopFlag(&stop);
+  const ExplorationResult r = run.Run();
+  EXPECT_EQ(r.termination, Termination::kInterrupted);
+  EXPECT_STREQ(ToString(r.termination), "interrupted");
+  EXPECT_DOUBLE_EQ(r.distance_m, 0.0);
+  const std::string dir = sim::testing::TempDir("interrupted");
+  run.Write(dir, r);
+  std::ifstream summary(dir + "/summary.json");
+  std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"termination\": \"interrupted\""), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -63,9 +64,11 @@ struct CoverageMilestone {
 
 // How a run ended: no reachable frontier of useful size left untried (complete), the distance or
 // time budget spent, no progress after repeated escapes (stuck), or the robot standing where no
-// plan can start after the escapes (no-reachable-goal).
-enum class Termination { kComplete, kBudget, kStuck, kNoReachableGoal };
-const char* ToString(Termination t);  // "complete", "budget", "stuck", "no-reachable-goal"
+// plan can start after the escapes (no-reachable-goal), or stopped from outside (interrupted: the
+// stop flag, Ctrl-C in rbpf-explore).
+enum class Termination { kComplete, kBudget, kStuck, kNoReachableGoal, kInterrupted };
+// "complete", "budget", "stuck", "no-reachable-goal", "interrupted"
+const char* ToString(Termination t);
 // A decision without a goal as a run's end (kGoal is not an end).
 Termination TerminationOf(DecisionStatus s);
 
@@ -115,6 +118,10 @@ class ExplorationRun {
   // other mapper parameters, rbpf-eval scores it. `header`: comment lines for the log.
   void RecordLog(const std::vector<std::string>& header);
 
+  // A flag another thread or a signal handler sets to end the run where it is (termination
+  // `interrupted`); the results so far can then be written as usual.
+  void SetStopFlag(const std::atomic<bool>* stop) { stop_ = stop; }
+
   ExplorationResult Run(const std::function<void(const ProgressInfo&)>& progress = nullptr);
 
   // Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into dir,
@@ -162,6 +169,7 @@ class ExplorationRun {
   FilterUncertainty last_uncertainty_;
   std::vector<std::pair<double, double>> gains_;  // (predicted, realized) map gain per goal
   std::string frames_dir_;
+  const std::atomic<bool>* stop_ = nullptr;
   std::unique_ptr<sim::CarmenLogWriter> log_;
   double last_coverage_ = 0.0;
 };
