@@ -1,6 +1,7 @@
 add_library(rbpf_cli STATIC cli.cpp)
 target_include_directories(rbpf_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rbpf_cli PUBLIC rbpf::mapper PRIVATE rbpf_warnings)
+target_compile_definitions(rbpf_cli PRIVATE RBPF_VERSION="${RBPF_VERSION}")
+target_link_libraries(rbpf_cli PUBLIC rbpf::mapper CLI11::CLI11 PRIVATE rbpf_warnings)
 
 add_executable(rbpf-slam rbpf_slam.cpp)
 target_link_libraries(rbpf-slam PRIVATE rbpf_cli rbpf::mapper rbpf_warnings Threads::Threads)
@@ -18,7 +19,6 @@ add_executable(rbpf-explore rbpf_explore.cpp)
 target_link_libraries(rbpf-explore PRIVATE rbpf_cli rbpf::exploration rbpf_warnings)
 
 add_executable(rbpf-study rbpf_study.cpp)
-target_compile_definitions(rbpf-study PRIVATE RBPF_VERSION="${RBPF_VERSION}")
 target_link_libraries(rbpf-study PRIVATE rbpf_cli rbpf::study rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings)
 # rbpf-study runs rbpf-explore from its own folder.
 add_dependencies(rbpf-study rbpf-explore)

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 #include "mapper/error.h"
 
@@ -15,56 +16,64 @@ namespace rbpf::apps {
 
 using mapper::InputError;
 
-Args::Args(int argc, char** argv, const std::vector<std::string>& value_flags,
-           const std::vector<std::string>& switch_flags, bool positionals, int first) {
-  auto is = [](const std::vector<std::string>& v, const std::string& s) {
-    return std::find(v.begin(), v.end(), s) != v.end();
-  };
-  for (int i = first; i < argc; ++i) {
-    std::string a = argv[i];
-    if (positionals && (a.empty() || a[0] != '-')) {
-      positional_.push_back(a);
-      continue;
+const char* Version() { return RBPF_VERSION; }
+
+namespace {
+
+// Breaks each line of `text` longer than `width` characters at spaces (shorter lines, such as
+// the aligned rows of a list, stay as they are).
+std::string Wrap(const std::string& text, size_t width = 96) {
+  std::string out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    while (line.size() > width) {
+      size_t cut = line.rfind(' ', width);
+      if (cut == std::string::npos || cut == 0) break;
+      out += line.substr(0, cut) + "\n";
+      line = line.substr(cut + 1);
     }
-    std::string value;
-    bool has_value = false;
-    const auto eq = a.find('=');
-    if (a.rfind("--", 0) == 0 && eq != std::string::npos) {
-      value = a.substr(eq + 1);
-      a = a.substr(0, eq);
-      has_value = true;
-    }
-    if (is(switch_flags, a)) {
-      if (has_value) throw InputError("usage: " + a + " takes no value");
-      values_.emplace_back(a, "");
-    } else if (is(value_flags, a)) {
-      if (!has_value) {
-        if (i + 1 >= argc) throw InputError("usage: " + a + " needs a value");
-        value = argv[++i];
-      }
-      values_.emplace_back(a, value);
-    } else {
-      throw InputError("usage: unknown argument '" + a + "' (see --help)");
-    }
+    out += line;
+    if (end < text.size()) out += "\n";
+    start = end + 1;
   }
-}
-
-bool Args::Has(const std::string& flag) const {
-  return std::any_of(values_.begin(), values_.end(),
-                     [&](const auto& p) { return p.first == flag; });
-}
-
-std::string Args::Get(const std::string& flag, const std::string& fallback) const {
-  for (auto it = values_.rbegin(); it != values_.rend(); ++it)
-    if (it->first == flag) return it->second;
-  return fallback;
-}
-
-std::vector<std::string> Args::GetAll(const std::string& flag) const {
-  std::vector<std::string> out;
-  for (const auto& p : values_)
-    if (p.first == flag) out.push_back(p.second);
   return out;
+}
+
+}  // namespace
+
+std::unique_ptr<CLI::App> NewApp(const std::string& name, const std::string& description,
+                                 const std::string& footer) {
+  auto app = std::make_unique<CLI::App>(description, name);
+  app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  if (!footer.empty()) app->footer(footer);
+  return app;
+}
+
+bool ParseCommandLine(CLI::App& app, int argc, char** argv) {
+  app.set_version_flag("--version", std::string(app.get_name()) + " " + Version());
+  app.description(Wrap(app.get_description()));
+  app.footer(Wrap(app.get_footer()));
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    sub->description(Wrap(sub->get_description()));
+  app.get_formatter()->column_width(28);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return false;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return false;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << "\n";
+    return false;
+  } catch (const CLI::ParseError& e) {
+    throw InputError("usage: " + std::string(e.what()) + " (see --help)");
+  }
+  return true;
 }
 
 Progress::Progress(std::string label, std::string remaining)

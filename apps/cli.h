@@ -1,9 +1,11 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -11,22 +13,19 @@
 
 namespace rbpf::apps {
 
-// Minimal flag parser for the thin mains: --name value, --name=value, repeated flags, switches,
-// and (when allowed) positional arguments from argv[first] on. Unknown flags, missing values and
-// unexpected positional arguments are usage errors (exit code 2).
-class Args {
- public:
-  Args(int argc, char** argv, const std::vector<std::string>& value_flags,
-       const std::vector<std::string>& switch_flags, bool positionals = false, int first = 1);
-  bool Has(const std::string& flag) const;
-  const std::vector<std::string>& positional() const { return positional_; }
-  std::string Get(const std::string& flag, const std::string& fallback = "") const;
-  std::vector<std::string> GetAll(const std::string& flag) const;
+// The project's version, "0.1.0+g<commit>" (the commit the build was configured at).
+const char* Version();
 
- private:
-  std::vector<std::pair<std::string, std::string>> values_;
-  std::vector<std::string> positional_;
-};
+// A tool's command line (CLI11): its name, what it does, and a footer (settings, exit codes).
+// A repeated option takes its last value.
+std::unique_ptr<CLI::App> NewApp(const std::string& name, const std::string& description,
+                                 const std::string& footer = "");
+
+// A tool's command line, parsed by CLI11: --help prints the usage with every option's default
+// and --version the version (both: returns false, the tool exits 0); a usage error (an unknown
+// option, a missing value or required option) is an InputError "usage: ... (see --help)", exit
+// code 2. Otherwise returns true.
+bool ParseCommandLine(CLI::App& app, int argc, char** argv);
 
 // A progress bar on stderr when it is a terminal (at most ~10 redraws/s), else one plain line
 // every 10 s, so that a log shows progress. Both give the wall time so far and the time left:

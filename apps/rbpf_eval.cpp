@@ -9,34 +9,33 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: rbpf-eval --trajectory FILE (--relations FILE | --truth FILE) [--json]\n"
-    "--relations: the relation metric of Kuemmerle et al. 2009;\n"
-    "--truth: ATE (after least-squares rigid alignment, and after aligning the first pose) and\n"
-    "         RPE per metre against a ground-truth trajectory (rbpf-sim's truth.txt), poses\n"
-    "         paired by timestamp. All files hold 'timestamp x y theta' lines.\n";
-
 int Run(int argc, char** argv) {
-  const rbpf::apps::Args args(argc, argv, {"--relations", "--trajectory", "--truth"},
-                              {"--json", "--help", "-h"});
-  if (args.Has("--help") || args.Has("-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  if ((!args.Has("--relations") && !args.Has("--truth")) || !args.Has("--trajectory"))
-    throw rbpf::mapper::InputError(
-        std::string("usage: --trajectory and --relations or --truth are required\n") + kUsage);
-  if (args.Has("--truth")) {
-    const auto truth = rbpf::mapper::ReadTrajectory(args.Get("--truth"));
-    const auto est = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
+  const auto app = rbpf::apps::NewApp(
+      "rbpf-eval",
+      "Scores a trajectory: with --relations, the relation metric of Kuemmerle et al. 2009; with "
+      "--truth, ATE (after the least-squares rigid alignment, and after aligning the first pose) "
+      "and RPE per metre against a ground-truth trajectory (rbpf-sim's truth.txt), poses paired "
+      "by timestamp. All files hold 'timestamp x y theta' lines.",
+      "Exit codes: 0 done, 2 bad input (also when no relation or pose pairs up).");
+  std::string trajectory, relations, truth;
+  bool json = false;
+  app->add_option("--trajectory", trajectory, "the trajectory to score")->required();
+  app->add_option("--relations", relations, "relations file (Kuemmerle et al. 2009)");
+  app->add_option("--truth", truth, "ground-truth trajectory");
+  app->add_flag("--json", json, "print the figures as one JSON object");
+  if (!rbpf::apps::ParseCommandLine(*app, argc, argv)) return 0;
+  if (relations.empty() && truth.empty())
+    throw rbpf::mapper::InputError("usage: --relations or --truth is required (see --help)");
+  if (!truth.empty()) {
+    const auto true_poses = rbpf::mapper::ReadTrajectory(truth);
+    const auto est = rbpf::mapper::ReadTrajectory(trajectory);
     std::vector<rbpf::mapper::Pose2> a, b;
-    const size_t missing = rbpf::sim::PairByTime(truth, est, &a, &b);
+    const size_t missing = rbpf::sim::PairByTime(true_poses, est, &a, &b);
     if (a.empty())
-      throw rbpf::mapper::InputError(args.Get("--trajectory") +
-                                     ": no pose has a timestamp of the truth file " +
-                                     args.Get("--truth"));
+      throw rbpf::mapper::InputError(trajectory + ": no pose has a timestamp of the truth file " +
+                                     truth);
     const auto e = rbpf::sim::EvaluateTrajectory(a, b);
-    if (args.Has("--json")) {
+    if (json) {
       std::printf(
           "{\"poses\": %zu, \"missing\": %zu, \"ate_rmse_m\": %.6f, \"ate_first_pose_rmse_m\": "
           "%.6f, \"ate_max_m\": %.6f, \"rpe_trans_per_m\": %.6f, \"rpe_rot_deg_per_m\": %.6f}\n",
@@ -50,16 +49,16 @@ int Run(int argc, char** argv) {
       std::printf("RPE %.3f %% of distance, %.3f deg per m (1 m segments)\n",
                   100.0 * e.rpe_trans_per_m, e.rpe_rot_deg_per_m);
     }
-    if (!args.Has("--relations")) return 0;
+    if (!!relations.empty()) return 0;
   }
-  const auto rel = rbpf::mapper::ReadRelations(args.Get("--relations"));
-  const auto traj = rbpf::mapper::ReadTrajectory(args.Get("--trajectory"));
+  const auto rel = rbpf::mapper::ReadRelations(relations);
+  const auto traj = rbpf::mapper::ReadTrajectory(trajectory);
   const auto r = rbpf::mapper::EvaluateRelations(rel, traj);
   if (r.used == 0)
-    throw rbpf::mapper::InputError(
-        args.Get("--trajectory") + ": none of the " + std::to_string(r.relations) +
-        " relations of " + args.Get("--relations") + " has both timestamps in the trajectory");
-  if (args.Has("--json")) {
+    throw rbpf::mapper::InputError(trajectory + ": none of the " + std::to_string(r.relations) +
+                                   " relations of " + relations +
+                                   " has both timestamps in the trajectory");
+  if (json) {
     std::printf(
         "{\"relations\": %zu, \"used\": %zu, \"missing\": %zu,\n"
         " \"translation_m\": {\"mean\": %.6f, \"std\": %.6f, \"max\": %.6f},\n"

@@ -10,6 +10,7 @@
 #include "mapper/error.h"
 #include "mapper/options.h"
 #include "mapper/output_dir.h"
+#include "mapper/text.h"
 #include "sim/world.h"
 
 namespace {
@@ -20,65 +21,89 @@ using namespace rbpf;
 std::atomic<bool> g_interrupted{false};
 extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
 
-constexpr const char* kUsage =
-    "usage: rbpf-explore --world W.yaml [--config C.yaml] [--mapper-config M.yaml]\n"
-    "                    [--set KEY=VALUE]... [--strategy S] [--seed N] [--max-distance M]\n"
-    "                    [--max-time T] [--frames] [--log] --out DIR\n"
-    "Explores the world from an empty map until no reachable frontier is left (complete), the\n"
-    "budget is spent, or the robot cannot move. --strategy (default frontier), one of:\n"
-    "%STRATEGIES%"
-    "--set explore.KEY=V sets a loop key (exploration/config/default.yaml), --set mapper.KEY=V a\n"
-    "mapper key (mapper/config/default.yaml; rbpf-explore runs the profile\n"
-    "exploration/config/mapper.yaml over it, then --mapper-config), --set KEY=V a world key\n"
-    "(sim/config/world_default.yaml).\n"
-    "Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png,\n"
-    "entropy.png (with gnuplot), trajectory.tum (the best particle's path per mapper update, map\n"
-    "frame) and truth.tum (the true poses then, world frame) into DIR; with --frames, "
-    "DIR/frames/decision_NNNN.png per "
-    "decision; with --log, DIR/log.clf (the run's odometry and scans as a CARMEN log, for\n"
-    "rbpf-slam) and DIR/truth.txt (the true pose per scan, for rbpf-eval).\n";
-
 int Run(int argc, char** argv) {
-  const apps::Args args(argc, argv,
-                        {"--world", "--config", "--mapper-config", "--set", "--strategy", "--seed",
-                         "--max-distance", "--max-time", "--out"},
-                        {"--frames", "--log", "--help", "-h"});
-  std::string usage = kUsage;
-  usage.replace(usage.find("%STRATEGIES%"), 12, exploration::StrategyUsage());
-  if (args.Has("--help") || args.Has("-h")) {
-    std::cout << usage;
+  const exploration::ExplorerOptions defaults = exploration::LoadExplorerOptions("", {});
+  const auto app = apps::NewApp(
+      "rbpf-explore",
+      "Explores a simulated world from an empty map, mapping with the RBPF, until no reachable "
+      "frontier is left, the budget is spent or the robot cannot move; Ctrl-C stops it with the "
+      "outputs so far. Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, "
+      "final.png, entropy.png, trajectory.tum and truth.tum into DIR (docs/formats.md).",
+      "Strategies:\n" + exploration::StrategyUsage() +
+          "Settings: --set explore.KEY=V sets a loop key (exploration/config/default.yaml), "
+          "--set mapper.KEY=V a mapper key (mapper/config/default.yaml, under the profile "
+          "exploration/config/mapper.yaml, then --mapper-config), --set KEY=V a world key "
+          "(sim/config/world_default.yaml, then the world file). Exit codes: 0 done, 2 bad "
+          "input, 130 interrupted.");
+  std::string world_path, out_arg, config, mapper_config, strategy, seed_text, max_distance,
+      max_time;
+  std::vector<std::string> set_items;
+  bool frames = false, log = false, print_config = false;
+  app->add_option("--world", world_path, "world file (worlds/<name>/world.yaml)")->required();
+  app->add_option("--out", out_arg, "output folder (its outputs replaced all at once)");
+  app->add_option("--strategy", strategy,
+                  "frontier | explore-lite | ig-map | ig | a registered one (default " +
+                      defaults.strategy + ")");
+  app->add_option("--seed", seed_text, "seed of the run (default: the world's seed)");
+  app->add_option(
+      "--max-distance", max_distance,
+      "distance budget [m] (default " + mapper::JsonNumber(defaults.max_distance_m) + ")");
+  app->add_option(
+      "--max-time", max_time,
+      "simulated time budget [s] (default " + mapper::JsonNumber(defaults.max_time_s) + ")");
+  app->add_option("--config", config, "YAML file over the loop's defaults");
+  app->add_option("--mapper-config", mapper_config, "YAML file over the mapper's profile");
+  app->add_option("--set", set_items, "explore.KEY=V, mapper.KEY=V or KEY=V (repeatable)")
+      ->expected(1)
+      ->take_all();
+  app->add_flag("--frames", frames, "also DIR/frames/decision_NNNN.png, one per decision");
+  app->add_flag("--log", log,
+                "also DIR/log.clf (the run's odometry and scans, for rbpf-slam) and DIR/truth.txt");
+  app->add_flag("--print-config", print_config, "print the merged settings as YAML and exit");
+  if (!apps::ParseCommandLine(*app, argc, argv)) return 0;
+  exploration::SetAssignments sets = exploration::RouteSetAssignments(set_items);
+  std::vector<std::string>& explore_sets = sets.explore;
+  if (!strategy.empty()) explore_sets.push_back("strategy=" + strategy);
+  if (!max_distance.empty()) explore_sets.push_back("maxDistance=" + max_distance);
+  if (!max_time.empty()) explore_sets.push_back("maxTime=" + max_time);
+  std::string explore_yaml, mapper_yaml, world_yaml;
+  const exploration::ExplorerOptions options =
+      exploration::LoadExplorerOptions(config, explore_sets, &explore_yaml);
+  const mapper::MapperOptions mapper =
+      exploration::LoadExplorationMapperOptions(mapper_config, sets.mapper, &mapper_yaml);
+  if (print_config) {
+    sim::LoadWorldOptions(world_path, sets.world, &world_yaml);
+    const auto indent = [](const std::string& text) {
+      std::string o;
+      for (size_t i = 0; i < text.size(); ++i) {
+        if (i == 0 || text[i - 1] == '\n') o += "  ";
+        o += text[i];
+      }
+      return o;
+    };
+    std::cout << "# rbpf-explore: each layer's defaults, then its file, then --set\nexplore:\n"
+              << indent(explore_yaml) << "mapper:\n"
+              << indent(mapper_yaml) << "world:\n"
+              << indent(world_yaml);
     return 0;
   }
-  if (!args.Has("--world") || !args.Has("--out"))
-    throw mapper::InputError("usage: --world and --out are required\n" + usage);
-  exploration::SetAssignments sets = exploration::RouteSetAssignments(args.GetAll("--set"));
-  std::vector<std::string>& explore_sets = sets.explore;
-  if (args.Has("--strategy")) explore_sets.push_back("strategy=" + args.Get("--strategy"));
-  if (args.Has("--max-distance"))
-    explore_sets.push_back("maxDistance=" + args.Get("--max-distance"));
-  if (args.Has("--max-time")) explore_sets.push_back("maxTime=" + args.Get("--max-time"));
-  const exploration::ExplorerOptions options =
-      exploration::LoadExplorerOptions(args.Get("--config"), explore_sets);
-  const mapper::MapperOptions mapper =
-      exploration::LoadExplorationMapperOptions(args.Get("--mapper-config"), sets.mapper);
-  const sim::World world = sim::LoadWorld(args.Get("--world"), sets.world);
-  const std::uint64_t seed =
-      args.Has("--seed") ? apps::ParseSeed(args.Get("--seed")) : world.options().seed;
+  if (out_arg.empty()) throw mapper::InputError("usage: --out is required (see --help)");
+  const sim::World world = sim::LoadWorld(world_path, sets.world);
+  const std::uint64_t seed = seed_text.empty() ? world.options().seed : apps::ParseSeed(seed_text);
   // Checked before the run; the outputs move into --out together at the end, and those of an
   // earlier run into the same folder that this one does not write (frames/, log.clf) go.
-  mapper::OutputDir out_dir(
-      args.Get("--out"),
-      {"summary.json", "entropy.csv", "decisions.jsonl", "map.pgm", "map.yaml", "final.png",
-       "entropy.png", "trajectory.tum", "truth.tum", "frames", "log.clf", "truth.txt"});
+  mapper::OutputDir out_dir(out_arg, {"summary.json", "entropy.csv", "decisions.jsonl", "map.pgm",
+                                      "map.yaml", "final.png", "entropy.png", "trajectory.tum",
+                                      "truth.tum", "frames", "log.clf", "truth.txt"});
   const std::string out = out_dir.staging();
 
   exploration::ExplorationRun run(world, mapper, options, seed);
-  if (args.Has("--frames")) {
+  if (frames) {
     apps::MakeDirs(out + "/frames");
     run.SetFramesDir(out + "/frames");
   }
-  if (args.Has("--log"))
-    run.RecordLog({"written by rbpf-explore: world " + args.Get("--world") + ", strategy " +
+  if (log)
+    run.RecordLog({"written by rbpf-explore: world " + world_path + ", strategy " +
                    options.strategy + ", seed " + std::to_string(seed)});
   run.SetStopFlag(&g_interrupted);
   std::signal(SIGINT, OnInterrupt);
@@ -105,8 +130,7 @@ int Run(int argc, char** argv) {
   std::printf(
       "wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png,"
       "trajectory.tum,truth.tum%s%s}\n",
-      out_dir.dir().c_str(), plotted ? ",entropy.png" : "",
-      args.Has("--log") ? ",log.clf,truth.txt" : "");
+      out_dir.dir().c_str(), plotted ? ",entropy.png" : "", log ? ",log.clf,truth.txt" : "");
   if (!plotted)
     std::printf(
         "(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");

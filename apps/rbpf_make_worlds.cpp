@@ -400,13 +400,15 @@ void Tiny(const std::string& root) {
 }
 
 int Run(int argc, char** argv) {
-  const rbpf::apps::Args args(argc, argv, {"--out"}, {"--help", "-h"});
-  if (args.Has("--help") || args.Has("-h") || !args.Has("--out")) {
-    std::cout
-        << "usage: rbpf-make-worlds --out DIR   (writes DIR/<world>/ for every shipped world)\n";
-    return args.Has("--out") ? 0 : 2;
-  }
-  const std::string root = args.Get("--out");
+  const auto app = rbpf::apps::NewApp(
+      "rbpf-make-worlds",
+      "Draws the shipped worlds: DIR/<world>/ with world.yaml, map.yaml + map.png, "
+      "route.yaml and preview.png for every one.");
+  std::string root;
+  app->add_option("--out", root, "folder to write the worlds into (the project's: worlds)")
+      ->required();
+  if (!rbpf::apps::ParseCommandLine(*app, argc, argv)) return 0;
+
   Office(root);
   CorridorLoop(root);
   House(root);

@@ -18,13 +18,6 @@ namespace {
 
 using namespace rbpf;
 
-constexpr const char* kUsage =
-    "usage: rbpf-sim --world W.yaml --route ROUTE.yaml [--seed S] [--set KEY=VALUE]... --out DIR\n"
-    "Drives the simulated robot along the route's waypoints (pure pursuit on the true pose) and\n"
-    "writes into DIR: log.clf (CARMEN: ODOM, FLASER or ROBOTLASER1, TRUEPOS), truth.txt and\n"
-    "odometry.txt (timestamp x y theta per scan), world.png (true path blue, odometry red),\n"
-    "summary.json. World keys: sim/config/world_default.yaml; --set overrides any of them.\n";
-
 std::string Fmt(double v) { return mapper::JsonNumber(v); }
 
 std::string PosesText(const std::vector<std::string>& stamps, const std::vector<mapper::Pose2>& p) {
@@ -38,20 +31,40 @@ std::string PosesText(const std::vector<std::string>& stamps, const std::vector<
 }
 
 int Run(int argc, char** argv) {
-  const apps::Args args(argc, argv, {"--world", "--route", "--seed", "--set", "--out"},
-                        {"--help", "-h"});
-  if (args.Has("--help") || args.Has("-h")) {
-    std::cout << kUsage;
+  const auto app = apps::NewApp(
+      "rbpf-sim",
+      "Drives the simulated robot along the route's waypoints (pure pursuit on the true pose) and "
+      "writes into DIR: log.clf (CARMEN: ODOM, FLASER or ROBOTLASER1, TRUEPOS), truth.txt and "
+      "odometry.txt (timestamp x y theta per scan), world.png (true path blue, odometry red), "
+      "summary.json, manifest.txt.",
+      "World keys: sim/config/world_default.yaml, then the world file, then --set. Exit codes: 0 "
+      "route reached, 3 blocked, stuck or out of time, 2 bad input.");
+  std::string world_path, route_path, out_arg, seed_text;
+  std::vector<std::string> sets;
+  bool print_config = false;
+  app->add_option("--world", world_path, "world file (worlds/<name>/world.yaml)")->required();
+  app->add_option("--route", route_path, "route file (waypoints to drive)");
+  app->add_option("--out", out_arg, "output folder (its outputs replaced all at once)");
+  app->add_option("--seed", seed_text, "seed of the noise (default: the world's seed)");
+  app->add_option("--set", sets, "KEY=VALUE over the world (repeatable; e.g. laser.noise=0.02)")
+      ->expected(1)
+      ->take_all();
+  app->add_flag("--print-config", print_config, "print the merged world settings and exit");
+  if (!apps::ParseCommandLine(*app, argc, argv)) return 0;
+  if (print_config) {
+    std::string yaml;
+    sim::LoadWorldOptions(world_path, sets, &yaml);
+    std::cout << "# rbpf-sim: sim/config/world_default.yaml, then the world file, then --set\n"
+              << yaml;
     return 0;
   }
-  if (!args.Has("--world") || !args.Has("--route") || !args.Has("--out"))
-    throw mapper::InputError(std::string("usage: --world, --route and --out are required\n") +
-                             kUsage);
-  const sim::World world = sim::LoadWorld(args.Get("--world"), args.GetAll("--set"));
-  const sim::Route route = sim::LoadRoute(args.Get("--route"), world);
+  if (route_path.empty() || out_arg.empty())
+    throw mapper::InputError("usage: --route and --out are required (see --help)");
+  const sim::World world = sim::LoadWorld(world_path, sets);
+  const sim::Route route = sim::LoadRoute(route_path, world);
   std::uint64_t seed = world.options().seed;
-  if (args.Has("--seed")) seed = apps::ParseSeed(args.Get("--seed"));
-  mapper::OutputDir out_dir(args.Get("--out"),
+  if (!seed_text.empty()) seed = apps::ParseSeed(seed_text);
+  mapper::OutputDir out_dir(out_arg,
                             {"log.clf", "truth.txt", "odometry.txt", "world.png", "summary.json"});
   const std::string out = out_dir.staging();
 
@@ -61,8 +74,8 @@ int Run(int argc, char** argv) {
   const double expected_s = route_len / (0.8 * world.options().robot.max_speed);
 
   sim::CarmenLogWriter log(world.options().laser,
-                           {"written by rbpf-sim: world " + args.Get("--world") + ", route " +
-                            args.Get("--route") + ", seed " + std::to_string(seed)});
+                           {"written by rbpf-sim: world " + world_path + ", route " + route_path +
+                            ", seed " + std::to_string(seed)});
   std::vector<std::string> stamps;
   std::vector<mapper::Pose2> truth, odom;
   apps::Progress progress("rbpf-sim");

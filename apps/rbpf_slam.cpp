@@ -25,14 +25,6 @@ namespace {
 using namespace rbpf;
 using mapper::Pose2;
 
-constexpr const char* kUsage =
-    "usage: rbpf-slam --log FILE [--config FILE.yaml] [--set KEY=VALUE]... [--particles N]\n"
-    "                 [--seed S] [--threads T] [--strict] --out DIR\n"
-    "Runs the RBPF grid mapper over a CARMEN log (FLASER / ROBOTLASER1 + ODOM). Writes into DIR:\n"
-    "  map.pgm + map.yaml (ROS map_server), map.png (map + trajectory), map.bt (OctoMap),\n"
-    "  trajectory.txt (timestamp x y theta, one line per scan), stats.json.\n"
-    "Parameters: see mapper/config/default.yaml; --set overrides any key (e.g. maxRange=49.9).\n";
-
 struct ScanRecord {
   std::string timestamp;
   Pose2 odom;
@@ -42,27 +34,47 @@ struct ScanRecord {
 std::string Json(double v) { return mapper::JsonNumber(v); }
 
 int Run(int argc, char** argv) {
-  const apps::Args args(
-      argc, argv, {"--log", "--config", "--set", "--particles", "--seed", "--threads", "--out"},
-      {"--strict", "--help", "-h"});
-  if (args.Has("--help") || args.Has("-h")) {
-    std::cout << kUsage;
+  const mapper::MapperOptions defaults = mapper::LoadMapperOptions("", {});
+  const auto app = apps::NewApp(
+      "rbpf-slam",
+      "Runs the RBPF grid mapper (Grisetti et al. 2007) over a CARMEN log (FLASER / ROBOTLASER1 "
+      "+ ODOM). Writes into DIR: map.pgm + map.yaml (ROS map_server), map.png (map and "
+      "trajectory), map.bt (OctoMap), trajectory.txt (timestamp x y theta, one line per scan), "
+      "stats.json, manifest.txt.",
+      "Settings: every key and its default in mapper/config/default.yaml; --config and each "
+      "--set override them in that order. Exit codes: 0 done, 2 bad input.");
+  std::string log, config, out_arg, particles, seed, threads;
+  std::vector<std::string> sets;
+  bool strict = false, print_config = false;
+  app->add_option("--log", log, "CARMEN log to map")->required();
+  app->add_option("--out", out_arg, "output folder (its outputs replaced all at once)");
+  app->add_option("--config", config, "YAML file over the defaults");
+  app->add_option("--set", sets, "KEY=VALUE over the config (repeatable; e.g. maxRange=49.9)")
+      ->expected(1)
+      ->take_all();
+  app->add_option("--particles", particles,
+                  "particles (default " + std::to_string(defaults.particles) + ")");
+  app->add_option("--seed", seed, "seed (default " + std::to_string(defaults.seed) + ")");
+  app->add_option("--threads", threads, "filter threads (default 0: the cores)");
+  app->add_flag("--strict", strict, "a malformed log line is an error, not skipped");
+  app->add_flag("--print-config", print_config, "print the merged settings as YAML and exit");
+  if (!apps::ParseCommandLine(*app, argc, argv)) return 0;
+  if (particles.size()) sets.push_back("particles=" + particles);
+  if (seed.size()) sets.push_back("seed=" + seed);
+  if (threads.size()) sets.push_back("threads=" + threads);
+  std::string merged;
+  const mapper::MapperOptions options = mapper::LoadMapperOptions({}, config, sets, &merged);
+  if (print_config) {
+    std::cout << "# rbpf-slam: mapper/config/default.yaml, then --config, then --set\n" << merged;
     return 0;
   }
-  if (!args.Has("--log") || !args.Has("--out"))
-    throw mapper::InputError(std::string("usage: --log and --out are required\n") + kUsage);
-  std::vector<std::string> sets = args.GetAll("--set");
-  if (args.Has("--particles")) sets.push_back("particles=" + args.Get("--particles"));
-  if (args.Has("--seed")) sets.push_back("seed=" + args.Get("--seed"));
-  if (args.Has("--threads")) sets.push_back("threads=" + args.Get("--threads"));
-  const mapper::MapperOptions options = mapper::LoadMapperOptions(args.Get("--config"), sets);
-  mapper::CarmenReader reader(args.Get("--log"),
-                              {options.beam_angles, options.laser_offset_m, args.Has("--strict"),
-                               options.max_odometry_step_m});
+  if (out_arg.empty()) throw mapper::InputError("usage: --out is required (see --help)");
+  mapper::CarmenReader reader(
+      log, {options.beam_angles, options.laser_offset_m, strict, options.max_odometry_step_m});
   // The output folder is checked (and its staging folder made) before the filter runs; every
   // output goes there and moves into --out together at the end.
-  mapper::OutputDir out_dir(args.Get("--out"), {"map.pgm", "map.yaml", "map.png", "map.bt",
-                                                "trajectory.txt", "stats.json"});
+  mapper::OutputDir out_dir(
+      out_arg, {"map.pgm", "map.yaml", "map.png", "map.bt", "trajectory.txt", "stats.json"});
   const std::string out = out_dir.staging();
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,7 +123,7 @@ int Run(int argc, char** argv) {
   reader_thread.join();
   progress.Finish();
   if (reader_error) std::rethrow_exception(reader_error);
-  if (records.empty()) throw mapper::InputError(args.Get("--log") + ": no laser scans in the log");
+  if (records.empty()) throw mapper::InputError(log + ": no laser scans in the log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double filter_rss = apps::PeakRssMb();
   const double cpu = apps::CpuSeconds();  // before the exports below allocate their own

@@ -19,23 +19,11 @@ namespace {
 
 using namespace rbpf;
 
-constexpr const char* kUsage =
-    "usage: rbpf-study run STUDY.yaml --out DIR [--jobs J] [--shard K/N] [--explorer PATH]\n"
-    "       rbpf-study list STUDY.yaml [--shard K/N]\n"
-    "       rbpf-study report DIR... --out REPORT\n"
-    "run:    runs the study's matrix (worlds x strategies x seeds; study/config/default.yaml\n"
-    "        documents the file), J rbpf-explore processes at a time (default: the cores), each\n"
-    "        into DIR/runs/<world>.<label>.s<seed>/. Rerunning skips finished runs and redoes\n"
-    "        interrupted or failed ones and those whose parameters changed; a run that ended on\n"
-    "        its own short of a changed budget is kept (it would be the same run).\n"
-    "        --shard K/N runs the K-th of N disjoint slices.\n"
-    "        --explorer: the rbpf-explore to run (default: the one beside rbpf-study).\n"
-    "list:   prints the run ids (of one shard), one per line, without running anything.\n"
-    "report: merges the finished runs of one or more study folders (e.g. one per shard) into\n"
-    "        REPORT/{runs.csv,summary.md} and plots (coverage_<world>.png, entropy_<world>.png,\n"
-    "        distance_to_95.png; gnuplot).\n"
-    "Exit codes: 0 done, 1 some runs failed, 2 bad input (nothing run), 130 interrupted\n"
-    "(SIGINT/SIGTERM: running runs stopped and removed).\n";
+// The command line of the three commands.
+struct Command {
+  std::string study_file, out, jobs, shard, explorer;
+  std::vector<std::string> dirs;
+};
 
 std::string SelfDir() {
   std::error_code ec;
@@ -51,9 +39,9 @@ int PositiveInt(const std::string& flag, const std::string& s) {
   return static_cast<int>(v);
 }
 
-std::vector<study::StudyRun> Selected(const study::Study& s, const apps::Args& args) {
-  if (!args.Has("--shard")) return s.runs;
-  const auto [k, n] = study::ParseShard(args.Get("--shard"));
+std::vector<study::StudyRun> Selected(const study::Study& s, const Command& c) {
+  if (c.shard.empty()) return s.runs;
+  const auto [k, n] = study::ParseShard(c.shard);
   return study::ShardOf(s.runs, k, n);
 }
 
@@ -65,20 +53,18 @@ std::string Clock(double s) {
   return b;
 }
 
-int Run(const apps::Args& args) {
-  if (args.positional().size() != 2 || !args.Has("--out"))
-    throw mapper::InputError(std::string("usage: run needs STUDY.yaml and --out DIR\n") + kUsage);
-  const study::Study s = study::LoadStudy(args.positional()[1]);
-  const std::vector<study::StudyRun> runs = Selected(s, args);
+int Run(const Command& c) {
+  const study::Study s = study::LoadStudy(c.study_file);
+  const std::vector<study::StudyRun> runs = Selected(s, c);
   study::RunnerOptions o;
-  o.out_dir = args.Get("--out");
-  o.jobs = args.Has("--jobs") ? PositiveInt("--jobs", args.Get("--jobs"))
-                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  o.explorer = args.Get("--explorer", SelfDir() + "/rbpf-explore");
-  o.version = RBPF_VERSION;
+  o.out_dir = c.out;
+  o.jobs = !c.jobs.empty() ? PositiveInt("--jobs", c.jobs)
+                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.explorer = c.explorer.empty() ? SelfDir() + "/rbpf-explore" : c.explorer;
+  o.version = apps::Version();
   std::printf("%s: %zu runs (%zu worlds x %zu strategies x %zu seeds%s), %d at a time\n",
               s.name.c_str(), runs.size(), s.worlds.size(), s.labels.size(), s.seeds.size(),
-              args.Has("--shard") ? (", shard " + args.Get("--shard")).c_str() : "", o.jobs);
+              c.shard.empty() ? "" : (", shard " + c.shard).c_str(), o.jobs);
   std::fflush(stdout);
   apps::Progress progress("rbpf-study");
   size_t finished = 0, skipped = 0, failed = 0;
@@ -133,20 +119,16 @@ int Run(const apps::Args& args) {
   return st.failed > 0 ? 1 : 0;
 }
 
-int List(const apps::Args& args) {
-  if (args.positional().size() != 2)
-    throw mapper::InputError(std::string("usage: list needs STUDY.yaml\n") + kUsage);
-  const study::Study s = study::LoadStudy(args.positional()[1]);
-  for (const auto& r : Selected(s, args)) std::printf("%s\n", r.id.c_str());
+int List(const Command& c) {
+  const study::Study s = study::LoadStudy(c.study_file);
+  for (const auto& r : Selected(s, c)) std::printf("%s\n", r.id.c_str());
   return 0;
 }
 
-int Report(const apps::Args& args) {
-  if (args.positional().size() < 2 || !args.Has("--out"))
-    throw mapper::InputError(std::string("usage: report needs DIR... and --out REPORT\n") + kUsage);
-  const std::vector<std::string> dirs(args.positional().begin() + 1, args.positional().end());
+int Report(const Command& c) {
+  const std::vector<std::string>& dirs = c.dirs;
   const std::vector<study::RunRecord> runs = study::CollectRuns(dirs);
-  const std::string out = args.Get("--out");
+  const std::string& out = c.out;
   const bool plotted = study::WriteReport(runs, out);
   std::printf("%zu runs from %zu folder%s -> %s/{runs.csv,summary.md%s}\n", runs.size(),
               dirs.size(), dirs.size() == 1 ? "" : "s", out.c_str(),
@@ -157,17 +139,39 @@ int Report(const apps::Args& args) {
 }
 
 int Main(int argc, char** argv) {
-  const apps::Args args(argc, argv, {"--out", "--jobs", "--shard", "--explorer"}, {"--help", "-h"},
-                        true);
-  if (args.Has("--help") || args.Has("-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  const std::string cmd = args.positional().empty() ? "" : args.positional()[0];
-  if (cmd == "run") return Run(args);
-  if (cmd == "list") return List(args);
-  if (cmd == "report") return Report(args);
-  throw mapper::InputError("usage: unknown command '" + cmd + "' (run, list, report)\n" + kUsage);
+  const auto app = apps::NewApp(
+      "rbpf-study",
+      "Many rbpf-explore runs (worlds x strategies x seeds), resumable and shardable, and the "
+      "report that merges them.",
+      "Exit codes: 0 done, 1 some runs failed, 2 bad input (nothing run), 130 interrupted "
+      "(SIGINT/SIGTERM: running runs stopped and removed; the same command continues).");
+  app->require_subcommand(1);
+  Command c;
+  CLI::App* run = app->add_subcommand(
+      "run",
+      "Runs the study's matrix (study/config/default.yaml documents the file) into "
+      "DIR/runs/<world>.<label>.s<seed>/. Rerunning skips finished runs and redoes interrupted "
+      "or failed ones and those whose parameters changed; a run that ended on its own short of "
+      "a changed budget is kept (it would be the same run).");
+  run->add_option("STUDY", c.study_file, "study file")->required();
+  run->add_option("--out", c.out, "study folder")->required();
+  run->add_option("--jobs", c.jobs, "rbpf-explore processes at a time (default: the cores)");
+  run->add_option("--shard", c.shard, "K/N: the K-th of N disjoint slices of the matrix");
+  run->add_option("--explorer", c.explorer, "the rbpf-explore to run (default: the one beside)");
+  CLI::App* list = app->add_subcommand("list", "Prints the run ids (of one shard), one per line.");
+  list->add_option("STUDY", c.study_file, "study file")->required();
+  list->add_option("--shard", c.shard, "K/N: the K-th of N disjoint slices of the matrix");
+  CLI::App* report = app->add_subcommand(
+      "report",
+      "Merges the finished runs of one or more study folders (e.g. one per shard) into "
+      "REPORT/{runs.csv,summary.md}, plots (coverage_<world>.png, entropy_<world>.png, "
+      "distance_to_95.png; gnuplot) and their numbers in REPORT/data/.");
+  report->add_option("DIRS", c.dirs, "study folders")->required();
+  report->add_option("--out", c.out, "report folder")->required();
+  if (!apps::ParseCommandLine(*app, argc, argv)) return 0;
+  if (*run) return Run(c);
+  if (*list) return List(c);
+  return Report(c);
 }
 
 }  // namespace

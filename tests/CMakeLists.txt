@@ -91,6 +91,25 @@ rbpf_app_test(apps.explore_bad_strategy 2 "unknown strategy 'magic'"
   $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --strategy magic --out ${bin}/ex0)
 rbpf_app_test(apps.explore_bad_world_key 2 "unknown key 'laser.colour'"
   $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set laser.colour=1 --out ${bin}/ex1)
+# Command lines (CLI11): --help with the defaults, --version, --print-config, usage errors.
+rbpf_app_test(apps.explore_help 0 "--strategy TEXT .*\\(default frontier\\)"
+  $<TARGET_FILE:rbpf-explore> --help)
+rbpf_app_test(apps.slam_help 0 "--particles TEXT .*\\(default 30\\)" $<TARGET_FILE:rbpf-slam> --help)
+rbpf_app_test(apps.study_help 0 "--jobs TEXT" $<TARGET_FILE:rbpf-study> run --help)
+rbpf_app_test(apps.explore_version 0 "^rbpf-explore [0-9]+\\.[0-9]+\\.[0-9]+"
+  $<TARGET_FILE:rbpf-explore> --version)
+rbpf_app_test(apps.explore_print_config 0 "    alpha: 250"
+  $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set explore.ig.alpha=250
+  --print-config)
+rbpf_app_test(apps.slam_print_config 0 "^particles: 7"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --particles 7 --print-config)
+rbpf_app_test(apps.explore_unknown_option 2 "usage: The following argument was not expected: --bogus"
+  $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --bogus)
+rbpf_app_test(apps.explore_no_world 2 "usage: --world is required"
+  $<TARGET_FILE:rbpf-explore> --out ${bin}/ex2)
+rbpf_app_test(apps.explore_set_suggests 2 "unknown key 'explore.maxDistanc' \\(did you mean 'explore.maxDistance'\\?\\)"
+  $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set explore.maxDistanc=5 --out ${bin}/ex3)
+rbpf_app_test(apps.study_no_command 2 "usage: A subcommand is required" $<TARGET_FILE:rbpf-study>)
 rbpf_app_test(apps.explore_tiny 0 "frontier: complete, coverage (0.9[0-9]+|1.000)"
   $<TARGET_FILE:rbpf-explore> --world ${worlds}/tiny/world.yaml --set mapper.particles=10 --out ${bin}/ex_tiny)
 

@@ -28,9 +28,11 @@ const std::string& DefaultExplorerYaml() {
 }
 
 mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_path,
-                                                   const std::vector<std::string>& sets) {
+                                                   const std::vector<std::string>& sets,
+                                                   std::string* merged_yaml) {
   return mapper::LoadMapperOptions(
-      {kExplorationMapperYaml, "exploration/config/mapper.yaml", "mapper."}, config_path, sets);
+      {kExplorationMapperYaml, "exploration/config/mapper.yaml", "mapper."}, config_path, sets,
+      merged_yaml);
 }
 
 namespace {
@@ -64,7 +66,8 @@ Termination TerminationOf(DecisionStatus s) {
 }
 
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
-                                    const std::vector<std::string>& sets) {
+                                    const std::vector<std::string>& sets,
+                                    std::string* merged_yaml) {
   mapper::StrictConfig cfg(DefaultExplorerYaml(), "exploration/config/default.yaml");
   cfg.SetPrefix("explore.");
   if (!config_path.empty()) cfg.MergeFile(config_path);
@@ -114,6 +117,7 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   ig.max_loop_actions = I("ig.maxLoopActions", 0, 10000);
   ig.max_revisit_actions = I("ig.maxRevisitActions", 0, 10000);
   ig.revisit_spacing_m = D("ig.revisitSpacing", 0.01, 1e6);
+  if (merged_yaml) *merged_yaml = cfg.Yaml();
   return o;
 }
 

@@ -116,7 +116,7 @@ MapperOptions LoadMapperOptions(const std::string& config_path,
 }
 
 MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string& config_path,
-                                const std::vector<std::string>& sets) {
+                                const std::vector<std::string>& sets, std::string* merged_yaml) {
   StrictConfig cfg(DefaultMapperConfigYaml(), "mapper/config/default.yaml");
   cfg.SetPrefix(profile.set_prefix);
   if (!profile.yaml.empty()) cfg.MergeText(profile.yaml, profile.name);
@@ -174,6 +174,7 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.trajectory_estimate = GetChoice(cfg, "trajectoryEstimate", "mean", TrajectoryEstimate::kMean,
                                     "sample", TrajectoryEstimate::kSample);
   o.Validate();
+  if (merged_yaml) *merged_yaml = cfg.Yaml();
   return o;
 }
 

@@ -207,6 +207,12 @@ YAML::Node StrictConfig::Lookup(const std::string& path) const {
   return node;
 }
 
+std::string StrictConfig::Yaml() const {
+  YAML::Emitter out;
+  out << merged_;
+  return std::string(out.c_str()) + "\n";
+}
+
 std::string StrictConfig::Where(const std::string& path) const {
   for (auto it = origin_.rbegin(); it != origin_.rend(); ++it)
     if (it->path == path) return it->where + ": key '" + it->shown_key + "'";

@@ -75,7 +75,8 @@ class Checker {
 
 }  // namespace
 
-WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<std::string>& sets) {
+WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<std::string>& sets,
+                              std::string* merged_yaml) {
   StrictConfig cfg(DefaultWorldYaml(), "sim/config/world_default.yaml");
   cfg.MergeFile(world_path, "world file");
   for (const auto& s : sets) cfg.Set(s);
@@ -166,6 +167,7 @@ WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<s
   o.step_s = c.Double("step", 1e-4, 0.1, "must be in [0.0001, 0.1] s");
   if (1.0 / o.laser.rate_hz < o.step_s || 1.0 / o.odometry.rate_hz < o.step_s)
     throw InputError(cfg.Where("step") + " must be at most the laser and odometry periods");
+  if (merged_yaml) *merged_yaml = cfg.Yaml();
   return o;
 }
 

@@ -43,10 +43,13 @@ const std::string& DefaultExplorerYaml();
 // The mapper's options for exploration: mapper/config/default.yaml, then the exploration profile
 // exploration/config/mapper.yaml, then `config_path` (if not empty), then `sets`.
 mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_path,
-                                                   const std::vector<std::string>& sets);
+                                                   const std::vector<std::string>& sets,
+                                                   std::string* merged_yaml = nullptr);
 // Defaults + config file + "KEY=VALUE" overrides; InputError on unknown keys or bad values.
+// With `merged_yaml`: the merged settings as YAML text too (--print-config).
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
-                                    const std::vector<std::string>& sets);
+                                    const std::vector<std::string>& sets,
+                                    std::string* merged_yaml = nullptr);
 // rbpf-explore's --set routing: "mapper.KEY=V" sets a mapper key, "explore.KEY=V" a loop key,
 // any other "KEY=V" a world key (the prefixes are removed).
 struct SetAssignments {

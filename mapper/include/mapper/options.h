@@ -109,7 +109,9 @@ struct MapperProfile {
   std::string name;
   std::string set_prefix;  // how the tool's users write a mapper --set key ("mapper." or "")
 };
+// With `merged_yaml`: the merged settings as YAML text too (--print-config).
 MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string& config_path,
-                                const std::vector<std::string>& sets);
+                                const std::vector<std::string>& sets,
+                                std::string* merged_yaml = nullptr);
 
 }  // namespace rbpf::mapper

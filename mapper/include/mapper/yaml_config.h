@@ -50,6 +50,8 @@ class StrictConfig {
   std::string Where(const std::string& path) const;
 
   const YAML::Node& merged() const { return merged_; }
+  // The merged document as YAML text (every key, with the value it has now).
+  std::string Yaml() const;
 
  private:
   void MergeNode(const YAML::Node& user, YAML::Node target, const std::string& prefix,

@@ -73,7 +73,9 @@ const std::string& DefaultWorldYaml();
 
 // Reads a world file over the defaults, applies `--set` overrides, validates. Throws InputError
 // naming the file (and line) and key.
-WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<std::string>& sets);
+// With `merged_yaml`: the merged settings as YAML text too (--print-config).
+WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<std::string>& sets,
+                              std::string* merged_yaml = nullptr);
 
 // The ground truth: the map, landmarks rasterized into an obstacle grid, and the geometric
 // queries the simulator needs (collision of the robot disc, ray casting). All queries take
