@@ -1,10 +1,14 @@
 rbpf_embed_text(study_default_yaml_cpp config/default.yaml rbpf::study kDefaultStudyYaml)
+rbpf_embed_text(curves_gp_cpp plots/curves.gp rbpf::study kCurvesPlotGp)
+rbpf_embed_text(distance_gp_cpp plots/distance_to_95.gp rbpf::study kDistanceTo95PlotGp)
 
 add_library(rbpf_study
   src/report.cpp
   src/runner.cpp
   src/study.cpp
-  ${study_default_yaml_cpp})
+  ${study_default_yaml_cpp}
+  ${curves_gp_cpp}
+  ${distance_gp_cpp})
 add_library(rbpf::study ALIAS rbpf_study)
 target_include_directories(rbpf_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_study

@@ -11,6 +11,7 @@
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/map_io.h"
+#include "mapper/text.h"
 #include "mapper/yaml_config.h"
 #include "stats/statistics.h"
 
@@ -21,6 +22,7 @@ using mapper::InputError;
 extern const char* const kDefaultExplorerYaml;  // generated from config/default.yaml
 
 extern const char* const kExplorationMapperYaml;  // generated from config/mapper.yaml
+extern const char* const kEntropyPlotGp;          // generated from plots/entropy.gp
 
 const std::string& DefaultExplorerYaml() {
   static const std::string text(kDefaultExplorerYaml);
@@ -584,32 +586,14 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
 
 namespace {
 
-// entropy.png from entropy.csv with gnuplot (Debian's gnuplot-nox): map entropy and coverage
-// against the distance travelled. Written to a temporary name and renamed.
+// entropy.png from entropy.csv with gnuplot (Debian's gnuplot-nox) and plots/entropy.gp: map
+// entropy and coverage against the distance travelled. Written to a temporary name and renamed.
 bool PlotEntropy(const std::string& dir, const std::string& title) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return false;
   const std::string tmp = dir + "/.entropy.png.tmp";
-  const std::string script =
-      "set terminal pngcairo size 900,500 font ',10'\n"
-      "set output '" +
-      tmp +
-      "'\n"
-      "set datafile separator ','\n"
-      "set key top center horizontal\n"
-      "set title '" +
-      title +
-      "'\n"
-      "set xlabel 'distance travelled [m]'\n"
-      "set ylabel 'map entropy [kbit]'\n"
-      "set y2label 'coverage'\n"
-      "set y2range [0:1]\n"
-      "set ytics nomirror\n"
-      "set y2tics 0.1\n"
-      "set grid\n"
-      "plot '" +
-      dir +
-      "/entropy.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'map entropy', "
-      "'' every ::1 using 2:4 axes x1y2 with lines lw 2 title 'coverage'\n";
+  const std::string script = "out = " + mapper::GnuplotString(tmp) +
+                             "\ndata = " + mapper::GnuplotString(dir + "/entropy.csv") +
+                             "\ntitle = " + mapper::GnuplotString(title) + "\n" + kEntropyPlotGp;
   FILE* gp = popen("gnuplot 2> /dev/null", "w");
   if (!gp) return false;
   std::fputs(script.c_str(), gp);

@@ -18,9 +18,14 @@
 
 #include "mapper/error.h"
 #include "mapper/map_io.h"
+#include "mapper/text.h"
 #include "stats/statistics.h"
 
 namespace rbpf::study {
+
+extern const char* const kCurvesPlotGp;        // generated from plots/curves.gp
+extern const char* const kDistanceTo95PlotGp;  // generated from plots/distance_to_95.gp
+
 namespace {
 
 using mapper::InputError;
@@ -408,51 +413,29 @@ void WriteCurves(const Group& g, const std::string& data_file, double* x_max) {
   mapper::WriteFileAtomic(data_file, out.str());
 }
 
-// gnuplot's "plot" clause for one quantity (index m of 4) of every label: IQR band + median.
-std::string BandPlot(const Group& g, const std::string& data, int m) {
-  std::string p = "plot ";
-  for (size_t i = 0; i < g.labels.size(); ++i) {
-    const size_t base = 2 + 12 * i + 3 * static_cast<size_t>(m);
-    const std::string c = Color(i);
-    p += std::string(i ? ", " : "") + "'" + data + "' using 1:" + std::to_string(base + 1) + ":" +
-         std::to_string(base + 2) + " with filledcurves lc rgb '" + c +
-         "' fs transparent solid 0.2 noborder notitle, '' using 1:" + std::to_string(base) +
-         " with lines lw 2 lc rgb '" + c + "' title '" + g.labels[i] + "'";
+// The variables plots/*.gp expect of the labels: their count, names and colours.
+std::string LabelVars(const std::vector<std::string>& labels) {
+  std::string names, colors;
+  for (size_t i = 0; i < labels.size(); ++i) {
+    names += (i ? " " : "") + labels[i];
+    colors += (i ? " " : "") + Color(i);
   }
-  return p + "\n";
-}
-
-std::string Preamble(const std::string& png_tmp, int width, int height) {
-  return "set terminal pngcairo noenhanced size " + std::to_string(width) + "," +
-         std::to_string(height) + " font ',10'\nset output '" + png_tmp +
-         "'\nset datafile missing '?'\nset grid\nset key left top\n";
+  return "n = " + std::to_string(labels.size()) + "\nlabels = " + mapper::GnuplotString(names) +
+         "\ncolors = " + mapper::GnuplotString(colors) + "\n";
 }
 
 void PlotWorld(const Group& g, const fs::path& out) {
   const std::string data = (out / "data" / (g.world + ".curves.dat")).string();
   double x_max = 0.0;
   WriteCurves(g, data, &x_max);
-  const std::string xr = "set xrange [0:" + std::to_string(std::max(x_max, 1.0)) + "]\n";
-  {
-    const std::string png = (out / ("coverage_" + g.world + ".png")).string();
+  for (const std::string kind : {"coverage", "entropy"}) {
+    const std::string png = (out / (kind + "_" + g.world + ".png")).string();
     const std::string tmp = png + ".tmp";
-    Gnuplot(Preamble(tmp, 900, 520) + xr + "set key right bottom\nset title '" + g.world +
-                ": coverage (median, IQR band)'\nset xlabel 'distance driven [m]'\n"
-                "set ylabel 'coverage'\nset yrange [0:1.02]\n" +
-                BandPlot(g, data, 0),
+    Gnuplot("out = " + mapper::GnuplotString(tmp) + "\ndata = " + mapper::GnuplotString(data) +
+                "\nworld = " + mapper::GnuplotString(g.world) +
+                "\nxmax = " + std::to_string(std::max(x_max, 1.0)) + "\nplot_kind = '" + kind +
+                "'\n" + LabelVars(g.labels) + kCurvesPlotGp,
             tmp, png);
-  }
-  {
-    const std::string png = (out / ("entropy_" + g.world + ".png")).string();
-    const std::string tmp = png + ".tmp";
-    std::string s = Preamble(tmp, 900, 1000) + xr + "set multiplot layout 3,1 title '" + g.world +
-                    ": entropy of the filter (median, IQR band)'\n"
-                    "set key right top\nset ylabel 'joint entropy [kbit]'\n" +
-                    BandPlot(g, data, 1) + "set ylabel 'map entropy [kbit]'\n" +
-                    BandPlot(g, data, 2) +
-                    "set ylabel 'trajectory entropy [bit]'\nset xlabel 'distance driven [m]'\n" +
-                    BandPlot(g, data, 3) + "unset multiplot\n";
-    Gnuplot(s, tmp, png);
   }
 }
 
@@ -486,17 +469,9 @@ void PlotDistanceTo95(const std::vector<Group>& groups, const std::vector<std::s
   mapper::WriteFileAtomic(data, d.str());
   const std::string png = (out / "distance_to_95.png").string();
   const std::string tmp = png + ".tmp";
-  std::string s = Preamble(tmp, 1000, 520) +
-                  "set title 'distance driven to 95 % coverage (median; error bar: IQR; no bar: "
-                  "median run never reached it)'\nset ylabel 'distance [m]'\nset yrange [0:*]\n"
-                  "set style data histograms\nset style histogram errorbars gap 2 lw 1\n"
-                  "set style fill solid 0.7 border -1\nset boxwidth 0.9\nset key left top\n"
-                  "set xtics nomirror\nplot ";
-  for (size_t i = 0; i < labels.size(); ++i)
-    s += std::string(i ? ", " : "") + "'" + data + "' using " + std::to_string(2 + 3 * i) + ":" +
-         std::to_string(3 + 3 * i) + ":" + std::to_string(4 + 3 * i) + (i ? "" : ":xtic(1)") +
-         " lc rgb '" + Color(i) + "' title '" + labels[i] + "'";
-  Gnuplot(s + "\n", tmp, png);
+  Gnuplot("out = " + mapper::GnuplotString(tmp) + "\ndata = " + mapper::GnuplotString(data) + "\n" +
+              LabelVars(labels) + kDistanceTo95PlotGp,
+          tmp, png);
 }
 
 }  // namespace

@@ -10,6 +10,10 @@ namespace rbpf::mapper {
 // UTF-8 replaced by U+FFFD, so any input (a log token, a path) gives valid JSON.
 std::string JsonString(const std::string& s);
 
+// `text` as a gnuplot string literal: single-quoted, a quote doubled (gnuplot's own escape), so
+// that any file name or title can be handed to a script.
+std::string GnuplotString(const std::string& text);
+
 // A JSON number printed with `format` (printf, one double), or null when `v` is NaN or
 // infinite: JSON has no such numbers.
 std::string JsonNumber(double v, const char* format = "%.6g");
