@@ -107,7 +107,8 @@ int Run(int argc, char** argv) {
                    options.strategy + ", seed " + std::to_string(seed)});
   run.SetStopFlag(&g_interrupted);
   std::signal(SIGINT, OnInterrupt);
-  // The fraction is of the budget, which a run that completes does not use up.
+  // The bar is the budget used, which a run that completes does not use up: the time left it
+  // gives is an upper bound.
   apps::Progress progress("rbpf-explore", "budget left at most");
   const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
     char b[160];

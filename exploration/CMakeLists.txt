@@ -1,6 +1,7 @@
 rbpf_embed_text(explorer_default_yaml_cpp config/default.yaml rbpf::exploration kDefaultExplorerYaml)
 rbpf_embed_text(explorer_mapper_yaml_cpp config/mapper.yaml rbpf::exploration kExplorationMapperYaml)
 rbpf_embed_text(entropy_gp_cpp plots/entropy.gp rbpf::exploration kEntropyPlotGp)
+rbpf_embed_text(final_gp_cpp plots/final.gp rbpf::exploration kFinalPlotGp)
 
 add_library(rbpf_exploration
   src/entropy.cpp
@@ -15,7 +16,8 @@ add_library(rbpf_exploration
   src/strategy_registry.cpp
   ${explorer_default_yaml_cpp}
   ${explorer_mapper_yaml_cpp}
-  ${entropy_gp_cpp})
+  ${entropy_gp_cpp}
+  ${final_gp_cpp})
 add_library(rbpf::exploration ALIAS rbpf_exploration)
 target_include_directories(rbpf_exploration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_exploration

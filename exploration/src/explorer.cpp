@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 
 #include "exploration/entropy.h"
@@ -23,6 +24,7 @@ extern const char* const kDefaultExplorerYaml;  // generated from config/default
 
 extern const char* const kExplorationMapperYaml;  // generated from config/mapper.yaml
 extern const char* const kEntropyPlotGp;          // generated from plots/entropy.gp
+extern const char* const kFinalPlotGp;            // generated from plots/final.gp
 
 const std::string& DefaultExplorerYaml() {
   static const std::string text(kDefaultExplorerYaml);
@@ -444,8 +446,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
         if (progress) {
           const double f = std::max(sim_->time() / options_.max_time_s,
                                     sim_->robot().distance() / options_.max_distance_m);
-          progress({last_coverage_, sim_->robot().distance(), sim_->time(),
-                    std::min(1.0, std::max(f, last_coverage_)), current.goal, has_goal});
+          progress({last_coverage_, sim_->robot().distance(), sim_->time(), std::min(1.0, f),
+                    current.goal, has_goal});
         }
         for (auto& m : result.milestones)
           if (m.distance_m < 0.0 && last_coverage_ >= m.coverage) {
@@ -586,20 +588,42 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
 
 namespace {
 
-// entropy.png from entropy.csv with gnuplot (Debian's gnuplot-nox) and plots/entropy.gp: map
-// entropy and coverage against the distance travelled. Written to a temporary name and renamed.
-bool PlotEntropy(const std::string& dir, const std::string& title) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return false;
-  const std::string tmp = dir + "/.entropy.png.tmp";
-  const std::string script = "out = " + mapper::GnuplotString(tmp) +
-                             "\ndata = " + mapper::GnuplotString(dir + "/entropy.csv") +
-                             "\ntitle = " + mapper::GnuplotString(title) + "\n" + kEntropyPlotGp;
+bool HaveGnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+// Runs a gnuplot script that writes `tmp`, then renames it to `png`.
+bool RunGnuplot(const std::string& script, const std::string& tmp, const std::string& png) {
   FILE* gp = popen("gnuplot 2> /dev/null", "w");
   if (!gp) return false;
   std::fputs(script.c_str(), gp);
-  const bool ok = pclose(gp) == 0;
-  if (!ok) return false;
-  return std::rename(tmp.c_str(), (dir + "/entropy.png").c_str()) == 0;
+  if (pclose(gp) != 0) return false;
+  return std::rename(tmp.c_str(), png.c_str()) == 0;
+}
+
+// entropy.png from entropy.csv (plots/entropy.gp): map entropy and coverage against the distance
+// travelled.
+bool PlotEntropy(const std::string& dir, const std::string& title) {
+  const std::string tmp = dir + "/.entropy.png.tmp";
+  return RunGnuplot("out = " + mapper::GnuplotString(tmp) +
+                        "\ndata = " + mapper::GnuplotString(dir + "/entropy.csv") +
+                        "\ntitle = " + mapper::GnuplotString(title) + "\n" + kEntropyPlotGp,
+                    tmp, dir + "/entropy.png");
+}
+
+// final.png (plots/final.gp): the drawn map `map_png` framed with metres, a title and a legend.
+bool PlotFinal(const std::string& dir, const std::string& map_png, const mapper::GridImage& image,
+               const std::string& title) {
+  const std::string tmp = dir + "/.final.png.tmp";
+  // About 720 pixels of plot width beside the legend; the height keeps the map's aspect.
+  const int th = std::clamp(140 + 720 * image.height / std::max(1, image.width), 300, 1400);
+  char vars[256];
+  std::snprintf(vars, sizeof vars,
+                "x0 = %.6f\ny0 = %.6f\nres = %.6f\nw = %d\nh = %d\ntw = 1100\n"
+                "th = %d\n",
+                image.origin_x, image.origin_y, image.resolution, image.width, image.height, th);
+  return RunGnuplot("out = " + mapper::GnuplotString(tmp) +
+                        "\nimage = " + mapper::GnuplotString(map_png) +
+                        "\ntitle = " + mapper::GnuplotString(title) + "\n" + vars + kFinalPlotGp,
+                    tmp, dir + "/final.png");
 }
 
 }  // namespace
@@ -676,9 +700,21 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
       canvas.Plot(p.x(), p.y(), {230, 0, 230});
     }
   for (const auto& p : slam_->particles()) canvas.Dot(p.pose.x, p.pose.y, 1, {255, 140, 0});
-  canvas.WritePng(dir + "/final.png");
-  return PlotEntropy(
-      dir, r.strategy + ", seed " + std::to_string(r.seed) + ": " + ToString(r.termination));
+  const std::string world =
+      std::filesystem::path(world_.options().map_yaml).parent_path().filename();
+  char outcome[160];
+  std::snprintf(outcome, sizeof outcome, ": %s, coverage %.3f after %.0f m, ATE %.3f m",
+                ToString(r.termination), r.coverage, r.distance_m, r.ate_rmse_m);
+  const std::string title =
+      world + ", " + r.strategy + ", seed " + std::to_string(r.seed) + outcome;
+  // Framed by gnuplot where it is installed; else the drawing itself.
+  const std::string drawn = dir + "/.final_map.png";
+  canvas.WritePng(drawn);
+  const bool gnuplot = HaveGnuplot();
+  if (!gnuplot || !PlotFinal(dir, drawn, image, title))
+    std::rename(drawn.c_str(), (dir + "/final.png").c_str());
+  std::remove(drawn.c_str());
+  return gnuplot && PlotEntropy(dir, title);
 }
 
 }  // namespace rbpf::exploration

@@ -96,6 +96,8 @@ struct ExplorationResult {
 };
 
 struct ProgressInfo {
+  // fraction: of the budget used (distance or simulated time, whichever is further along); a run
+  // that completes stops before it is used up, so the time left it implies is an upper bound.
   double coverage, distance_m, time_s, fraction;
   Pose2 goal;
   bool has_goal;
