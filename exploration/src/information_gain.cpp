@@ -452,18 +452,42 @@ class InformationGainStrategy : public Strategy {
   double progress_timeout_s() const override { return timeout_; }
   bool preempts() const override { return false; }
 
+  // Stachniss et al. 2005: generate the actions, evaluate the expected gains of each, and score
+  // them (utility = gains - alpha * path).
   std::vector<Candidate> Candidates(const DecisionInput& in) const override {
     const auto t0 = std::chrono::steady_clock::now();
-    struct Action {
-      Candidate c;
-      std::vector<Pose2> path_poses, goal_poses;
-    };
+    std::vector<ParticleView> particles;
+    Pose2 planned_on = in.robot;
+    const std::vector<Action> actions = Generate(in, &particles, &planned_on);
+    if (actions.empty()) return {};
+    const Gains gains = Evaluate(in, actions, particles, planned_on, t0);
+    return Score(in, actions, particles.size(), gains);
+  }
+
+ private:
+  // An action: its candidate and the poses its scans are simulated at (along the path, at the
+  // goal through the turn in place).
+  struct Action {
+    Candidate c;
+    std::vector<Pose2> path_poses, goal_poses;
+  };
+  // The expected gains of each action and the tier that computed them (0: none, budget).
+  struct Gains {
+    std::vector<double> map, trajectory;
+    std::vector<int> tier;
+    std::vector<long> cells;
+  };
+
+  // The exploratory actions (each reachable frontier's goal cells, nearest and centroid, at
+  // most max_candidates, cheapest first) and, for `ig`, the loop-closing and revisiting ones,
+  // with their scan poses; the particle subset and the pose the actions are planned on.
+  std::vector<Action> Generate(const DecisionInput& in, std::vector<ParticleView>* particles,
+                               Pose2* planned_on) const {
     std::vector<Action> actions;
     auto add = [&](CandidateType type, int frontier, const Eigen::Vector2i& cell, double heading,
                    double cost) {
       actions.push_back({CandidateAt(*in.map, type, frontier, cell, heading, cost), {}, {}});
     };
-    // Exploratory actions: each reachable frontier's goal cells (nearest and centroid).
     for (size_t f = 0; f < in.frontiers->size(); ++f) {
       const Frontier& fr = (*in.frontiers)[f];
       if (!fr.reachable()) continue;
@@ -480,13 +504,11 @@ class InformationGainStrategy : public Strategy {
     if (static_cast<int>(actions.size()) > o_.max_candidates)
       actions.resize(static_cast<size_t>(o_.max_candidates));
 
-    std::vector<ParticleView> particles;
-    Pose2 planned_on = in.robot;
     if (in.filter && !in.filter->particles.empty()) {
-      particles = WeightOrderedSubset(in.filter->particles, o_);
-      planned_on = particles.front().pose;
+      *particles = WeightOrderedSubset(in.filter->particles, o_);
+      *planned_on = particles->front().pose;
     }
-    if (full_ && !particles.empty()) AddRevisitingActions(in, particles.front(), add);
+    if (full_ && !particles->empty()) AddRevisitingActions(in, particles->front(), add);
 
     for (Action& a : actions) {
       const std::vector<Eigen::Vector2d> path =
@@ -499,7 +521,14 @@ class InformationGainStrategy : public Strategy {
       }
       a.goal_poses = GoalTurnPoses(arrival, a.c.goal, o_);
     }
+    return actions;
+  }
 
+  // The map term of every action in every particle's map and, for `ig`, the trajectory term, in
+  // tiers when there is a budget (tier 1: the goal's scans only; tier 2: all of them).
+  Gains Evaluate(const DecisionInput& in, const std::vector<Action>& actions,
+                 const std::vector<ParticleView>& particles, const Pose2& planned_on,
+                 std::chrono::steady_clock::time_point t0) const {
     const SensorModel sensor = in.filter ? in.filter->sensor : SensorModel{};
     const mapper::MapperOptions* mapper = in.filter ? in.filter->mapper : nullptr;
     // Between decisions the loop only asks whether the goal's frontier is still there: no gains.
@@ -507,9 +536,8 @@ class InformationGainStrategy : public Strategy {
     std::optional<TrajectoryGain> trajectory;
     if (full_ && mapper && tiers > 0 && !particles.empty())
       trajectory.emplace(particles, planned_on, sensor, *mapper, o_);
-    std::vector<double> gain(actions.size(), 0.0), traj(actions.size(), 0.0);
-    std::vector<int> tier(actions.size(), 0);
-    std::vector<long> cells(actions.size(), 0);
+    Gains g{std::vector<double>(actions.size(), 0.0), std::vector<double>(actions.size(), 0.0),
+            std::vector<int>(actions.size(), 0), std::vector<long>(actions.size(), 0)};
     const double budget = o_.budget_s;
     const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(budget));
@@ -585,45 +613,50 @@ class InformationGainStrategy : public Strategy {
         bool done = !with_bits || bits_done[k];
         for (size_t n = 0; n < np; ++n) done = done && pair_done[k * np + n];
         if (!done) continue;
-        double g = 0.0;
+        double gain = 0.0;
         long c = 0;
         for (size_t n = 0; n < np; ++n) {
-          g += pair_gain[k * np + n];
+          gain += pair_gain[k * np + n];
           c += pair_cells[k * np + n];
         }
-        if (with_bits) traj[k] = bits[k];
-        gain[k] = g;
-        cells[k] = c;
-        tier[k] = t;
+        if (with_bits) g.trajectory[k] = bits[k];
+        g.map[k] = gain;
+        g.cells[k] = c;
+        g.tier[k] = t;
       }
     }
+    return g;
+  }
+
+  // U = E[dH_map] + E[dH_traj] - alpha * path for each action, and its logged terms.
+  std::vector<Candidate> Score(const DecisionInput& in, const std::vector<Action>& actions,
+                               size_t particles, const Gains& g) const {
     std::vector<Candidate> out;
     for (size_t k = 0; k < actions.size(); ++k) {
       Candidate c = actions[k].c;
-      const double utility = gain[k] + traj[k] - o_.alpha * c.path_m;
+      const double utility = g.map[k] + g.trajectory[k] - o_.alpha * c.path_m;
       // A loop-closing or revisiting action must pay for its path (U > 0): the robot has to go
       // to every frontier to finish exploring, whatever their utility, but not to these. Taking
       // the least negative one instead keeps the robot closing loops worth nothing once the map
       // is done (measured on cave: 230 m after full coverage).
-      if (c.type != CandidateType::kFrontier && tier[k] > 0 && !in.ranking_only && utility <= 0.0)
+      if (c.type != CandidateType::kFrontier && g.tier[k] > 0 && !in.ranking_only && utility <= 0.0)
         continue;
       // Actions no tier reached (budget) rank below every evaluated one.
-      c.score = tier[k] > 0 ? utility : kUnevaluatedScore - c.path_m;
+      c.score = g.tier[k] > 0 ? utility : kUnevaluatedScore - c.path_m;
       if (in.ranking_only) c.score = -c.path_m;
-      c.terms = {{"map_gain_bits", gain[k]},
-                 {"trajectory_gain_bits", traj[k]},
+      c.terms = {{"map_gain_bits", g.map[k]},
+                 {"trajectory_gain_bits", g.trajectory[k]},
                  {"path_m", c.path_m},
                  {"utility", utility},
-                 {"tier", tier[k]},
-                 {"particles", static_cast<double>(particles.size())},
-                 {"ray_cells", static_cast<double>(cells[k])}};
-      c.predicted_map_gain_bits = gain[k];
+                 {"tier", g.tier[k]},
+                 {"particles", static_cast<double>(particles)},
+                 {"ray_cells", static_cast<double>(g.cells[k])}};
+      c.predicted_map_gain_bits = g.map[k];
       out.push_back(std::move(c));
     }
     return out;
   }
 
- private:
   // Loop-closing and place-revisiting actions on the heaviest particle's trajectory.
   template <class Add>
   void AddRevisitingActions(const DecisionInput& in, const ParticleView& best, Add&& add) const {
