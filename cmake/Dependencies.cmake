@@ -5,6 +5,7 @@ find_package(octomap REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(fmt 9 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 if(NOT RBPF_FUZZ)
   find_package(CLI11 2.1 REQUIRED CONFIG)  # the tools' command lines

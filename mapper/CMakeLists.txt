@@ -26,4 +26,4 @@ add_library(rbpf::mapper ALIAS rbpf_mapper)
 target_include_directories(rbpf_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_mapper
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp
-  PRIVATE rbpf_warnings PNG::PNG Threads::Threads nlohmann_json::nlohmann_json)
+  PRIVATE rbpf_warnings PNG::PNG Threads::Threads nlohmann_json::nlohmann_json fmt::fmt)

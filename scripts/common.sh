@@ -10,7 +10,7 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libompl-dev liboctomap-dev libyaml-cpp-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev libcli11-dev gnuplot-nox)
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev libfmt-dev libcli11-dev gnuplot-nox)
 
 ensure_deps() {
   local missing=()

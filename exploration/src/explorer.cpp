@@ -41,12 +41,7 @@ mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_pat
 
 namespace {
 
-std::string Num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string Num(double v) { return mapper::JsonNumber(v); }
 
 std::string PoseJson(const Pose2& p) {
   return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";

@@ -83,7 +83,7 @@ double Bounded(std::string_view tok, const char* field, double lo, double hi) {
   const double v = Number(tok, field);
   if (v < lo || v > hi)
     throw std::invalid_argument(std::string(field) + " is " + std::string(tok) + ", outside [" +
-                                JsonNumber(lo, "%g") + ", " + JsonNumber(hi, "%g") + "]");
+                                JsonNumber(lo) + ", " + JsonNumber(hi) + "]");
   return v;
 }
 

@@ -1,6 +1,8 @@
 // JSON pieces and bounded readers of outside text.
 #include "mapper/text.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,11 +18,10 @@ std::string JsonString(const std::string& s) {
   return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-std::string JsonNumber(double v, const char* format) {
-  if (!std::isfinite(v)) return "null";
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
+std::string Significant(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
+
+std::string JsonNumber(double v, int digits) {
+  return std::isfinite(v) ? Significant(v, digits) : "null";
 }
 
 bool ReadBoundedLine(std::istream& in, std::string* line, const std::string& what,

@@ -289,11 +289,7 @@ int StrictConfig::GetInt(const std::string& path) const {
 }
 
 namespace {
-std::string Text(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
+std::string Text(double v) { return Significant(v, 10); }
 }  // namespace
 
 int StrictConfig::GetInt(const std::string& path, long lo, long hi) const {

@@ -6,6 +6,7 @@
 
 #include "mapper/distance_transform.h"
 #include "mapper/error.h"
+#include "mapper/text.h"
 #include "mapper/yaml_config.h"
 
 namespace rbpf::sim {
@@ -63,11 +64,7 @@ class Checker {
       throw InputError(cfg_.Where(key) + " must be >= 0 and <= " + Fmt(hi) + ", got " + Fmt(v));
     return v;
   }
-  static std::string Fmt(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", v);
-    return b;
-  }
+  static std::string Fmt(double v) { return mapper::Significant(v); }
 
  private:
   const StrictConfig& cfg_;

@@ -24,6 +24,7 @@
 #include "mapper/error.h"
 #include "mapper/map_io.h"
 #include "mapper/output_dir.h"
+#include "mapper/text.h"
 
 namespace rbpf::study {
 namespace {
@@ -56,12 +57,7 @@ class StopSignals {
   }, old_term_{};
 };
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  return s.str();
-}
+std::string Num(double v) { return mapper::Significant(v, 15); }
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);

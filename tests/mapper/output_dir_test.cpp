@@ -148,7 +148,10 @@ TEST(Json, StringsAreEscapedAndNonFiniteNumbersAreNull) {
   EXPECT_EQ(JsonNumber(std::numeric_limits<double>::infinity()), "null");
   EXPECT_EQ(JsonNumber(std::nan("")), "null");
   EXPECT_EQ(JsonNumber(0.25), "0.25");
-  EXPECT_EQ(JsonNumber(1.0 / 3.0, "%.3f"), "0.333");
+  EXPECT_EQ(JsonNumber(1.0 / 3.0, 3), "0.333");
+  EXPECT_EQ(Significant(1e-05), "1e-05");
+  EXPECT_EQ(Significant(2500.0), "2500");
+  EXPECT_EQ(Significant(0.1 + 0.2, 15), "0.3");
 }
 
 TEST(ReadTextFile, BoundedBeforeItReads) {

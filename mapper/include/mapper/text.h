@@ -14,9 +14,12 @@ std::string JsonString(const std::string& s);
 // that any file name or title can be handed to a script.
 std::string GnuplotString(const std::string& text);
 
-// A JSON number printed with `format` (printf, one double), or null when `v` is NaN or
-// infinite: JSON has no such numbers.
-std::string JsonNumber(double v, const char* format = "%.6g");
+// `v` with `digits` significant digits, as printf's %.<digits>g writes it (libfmt); "inf",
+// "-inf" and "nan" for the numbers that are not finite.
+std::string Significant(double v, int digits = 6);
+// `v` as a JSON number, `digits` significant digits; null when it is not finite (JSON has no
+// infinity or NaN).
+std::string JsonNumber(double v, int digits = 6);
 
 // The longest line a reader of outside text accepts (a CARMEN line of 10,000 beams is ~100 KB).
 inline constexpr std::size_t kMaxLineBytes = std::size_t{4} << 20;
