@@ -79,7 +79,7 @@ for kv in srt=1e10 srr=1e10 srr=1e7 lstep=1e300 proposal.xyRange=1e300 octomapHe
   key=${kv%%=*}
   check "D3 --set $kv" run 2 "key '$key' must be" slam --log "$base" --set "$kv" --out d3
 done
-check "D3 explore mapper.srt" run 2 "key 'srt' must be in \[0, 2\]" timeout 60 "$bin/rbpf-explore" \
+check "D3 explore mapper.srt" run 2 "mapper.srt=1e10: key 'mapper.srt' must be in \[0, 2\]" timeout 60 "$bin/rbpf-explore" \
   --world "$worlds/tiny/world.yaml" --set mapper.srt=1e10 --out d3e
 check "D3 explore ig.beams" run 2 "key 'explore.ig.beams' must be in" "$bin/rbpf-explore" \
   --world "$worlds/tiny/world.yaml" --set explore.ig.beams=100000000 --out d3e

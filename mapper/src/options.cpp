@@ -16,10 +16,6 @@ const std::string& DefaultMapperConfigYaml() {
 
 namespace {
 
-void Require(bool ok, const char* key, const char* what) {
-  if (!ok) throw InputError(std::string("mapper config: key '") + key + "' " + what);
-}
-
 // A key whose value is one of two names: the matching value, or InputError naming the key.
 template <class E>
 E GetChoice(const StrictConfig& cfg, const std::string& key, const char* a, E value_a,
@@ -36,7 +32,12 @@ E GetChoice(const StrictConfig& cfg, const std::string& key, const char* a, E va
 // noise, search boxes and steps large enough to send poses beyond the map's size limit, or to
 // make the matcher's loops unbounded, are refused here (the ranges are wide: 10x and more the
 // values any log or world of the project uses).
-void MapperOptions::Validate() const {
+void MapperOptions::Validate(const std::function<std::string(const std::string&)>& where) const {
+  const auto Require = [&](bool ok, const char* key, const char* what) {
+    if (!ok)
+      throw InputError((where ? where(key) : std::string("mapper config: key '") + key + "'") +
+                       " " + what);
+  };
   Require(particles >= 1 && particles <= 10000, "particles", "must be in [1, 10000]");
   Require(threads >= 0 && threads <= 1024, "threads", "must be in [0, 1024]");
   Require(seed <= 9223372036854775807ull, "seed", "must be in [0, 2^63 - 1]");
@@ -173,7 +174,7 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   o.max_odometry_step_m = cfg.GetDouble("maxOdometryStep");
   o.trajectory_estimate = GetChoice(cfg, "trajectoryEstimate", "mean", TrajectoryEstimate::kMean,
                                     "sample", TrajectoryEstimate::kSample);
-  o.Validate();
+  o.Validate([&](const std::string& key) { return cfg.Where(key); });
   if (merged_yaml) *merged_yaml = cfg.Yaml();
   return o;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,8 +91,9 @@ struct MapperOptions {
       5.0;  // maxOdometryStep: a larger jump between laser lines is malformed
   TrajectoryEstimate trajectory_estimate = TrajectoryEstimate::kMean;  // trajectoryEstimate
 
-  // Throws InputError naming the key of the first out-of-range value.
-  void Validate() const;
+  // Throws InputError naming the key of the first out-of-range value; `where` (when given) says
+  // where a key was set ("--set mapper.srt=1e10: key 'mapper.srt'", as StrictConfig::Where).
+  void Validate(const std::function<std::string(const std::string&)>& where = nullptr) const;
 };
 
 // The built-in defaults (the text of mapper/config/default.yaml).
