@@ -3,6 +3,7 @@ rbpf_embed_text(default_yaml_cpp config/default.yaml rbpf::mapper kDefaultMapper
 add_library(rbpf_mapper
   src/carmen_log.cpp
   src/distance_transform.cpp
+  src/gnuplot.cpp
   src/laser_odometry.cpp
   src/laser_scan.cpp
   src/map_io.cpp

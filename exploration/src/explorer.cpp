@@ -11,6 +11,7 @@
 #include "exploration/entropy.h"
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
+#include "mapper/gnuplot.h"
 #include "mapper/map_io.h"
 #include "mapper/text.h"
 #include "mapper/yaml_config.h"
@@ -583,24 +584,20 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
 
 namespace {
 
-bool HaveGnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+using mapper::GnuplotString;
 
-// Runs a gnuplot script that writes `tmp`, then renames it to `png`.
+// Runs a plot script quietly; true when `png` was written.
 bool RunGnuplot(const std::string& script, const std::string& tmp, const std::string& png) {
-  FILE* gp = popen("gnuplot 2> /dev/null", "w");
-  if (!gp) return false;
-  std::fputs(script.c_str(), gp);
-  if (pclose(gp) != 0) return false;
-  return std::rename(tmp.c_str(), png.c_str()) == 0;
+  return mapper::RunGnuplot(script, tmp, png, /*show_messages=*/false).empty();
 }
 
 // entropy.png from entropy.csv (plots/entropy.gp): map entropy and coverage against the distance
 // travelled.
 bool PlotEntropy(const std::string& dir, const std::string& title) {
   const std::string tmp = dir + "/.entropy.png.tmp";
-  return RunGnuplot("out = " + mapper::GnuplotString(tmp) +
-                        "\ndata = " + mapper::GnuplotString(dir + "/entropy.csv") +
-                        "\ntitle = " + mapper::GnuplotString(title) + "\n" + kEntropyPlotGp,
+  return RunGnuplot("out = " + GnuplotString(tmp) +
+                        "\ndata = " + GnuplotString(dir + "/entropy.csv") +
+                        "\ntitle = " + GnuplotString(title) + "\n" + kEntropyPlotGp,
                     tmp, dir + "/entropy.png");
 }
 
@@ -615,9 +612,8 @@ bool PlotFinal(const std::string& dir, const std::string& map_png, const mapper:
                 "x0 = %.6f\ny0 = %.6f\nres = %.6f\nw = %d\nh = %d\ntw = 1100\n"
                 "th = %d\n",
                 image.origin_x, image.origin_y, image.resolution, image.width, image.height, th);
-  return RunGnuplot("out = " + mapper::GnuplotString(tmp) +
-                        "\nimage = " + mapper::GnuplotString(map_png) +
-                        "\ntitle = " + mapper::GnuplotString(title) + "\n" + vars + kFinalPlotGp,
+  return RunGnuplot("out = " + GnuplotString(tmp) + "\nimage = " + GnuplotString(map_png) +
+                        "\ntitle = " + GnuplotString(title) + "\n" + vars + kFinalPlotGp,
                     tmp, dir + "/final.png");
 }
 
@@ -705,7 +701,7 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   // Framed by gnuplot where it is installed; else the drawing itself.
   const std::string drawn = dir + "/.final_map.png";
   canvas.WritePng(drawn);
-  const bool gnuplot = HaveGnuplot();
+  const bool gnuplot = mapper::HaveGnuplot();
   if (!gnuplot || !PlotFinal(dir, drawn, image, title))
     std::rename(drawn.c_str(), (dir + "/final.png").c_str());
   std::remove(drawn.c_str());

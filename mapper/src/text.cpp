@@ -64,11 +64,4 @@ std::string ReadTextFile(const std::string& path, const std::string& what, std::
   return text;
 }
 
-std::string GnuplotString(const std::string& text) {
-  std::string out = "'";
-  for (char c : text)
-    out += c == '\'' ? std::string("''") : c == '\n' || c == '\r' ? " " : std::string(1, c);
-  return out + "'";
-}
-
 }  // namespace rbpf::mapper

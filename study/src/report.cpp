@@ -17,8 +17,8 @@
 #include <tuple>
 
 #include "mapper/error.h"
+#include "mapper/gnuplot.h"
 #include "mapper/map_io.h"
-#include "mapper/text.h"
 #include "stats/statistics.h"
 
 namespace rbpf::study {
@@ -174,17 +174,13 @@ Curve ReadCurve(const RunRecord& r) {
   return c;
 }
 
-bool HaveGnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+using mapper::GnuplotString;
 
-// Runs a gnuplot script that writes `png_tmp`, then renames it to `png`.
+// Runs a gnuplot script that writes `png_tmp`, then renames it to `png`; gnuplot's messages are
+// shown, and a failure is an error.
 void Gnuplot(const std::string& script, const std::string& png_tmp, const std::string& png) {
-  FILE* gp = popen("gnuplot 2>&1", "w");
-  if (!gp) throw std::runtime_error("cannot start gnuplot");
-  std::fputs(script.c_str(), gp);
-  if (pclose(gp) != 0) throw std::runtime_error("gnuplot failed on " + png);
-  std::error_code ec;
-  fs::rename(png_tmp, png, ec);
-  if (ec) throw std::runtime_error("cannot write " + png + ": " + ec.message());
+  const std::string why = mapper::RunGnuplot(script, png_tmp, png, /*show_messages=*/true);
+  if (!why.empty()) throw std::runtime_error(why);
 }
 
 const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
@@ -420,8 +416,8 @@ std::string LabelVars(const std::vector<std::string>& labels) {
     names += (i ? " " : "") + labels[i];
     colors += (i ? " " : "") + Color(i);
   }
-  return "n = " + std::to_string(labels.size()) + "\nlabels = " + mapper::GnuplotString(names) +
-         "\ncolors = " + mapper::GnuplotString(colors) + "\n";
+  return "n = " + std::to_string(labels.size()) + "\nlabels = " + GnuplotString(names) +
+         "\ncolors = " + GnuplotString(colors) + "\n";
 }
 
 void PlotWorld(const Group& g, const fs::path& out) {
@@ -431,10 +427,9 @@ void PlotWorld(const Group& g, const fs::path& out) {
   for (const std::string kind : {"coverage", "entropy"}) {
     const std::string png = (out / (kind + "_" + g.world + ".png")).string();
     const std::string tmp = png + ".tmp";
-    Gnuplot("out = " + mapper::GnuplotString(tmp) + "\ndata = " + mapper::GnuplotString(data) +
-                "\nworld = " + mapper::GnuplotString(g.world) +
-                "\nxmax = " + std::to_string(std::max(x_max, 1.0)) + "\nplot_kind = '" + kind +
-                "'\n" + LabelVars(g.labels) + kCurvesPlotGp,
+    Gnuplot("out = " + GnuplotString(tmp) + "\ndata = " + GnuplotString(data) + "\nworld = " +
+                GnuplotString(g.world) + "\nxmax = " + std::to_string(std::max(x_max, 1.0)) +
+                "\nplot_kind = '" + kind + "'\n" + LabelVars(g.labels) + kCurvesPlotGp,
             tmp, png);
   }
 }
@@ -469,7 +464,7 @@ void PlotDistanceTo95(const std::vector<Group>& groups, const std::vector<std::s
   mapper::WriteFileAtomic(data, d.str());
   const std::string png = (out / "distance_to_95.png").string();
   const std::string tmp = png + ".tmp";
-  Gnuplot("out = " + mapper::GnuplotString(tmp) + "\ndata = " + mapper::GnuplotString(data) + "\n" +
+  Gnuplot("out = " + GnuplotString(tmp) + "\ndata = " + GnuplotString(data) + "\n" +
               LabelVars(labels) + kDistanceTo95PlotGp,
           tmp, png);
 }
@@ -572,7 +567,7 @@ bool WriteReport(const std::vector<RunRecord>& runs, const std::string& out_dir)
 
   const std::vector<Group> groups = GroupRuns(runs);
   mapper::WriteFileAtomic((out / "summary.md").string(), SummaryMd(runs, groups));
-  if (!HaveGnuplot()) return false;
+  if (!mapper::HaveGnuplot()) return false;
   std::vector<std::string> labels;
   for (const auto& r : runs)
     if (std::find(labels.begin(), labels.end(), r.label) == labels.end()) labels.push_back(r.label);

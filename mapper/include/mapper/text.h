@@ -10,10 +10,6 @@ namespace rbpf::mapper {
 // UTF-8 replaced by U+FFFD, so any input (a log token, a path) gives valid JSON.
 std::string JsonString(const std::string& s);
 
-// `text` as a gnuplot string literal: single-quoted, a quote doubled (gnuplot's own escape), so
-// that any file name or title can be handed to a script.
-std::string GnuplotString(const std::string& text);
-
 // `v` with `digits` significant digits, as printf's %.<digits>g writes it (libfmt); "inf",
 // "-inf" and "nan" for the numbers that are not finite.
 std::string Significant(double v, int digits = 6);
