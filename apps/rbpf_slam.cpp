@@ -190,7 +190,7 @@ int Run(int argc, char** argv) {
      << "  \"odometry_scale_error\": " << Json(st.odometry_scale_error) << ",\n"
      << "  \"distinct_tiles\": " << distinct_tiles << ",\n"
      << "  \"peak_live_tiles\": " << st.peak_live_tiles << ",\n"
-     << "  \"tile_bytes\": " << sizeof(mapper::Tile) << ",\n"
+     << "  \"tile_bytes\": " << mapper::kBlockBytes << ",\n"
      << "  \"wall_s\": " << Json(wall) << ",\n"
      << "  \"cpu_s\": " << Json(cpu) << ",\n"
      << "  \"realtime_factor\": " << Json((t_max - t_min) / std::max(wall, 1e-9)) << ",\n"

@@ -23,18 +23,17 @@ const std::array<double, 256>& EntropyLut() {
   return lut;
 }
 
-// Sum over the tile's cells inside `region` of (1 - h): the information the tile holds.
-double TileInformation(const mapper::Tile& t, int x0, int y0, const mapper::CellBox& region) {
+// Sum over the block's cells inside `region` of (1 - h): the information the block holds.
+double BlockInformation(const mapper::CellBlock& block, const mapper::CellBox& region) {
   const auto& lut = EntropyLut();
   double info = 0.0;
-  for (int j = 0; j < mapper::kTileSize; ++j) {
-    const int y = y0 + j;
+  for (int j = 0; j < mapper::kBlockSize; ++j) {
+    const int y = block.y0() + j;
     if (y < region.min.y() || y > region.max.y()) continue;
-    for (int i = 0; i < mapper::kTileSize; ++i) {
-      const int x = x0 + i;
+    for (int i = 0; i < mapper::kBlockSize; ++i) {
+      const int x = block.x0() + i;
       if (x < region.min.x() || x > region.max.x()) continue;
-      const mapper::GridCell& c = t.cells[static_cast<size_t>(mapper::Tile::Index(i, j))];
-      info += 1.0 - lut[static_cast<size_t>(c.log_odds + 128)];
+      info += 1.0 - lut[static_cast<size_t>(block.Local(i, j).log_odds + 128)];
     }
   }
   return info;
@@ -62,17 +61,18 @@ double MapEntropyBits(const mapper::OccupancyGrid& grid, const mapper::CellBox& 
 
 double WeightedMapEntropyBits(const std::vector<const mapper::OccupancyGrid*>& grids,
                               const std::vector<double>& weights, const mapper::CellBox& region) {
-  std::unordered_map<const mapper::Tile*, double> cache;
+  // Blocks that particles share are summed once.
+  std::unordered_map<const void*, double> cache;
   const double cells = RegionCells(region);
   double sum = 0.0;
   for (size_t k = 0; k < grids.size(); ++k) {
     double info = 0.0;
-    grids[k]->ForEachTileAt([&](const mapper::Tile* t, int x0, int y0) {
-      if (x0 + mapper::kTileSize <= region.min.x() || x0 > region.max.x() ||
-          y0 + mapper::kTileSize <= region.min.y() || y0 > region.max.y())
+    grids[k]->ForEachBlock([&](const mapper::CellBlock& b) {
+      if (b.x0() + mapper::kBlockSize <= region.min.x() || b.x0() > region.max.x() ||
+          b.y0() + mapper::kBlockSize <= region.min.y() || b.y0() > region.max.y())
         return;
-      auto it = cache.find(t);
-      if (it == cache.end()) it = cache.emplace(t, TileInformation(*t, x0, y0, region)).first;
+      auto it = cache.find(b.id());
+      if (it == cache.end()) it = cache.emplace(b.id(), BlockInformation(b, region)).first;
       info += it->second;
     });
     sum += weights[k] * (cells - info);

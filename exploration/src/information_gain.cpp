@@ -135,9 +135,8 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
   const double lh = base.hit_step() * s, lm = base.miss_step() * s;
   const double lmin = base.min_log_odds() * s, lmax = base.max_log_odds() * s;
   double sum = 0.0;
-  // Touched cells come mostly beam by beam: the last tile looked up is kept.
-  int tile_i = std::numeric_limits<int>::min(), tile_j = 0;
-  const mapper::Tile* tile = nullptr;
+  // Touched cells come mostly beam by beam, so mostly block by block.
+  mapper::CellReader reader(base);
   for (const Touched& e : order_) {
     const int i = e.i, j = e.j;
     float hits, misses;
@@ -150,12 +149,7 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
       hits = slot.hits;
       misses = slot.misses;
     }
-    if ((i >> mapper::kTileBits) != tile_i || (j >> mapper::kTileBits) != tile_j) {
-      tile_i = i >> mapper::kTileBits;
-      tile_j = j >> mapper::kTileBits;
-      tile = base.TileAt(i, j);
-    }
-    const std::int8_t stored = (tile ? tile->At(i, j) : mapper::OccupancyGrid::kUnknown).log_odds;
+    const std::int8_t stored = reader.At(i, j).log_odds;
     const double l0 = stored / mapper::kLogOddsScale;
     const double l1 = std::clamp(l0 + hits * lh + misses * lm, lmin, lmax);
     sum += kEntropy.of_cell[static_cast<size_t>(stored + 128)] - kEntropy.Of(l1);
@@ -164,42 +158,6 @@ double CellOverlay::EntropyReductionBits(const mapper::OccupancyGrid& base) cons
 }
 
 namespace {
-
-// Amanatides-Woo traversal of the cells a beam crosses, from the cell of (ox, oy) (in cells) along
-// (dx, dy) for tmax cells; the start cell is skipped. f(i, j, cell) returns false to stop.
-template <class F>
-long TraceBeam(const mapper::OccupancyGrid& map, double ox, double oy, double dx, double dy,
-               double tmax, F&& f) {
-  int i = static_cast<int>(std::floor(ox)), j = static_cast<int>(std::floor(oy));
-  const int si = dx > 0 ? 1 : -1, sj = dy > 0 ? 1 : -1;
-  const double tdx = dx != 0.0 ? std::abs(1.0 / dx) : std::numeric_limits<double>::infinity();
-  const double tdy = dy != 0.0 ? std::abs(1.0 / dy) : std::numeric_limits<double>::infinity();
-  double tx = dx > 0 ? (i + 1 - ox) * tdx : dx < 0 ? (ox - i) * tdx : tdx;
-  double ty = dy > 0 ? (j + 1 - oy) * tdy : dy < 0 ? (oy - j) * tdy : tdy;
-  long cells = 0;
-  // The tile under the beam, looked up again only when the beam enters another tile.
-  int tile_i = std::numeric_limits<int>::min(), tile_j = 0;
-  const mapper::Tile* tile = nullptr;
-  while (true) {
-    if (tx < ty) {
-      if (tx > tmax) break;
-      i += si;
-      tx += tdx;
-    } else {
-      if (ty > tmax) break;
-      j += sj;
-      ty += tdy;
-    }
-    ++cells;
-    if ((i >> mapper::kTileBits) != tile_i || (j >> mapper::kTileBits) != tile_j) {
-      tile_i = i >> mapper::kTileBits;
-      tile_j = j >> mapper::kTileBits;
-      tile = map.TileAt(i, j);
-    }
-    if (!f(i, j, tile ? tile->At(i, j) : mapper::OccupancyGrid::kUnknown)) break;
-  }
-  return cells;
-}
 
 // `beams` of the sensor's beam directions, evenly spread over its list.
 std::vector<double> PickBeams(const SensorModel& sensor, int beams) {
@@ -219,13 +177,14 @@ std::vector<Eigen::Vector2f> SimulatedHits(const mapper::OccupancyGrid& map, con
   std::vector<Eigen::Vector2f> pts;
   const mapper::PointTransform inv(pose.inverse());
   for (double a : angles) {
-    TraceBeam(map, pose.x / res, pose.y / res, std::cos(pose.theta + a), std::sin(pose.theta + a),
-              max_range / res, [&](int i, int j, const mapper::GridCell& c) {
-                if (!(c.known() && c.occupied())) return true;
-                const Eigen::Vector2d p = inv(map.CellCenter({i, j}));
-                pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
-                return false;
-              });
+    mapper::WalkRay(map, pose.x / res, pose.y / res, std::cos(pose.theta + a),
+                    std::sin(pose.theta + a), max_range / res,
+                    [&](int i, int j, const mapper::GridCell& c) {
+                      if (!(c.known() && c.occupied())) return true;
+                      const Eigen::Vector2d p = inv(map.CellCenter({i, j}));
+                      pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+                      return false;
+                    });
   }
   return pts;
 }
@@ -256,20 +215,21 @@ long SimulateScans(const mapper::OccupancyGrid& map, const std::vector<Pose2>& p
     }
     for (size_t b = 0; b < angles.size(); ++b) {
       float survive = 1.0f;
-      cells += TraceBeam(map, pose.x / res, pose.y / res, dir_cos[b], dir_sin[b],
-                         sensor.max_range_m / res, [&](int i, int j, const mapper::GridCell& c) {
-                           if (c.known()) {
-                             if (c.occupied()) {
-                               if (c.log_odds != at_max) overlay->Add(i, j, survive, 0.0f);
-                               return false;
-                             }
-                             if (c.log_odds != at_min) overlay->Add(i, j, 0.0f, survive);
-                             return true;
-                           }
-                           overlay->Add(i, j, survive * q, survive * (1.0f - q));
-                           survive *= 1.0f - q;
-                           return survive >= 0.02f;
-                         });
+      cells +=
+          mapper::WalkRay(map, pose.x / res, pose.y / res, dir_cos[b], dir_sin[b],
+                          sensor.max_range_m / res, [&](int i, int j, const mapper::GridCell& c) {
+                            if (c.known()) {
+                              if (c.occupied()) {
+                                if (c.log_odds != at_max) overlay->Add(i, j, survive, 0.0f);
+                                return false;
+                              }
+                              if (c.log_odds != at_min) overlay->Add(i, j, 0.0f, survive);
+                              return true;
+                            }
+                            overlay->Add(i, j, survive * q, survive * (1.0f - q));
+                            survive *= 1.0f - q;
+                            return survive >= 0.02f;
+                          });
     }
   }
   return cells;

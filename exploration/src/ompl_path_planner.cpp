@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "exploration/path_planner.h"
+#include "mapper/grid_ray.h"
 
 namespace rbpf::exploration {
 
@@ -42,36 +43,30 @@ struct QuietOmpl {
 
 bool SegmentFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                  bool tight_ok) {
-  // Every cell the segment passes through, in order (Amanatides, Woo, "A fast voxel traversal
-  // algorithm for ray tracing", Eurographics 1987), both side cells where it crosses a cell
-  // corner exactly: no point of the segment lies in an unchecked cell, so a follower sampling
-  // the path at any resolution finds it valid too (sampling every half cell can clip a corner).
+  // Every cell the segment passes through, in order (mapper::GridRay), both side cells where it
+  // crosses a cell corner exactly: no point of the segment lies in an unchecked cell, so a
+  // follower sampling the path at any resolution finds it valid too (sampling every half cell
+  // can clip a corner).
   const MapSnapshot& m = *costmap.map;
   auto ok = [&](int c, int r) {
     return tight_ok ? costmap.Passable(c, r) : costmap.Traversable(c, r);
   };
   const Eigen::Vector2d p0 = (a - m.origin) / m.resolution, p1 = (b - m.origin) / m.resolution;
-  int c = static_cast<int>(std::floor(p0.x())), r = static_cast<int>(std::floor(p0.y()));
-  const int ec = static_cast<int>(std::floor(p1.x())), er = static_cast<int>(std::floor(p1.y()));
   const Eigen::Vector2d d = p1 - p0;
-  const int sc = d.x() > 0 ? 1 : -1, sr = d.y() > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double dtc = d.x() != 0.0 ? 1.0 / std::abs(d.x()) : inf;
-  const double dtr = d.y() != 0.0 ? 1.0 / std::abs(d.y()) : inf;
-  double tc = d.x() != 0.0 ? (sc > 0 ? c + 1 - p0.x() : p0.x() - c) * dtc : inf;
-  double tr = d.y() != 0.0 ? (sr > 0 ? r + 1 - p0.y() : p0.y() - r) * dtr : inf;
-  if (!ok(c, r)) return false;
-  for (int n = std::abs(ec - c) + std::abs(er - r); n > 0 && (c != ec || r != er); --n) {
-    if (tc < tr) {
-      c += sc, tc += dtc;
-    } else if (tr < tc) {
-      r += sr, tr += dtr;
-    } else {  // through a corner: both cells beside it, then the diagonal one
-      if (!ok(c + sc, r) || !ok(c, r + sr)) return false;
-      c += sc, r += sr, tc += dtc, tr += dtr;
+  mapper::GridRay ray(p0.x(), p0.y(), d.x(), d.y());
+  const int ec = static_cast<int>(std::floor(p1.x())), er = static_cast<int>(std::floor(p1.y()));
+  if (!ok(ray.i(), ray.j())) return false;
+  for (int n = std::abs(ec - ray.i()) + std::abs(er - ray.j());
+       n > 0 && (ray.i() != ec || ray.j() != er); --n) {
+    if (ray.at_corner()) {  // both cells beside the corner, then the diagonal one
+      if (!ok(ray.i() + ray.step_i(), ray.j()) || !ok(ray.i(), ray.j() + ray.step_j()))
+        return false;
+      ray.StepDiagonal();
       --n;
+    } else {
+      ray.Step();
     }
-    if (!ok(c, r)) return false;
+    if (!ok(ray.i(), ray.j())) return false;
   }
   return ok(ec, er);
 }

@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tile.h"
+
 namespace rbpf::mapper {
 
 const GridCell OccupancyGrid::kUnknown{};
@@ -77,7 +79,7 @@ class TileCursor {
     ti_ = i >> kTileBits;
     tj_ = j >> kTileBits;
     own_ = FindOwned(ti_, tj_);
-    read_ = own_ ? own_ : g_.TileAt(i, j);
+    read_ = own_ ? own_ : GridStorage::TileAt(g_, i, j);
   }
   const GridCell& Read(int i, int j) {
     if (!InTile(i, j)) Enter(i, j);
@@ -222,6 +224,16 @@ OccupancyGrid::OccupancyGrid(const GridParams& params)
   if (params.field_radius < 0 || params.field_radius > kMaxFieldRadius)
     throw std::invalid_argument("OccupancyGrid: field_radius must be in [0, " +
                                 std::to_string(kMaxFieldRadius) + "]");
+}
+
+const GridCell& OccupancyGrid::At(int i, int j) const {
+  const Tile* t = GridStorage::TileAt(*this, i, j);
+  return t ? t->At(i, j) : kUnknown;
+}
+
+const GridCell* OccupancyGrid::BlockCells(int i, int j) const {
+  const Tile* t = GridStorage::TileAt(*this, i, j);
+  return t ? t->cells.data() : nullptr;
 }
 
 double OccupancyGrid::Probability(int i, int j) const {
@@ -386,7 +398,7 @@ void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
 CellBox OccupancyGrid::KnownBounds() const {
   CellBox box;
   bool any = false;
-  ForEachTileAt([&](const Tile* t, int x0, int y0) {
+  GridStorage::ForEachTileAt(*this, [&](const Tile* t, int x0, int y0) {
     for (int k = 0; k < kTileSize * kTileSize; ++k) {
       if (!t->cells[static_cast<size_t>(k)].known()) continue;
       const Eigen::Array2i c(x0 + (k & kTileMask), y0 + (k >> kTileBits));
@@ -402,10 +414,15 @@ CellBox OccupancyGrid::KnownBounds() const {
   return box;
 }
 
-size_t OccupancyGrid::TileCount() const {
+size_t OccupancyGrid::BlockCount() const {
   size_t n = 0;
-  ForEachTile([&](const Tile*) { ++n; });
+  GridStorage::ForEachTileAt(*this, [&](const Tile*, int, int) { ++n; });
   return n;
+}
+
+void OccupancyGrid::ForEachBlock(const std::function<void(const CellBlock&)>& f) const {
+  GridStorage::ForEachTileAt(
+      *this, [&](const Tile* t, int x0, int y0) { f(CellBlock(t->cells.data(), x0, y0)); });
 }
 
 void OccupancyGrid::TraceLine(const Eigen::Array2i& a, const Eigen::Array2i& b,

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "mapper/resampling.h"
+#include "tile.h"
 
 namespace rbpf::mapper {
 namespace {
@@ -205,7 +206,8 @@ std::size_t RbpfSlam::BestParticleIndex() const {
 
 std::size_t RbpfSlam::DistinctTiles() const {
   std::unordered_set<const Tile*> seen;
-  for (const Particle& p : particles_) p.map.ForEachTile([&](const Tile* t) { seen.insert(t); });
+  for (const Particle& p : particles_)
+    GridStorage::ForEachTileAt(p.map, [&](const Tile* t, int, int) { seen.insert(t); });
   return seen.size();
 }
 

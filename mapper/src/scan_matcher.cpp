@@ -10,6 +10,8 @@
 #include <cstring>
 #include <limits>
 
+#include "tile.h"
+
 namespace rbpf::mapper {
 
 namespace {
@@ -130,7 +132,7 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
     for (int k = 0; k < m; ++k) {  // the four field values around each endpoint
       std::uint8_t d00, d10, d01, d11;
       const int how = lookup[k];
-      if (how & 1) last_tile = grid.TileAt(ci[k], cj[k]);
+      if (how & 1) last_tile = GridStorage::TileAt(grid, ci[k], cj[k]);
       const Tile* t = last_tile;           // the tile of corner (i, j)
       if (__builtin_expect(how < 2, 1)) {  // all four corners in this tile
         if (!t) {                          // nothing mapped here
@@ -148,9 +150,9 @@ MatchScore ScanMatcher::EvaluateImpl(const OccupancyGrid& grid, const Pose2& pos
         unknown[k] = 0;
         const int i = ci[k], j = cj[k];
         const bool edge_x = (i & kTileMask) == kTileMask, edge_y = (j & kTileMask) == kTileMask;
-        const Tile* t10 = edge_x ? grid.TileAt(i + 1, j) : t;
-        const Tile* t01 = edge_y ? grid.TileAt(i, j + 1) : t;
-        const Tile* t11 = edge_x ? (edge_y ? grid.TileAt(i + 1, j + 1) : t10) : t01;
+        const Tile* t10 = edge_x ? GridStorage::TileAt(grid, i + 1, j) : t;
+        const Tile* t01 = edge_y ? GridStorage::TileAt(grid, i, j + 1) : t;
+        const Tile* t11 = edge_x ? (edge_y ? GridStorage::TileAt(grid, i + 1, j + 1) : t10) : t01;
         // As OccupancyGrid::At: a cell of no tile reads as kUnknown, whose field is kFar.
         const auto field = [](const Tile* tile, int x, int y) {
           return tile ? tile->At(x, y).field : OccupancyGrid::kUnknown.field;

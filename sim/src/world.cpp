@@ -6,6 +6,7 @@
 
 #include "mapper/distance_transform.h"
 #include "mapper/error.h"
+#include "mapper/grid_ray.h"
 #include "mapper/text.h"
 #include "mapper/yaml_config.h"
 
@@ -265,29 +266,15 @@ double World::CastRay(double x, double y, double angle, double max_range) const 
   const double res = map_.resolution;
   const Eigen::Vector2d g = ToGrid(x, y) / res;
   const double dx = cos_o_ * ca + sin_o_ * sa, dy = -sin_o_ * ca + cos_o_ * sa;
-  int c = static_cast<int>(std::floor(g.x())), r = static_cast<int>(std::floor(g.y()));
-  if (!map_.Inside(c, r)) return best;
-  if (obstacle_map(c, r)) return 0.0;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const int step_c = dx > 0 ? 1 : -1, step_r = dy > 0 ? 1 : -1;
-  const double delta_c = dx != 0.0 ? std::abs(1.0 / dx) : kInf;
-  const double delta_r = dy != 0.0 ? std::abs(1.0 / dy) : kInf;
-  double next_c = dx != 0.0 ? ((dx > 0 ? c + 1 : c) - g.x()) / dx : kInf;
-  double next_r = dy != 0.0 ? ((dy > 0 ? r + 1 : r) - g.y()) / dy : kInf;
+  mapper::GridRay ray(g.x(), g.y(), dx, dy);
+  if (!map_.Inside(ray.i(), ray.j())) return best;
+  if (obstacle_map(ray.i(), ray.j())) return 0.0;
   const double limit = best / res;
   while (true) {
-    double t;
-    if (next_c < next_r) {
-      t = next_c;
-      next_c += delta_c;
-      c += step_c;
-    } else {
-      t = next_r;
-      next_r += delta_r;
-      r += step_r;
-    }
-    if (t >= limit || !map_.Inside(c, r)) return best;
-    if (obstacle_map(c, r)) return t * res;
+    const double t = ray.exit_t();
+    ray.Step();
+    if (t >= limit || !map_.Inside(ray.i(), ray.j())) return best;
+    if (obstacle_map(ray.i(), ray.j())) return t * res;
   }
 }
 

@@ -68,7 +68,7 @@ void BM_IntegrateScan(benchmark::State& state) {
   for (auto _ : state) {
     OccupancyGrid copy = f.map;  // shared tiles: every write clones, as after a resampling
     copy.IntegrateScan(f.truth.translation(), ends, hit);
-    benchmark::DoNotOptimize(copy.TileCount());
+    benchmark::DoNotOptimize(copy.BlockCount());
   }
 }
 BENCHMARK(BM_IntegrateScan);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -24,9 +25,10 @@ TEST(OccupancyGrid, CopyIsIndependentAndSharesUntouchedTiles) {
   a.IntegrateScan({0.0, 0.0}, {{3.0, 0.0}, {0.0, 3.0}}, {true, true});
   OccupancyGrid b = a;
   size_t shared = 0;
-  a.ForEachTile(
-      [&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared += ta == tb; }); });
-  EXPECT_EQ(shared, a.TileCount());  // a copy shares every tile
+  a.ForEachBlock([&](const CellBlock& ta) {
+    b.ForEachBlock([&](const CellBlock& tb) { shared += ta.id() == tb.id(); });
+  });
+  EXPECT_EQ(shared, a.BlockCount());  // a copy shares every tile
 
   const Eigen::Array2i hit = a.WorldToCell({3.0, 0.0});
   const auto before = a.At(hit).log_odds;
@@ -34,8 +36,9 @@ TEST(OccupancyGrid, CopyIsIndependentAndSharesUntouchedTiles) {
   EXPECT_EQ(a.At(hit).log_odds, before);
   EXPECT_GT(b.At(hit).log_odds, before);
   size_t shared_after = 0;
-  a.ForEachTile(
-      [&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared_after += ta == tb; }); });
+  a.ForEachBlock([&](const CellBlock& ta) {
+    b.ForEachBlock([&](const CellBlock& tb) { shared_after += ta.id() == tb.id(); });
+  });
   EXPECT_LT(shared_after, shared);  // the written tiles were cloned...
   EXPECT_GT(shared_after, 0u);      // ...the others are still shared
 }
@@ -47,9 +50,10 @@ TEST(OccupancyGrid, SaturatedFreeSpaceIsNotWrittenSoItsTilesStayShared) {
   OccupancyGrid b = a;
   b.IntegrateScan({0.0, 0.0}, {{2.0, 0.0}}, {false});  // changes nothing...
   size_t shared = 0;
-  a.ForEachTile(
-      [&](const Tile* ta) { b.ForEachTile([&](const Tile* tb) { shared += ta == tb; }); });
-  EXPECT_EQ(shared, a.TileCount());  // ...so nothing was cloned
+  a.ForEachBlock([&](const CellBlock& ta) {
+    b.ForEachBlock([&](const CellBlock& tb) { shared += ta.id() == tb.id(); });
+  });
+  EXPECT_EQ(shared, a.BlockCount());  // ...so nothing was cloned
 
   // A hit ends on a saturated free cell, and a later beam of the same scan crosses it: the beam
   // sees the cell the hit just raised (not the shared tile's old value) and lowers it again.
@@ -73,28 +77,43 @@ TEST(OccupancyGrid, GrowsInEveryDirection) {
   EXPECT_FALSE(g.At(g.WorldToCell({-200.0, 300.0})).known());  // outside: unknown, no allocation
 }
 
-TEST(OccupancyGrid, ForEachTileAtNamesEachTilesFirstCellAlsoBelowZero) {
+TEST(OccupancyGrid, ForEachBlockNamesEachBlocksFirstCellAlsoBelowZero) {
   OccupancyGrid g(Params());
   // Beams long enough to cross several chunks (kChunkSize tiles) in each direction.
   g.IntegrateScan({0.0, 0.0}, {{-24.0, -13.0}, {25.0, 12.0}, {3.0, -30.0}}, {true, true, true});
-  // Brute force: the cell (x0 + i, y0 + j) read through At() is the tile's cell (i, j), and the
-  // tiles come in row-major order (rows bottom to top, each left to right), whatever the chunks.
+  // Brute force: the cell (x0 + i, y0 + j) read through At() (and through a CellReader) is the
+  // block's cell (i, j), and the blocks come in row-major order (rows bottom to top, each left to
+  // right), whatever the chunks. Cells of no block read as unknown.
   size_t tiles = 0;
   bool negative = false;
   std::pair<int, int> previous{std::numeric_limits<int>::min(), 0};
-  g.ForEachTileAt([&](const Tile* t, int x0, int y0) {
+  std::set<std::pair<int, int>> blocks;
+  g.ForEachBlock([&](const CellBlock& b) {
+    const int x0 = b.x0(), y0 = b.y0();
     EXPECT_LT(previous, std::make_pair(y0, x0));
     previous = {y0, x0};
+    blocks.insert({x0, y0});
     ++tiles;
-    EXPECT_EQ(x0 % kTileSize, 0);
-    EXPECT_EQ(y0 % kTileSize, 0);
+    EXPECT_EQ(x0 % kBlockSize, 0);
+    EXPECT_EQ(y0 % kBlockSize, 0);
     negative = negative || x0 < 0 || y0 < 0;
-    for (int j = 0; j < kTileSize; ++j)
-      for (int i = 0; i < kTileSize; ++i)
-        EXPECT_EQ(g.At(x0 + i, y0 + j).log_odds,
-                  t->cells[static_cast<size_t>(j * kTileSize + i)].log_odds);
+    for (int j = 0; j < kBlockSize; ++j)
+      for (int i = 0; i < kBlockSize; ++i) {
+        EXPECT_EQ(g.At(x0 + i, y0 + j).log_odds, b.Local(i, j).log_odds);
+        EXPECT_EQ(&g.At(x0 + i, y0 + j), &b.Local(i, j));
+      }
   });
-  EXPECT_EQ(tiles, g.TileCount());
+  CellReader reader(g);
+  const CellBox box = g.KnownBounds();
+  for (int j = box.min.y() - 20; j <= box.max.y() + 20; j += 3)
+    for (int i = box.min.x() - 20; i <= box.max.x() + 20; i += 7) {
+      EXPECT_EQ(&reader.At(i, j), &g.At(i, j));
+      const auto block = std::make_pair(i & ~kBlockMask, j & ~kBlockMask);
+      if (!blocks.count(block)) {
+        EXPECT_EQ(&g.At(i, j), &OccupancyGrid::kUnknown);
+      }
+    }
+  EXPECT_EQ(tiles, g.BlockCount());
   EXPECT_TRUE(negative);
 }
 
@@ -119,8 +138,8 @@ TEST(OccupancyGrid, IntegrateScanUpdatesTheTracedCellsOnly) {
       Eigen::Array2i o(d(rng) / 20, d(rng) / 20);
       // Some origins on a tile's last or first column and row (the walk crosses tile edges at
       // once).
-      if (trial % 4 == 1) o = {(o.x() & ~kTileMask) + kTileMask, o.y() & ~kTileMask};
-      if (trial % 4 == 2) o = {o.x() & ~kTileMask, (o.y() & ~kTileMask) + kTileMask};
+      if (trial % 4 == 1) o = {(o.x() & ~kBlockMask) + kBlockMask, o.y() & ~kBlockMask};
+      if (trial % 4 == 2) o = {o.x() & ~kBlockMask, (o.y() & ~kBlockMask) + kBlockMask};
       std::vector<Eigen::Array2i> ends;
       std::vector<Eigen::Vector2d> world;
       std::vector<bool> hit;
@@ -186,12 +205,14 @@ TEST(OccupancyGrid, IntegrateScanUpdatesTheTracedCellsOnly) {
       // Nothing else changed: every tile of the copy that differs from the base's holds only
       // expected changes (checked cell by cell above); count the known cells as a cross-check.
       size_t known_copy = 0, known_base = 0;
-      copy.ForEachTile([&](const Tile* t) {
-        for (const GridCell& c : t->cells) known_copy += c.known();
-      });
-      base.ForEachTile([&](const Tile* t) {
-        for (const GridCell& c : t->cells) known_base += c.known();
-      });
+      const auto known_in = [](const CellBlock& b) {
+        size_t n = 0;
+        for (int j = 0; j < kBlockSize; ++j)
+          for (int i = 0; i < kBlockSize; ++i) n += b.Local(i, j).known();
+        return n;
+      };
+      copy.ForEachBlock([&](const CellBlock& b) { known_copy += known_in(b); });
+      base.ForEachBlock([&](const CellBlock& b) { known_base += known_in(b); });
       size_t newly_known = 0;
       for (const auto& [c, v] : expected)
         newly_known += v.second && !base.At(c.first, c.second).known();

@@ -1,13 +1,14 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
+#include "mapper/grid_ray.h"
 #include "mapper/pose2.h"
 
 namespace rbpf::mapper {
@@ -37,41 +38,39 @@ constexpr double kKnownThreshold = 0.05;
 inline double KnownLogOdds(double threshold = kKnownThreshold) {
   return std::log((0.5 + threshold) / (0.5 - threshold)) * kLogOddsScale;
 }
-constexpr int kTileBits = 4;
-constexpr int kTileSize = 1 << kTileBits;  // 16 x 16 cells per tile
-constexpr int kTileMask = kTileSize - 1;
+// The grid stores its cells in square blocks of kBlockSize x kBlockSize cells, row by row; copies
+// of a grid share a block until one of them writes in it. CellReader, ForEachBlock and CellBlock
+// below read the grid block by block.
+constexpr int kBlockBits = 4;
+constexpr int kBlockSize = 1 << kBlockBits;
+constexpr int kBlockMask = kBlockSize - 1;
+// The bytes of one block's storage (for memory statistics).
+constexpr size_t kBlockBytes = kBlockSize * kBlockSize * sizeof(GridCell);
+// The index in its block of grid cell (i, j).
+constexpr int BlockIndex(int i, int j) {
+  return ((j & kBlockMask) << kBlockBits) | (i & kBlockMask);
+}
 
-struct Tile {
-  Tile() { live.fetch_add(1, std::memory_order_relaxed); }
-  Tile(const Tile& other) : cells(other.cells) { live.fetch_add(1, std::memory_order_relaxed); }
-  Tile& operator=(const Tile&) = default;
-  ~Tile() { live.fetch_sub(1, std::memory_order_relaxed); }
-  std::array<GridCell, kTileSize * kTileSize> cells{};
-  // The index in `cells` of grid cell (i, j) (cells are stored row by row).
-  static constexpr int Index(int i, int j) {
-    return ((j & kTileMask) << kTileBits) | (i & kTileMask);
+// A read-only view of one block: cells (x0, y0) to (x0 + kBlockSize - 1, y0 + kBlockSize - 1).
+// Views of the block a grid and its copy share have the same id().
+class CellBlock {
+ public:
+  CellBlock(const GridCell* cells, int x0, int y0) : cells_(cells), x0_(x0), y0_(y0) {}
+  const void* id() const { return cells_; }
+  int x0() const { return x0_; }
+  int y0() const { return y0_; }
+  // Grid cell (x0 + di, y0 + dj), 0 <= di, dj < kBlockSize.
+  const GridCell& Local(int di, int dj) const {
+    return cells_[static_cast<size_t>((dj << kBlockBits) | di)];
   }
-  // The cell of this tile holding grid cell (i, j) (the tile must be the one holding it).
-  const GridCell& At(int i, int j) const { return cells[static_cast<size_t>(Index(i, j))]; }
-  GridCell& At(int i, int j) { return cells[static_cast<size_t>(Index(i, j))]; }
-  // Tiles alive in the process (all grids), for memory statistics.
-  static inline std::atomic<long> live{0};
+
+ private:
+  const GridCell* cells_;
+  int x0_, y0_;
 };
 
-// Tiles are grouped in chunks of kChunkSize x kChunkSize tiles (12.8 m square at 0.05 m). A grid
-// holds its chunks by shared pointer too: copying a grid copies the chunk pointers only, and
-// writing a tile first clones its chunk if another grid holds it (kChunkSize² tile pointers).
-constexpr int kChunkBits = 4;
-constexpr int kChunkSize = 1 << kChunkBits;
-constexpr int kChunkMask = kChunkSize - 1;
-
-struct TileChunk {
-  std::array<std::shared_ptr<Tile>, kChunkSize * kChunkSize> tiles;
-  // The slot of tile (ti, tj) (tile indices: cell index >> kTileBits) in its chunk.
-  static size_t Slot(int ti, int tj) {
-    return static_cast<size_t>(((tj & kChunkMask) << kChunkBits) | (ti & kChunkMask));
-  }
-};
+struct Tile;  // the storage of one block (mapper-internal)
+struct TileChunk;
 
 // Inclusive box of cell indices.
 struct CellBox {
@@ -122,23 +121,12 @@ class OccupancyGrid {
   static const GridCell kUnknown;
 
   // The cell, or an unknown cell if nothing was ever written there. Never allocates.
-  const GridCell& At(int i, int j) const {
-    const Tile* t = TileAt(i, j);
-    return t ? t->At(i, j) : kUnknown;
-  }
+  const GridCell& At(int i, int j) const;
   const GridCell& At(const Eigen::Array2i& c) const { return At(c.x(), c.y()); }
 
-  // The tile holding cell (i, j), or nullptr if none is allocated there.
-  const Tile* TileAt(int i, int j) const {
-    const int ti = i >> kTileBits, tj = j >> kTileBits;
-    const int cx = (ti >> kChunkBits) - chunk_x0_;
-    const int cy = (tj >> kChunkBits) - chunk_y0_;
-    if (static_cast<unsigned>(cx) >= static_cast<unsigned>(chunks_w_) ||
-        static_cast<unsigned>(cy) >= static_cast<unsigned>(chunks_h_))
-      return nullptr;
-    const TileChunk* c = chunks_[static_cast<size_t>(cy * chunks_w_ + cx)].get();
-    return c ? c->tiles[TileChunk::Slot(ti, tj)].get() : nullptr;
-  }
+  // The cells of the block holding cell (i, j) (BlockIndex order), or nullptr if nothing was
+  // ever written in that block.
+  const GridCell* BlockCells(int i, int j) const;
 
   // Occupancy probability; 0.5 for unknown cells.
   double Probability(int i, int j) const;
@@ -159,29 +147,10 @@ class OccupancyGrid {
   // Bounding box of the cells that were ever observed (empty box if none).
   CellBox KnownBounds() const;
 
-  // Tiles allocated in this grid, and a visitor over them (for sharing statistics).
-  size_t TileCount() const;
-  template <class F>
-  void ForEachTile(F&& f) const {
-    ForEachTileAt([&](const Tile* t, int, int) { f(t); });
-  }
-  // The same with the index of the tile's first cell: f(tile, cell_x0, cell_y0), in row-major
-  // order of the tiles (rows of tiles bottom to top, each left to right).
-  template <class F>
-  void ForEachTileAt(F&& f) const {
-    for (int cy = 0; cy < chunks_h_; ++cy)
-      for (int row = 0; row < kChunkSize; ++row)
-        for (int cx = 0; cx < chunks_w_; ++cx) {
-          const TileChunk* c = chunks_[static_cast<size_t>(cy * chunks_w_ + cx)].get();
-          if (!c) continue;
-          const int tj = (cy + chunk_y0_) * kChunkSize + row;  // may be < 0: no shifts
-          for (int col = 0; col < kChunkSize; ++col) {
-            const int ti = (cx + chunk_x0_) * kChunkSize + col;
-            if (const Tile* t = c->tiles[TileChunk::Slot(ti, tj)].get())
-              f(t, ti * kTileSize, tj * kTileSize);  // may be < 0
-          }
-        }
-  }
+  // Blocks allocated in this grid, and a visitor over them in row-major order (rows of blocks
+  // bottom to top, each left to right). A block not visited holds only unknown cells.
+  size_t BlockCount() const;
+  void ForEachBlock(const std::function<void(const CellBlock&)>& f) const;
 
   // The traversal used for beams: all cells of the 8-connected digital line from a to b
   // (Bresenham), both ends included, in order from a.
@@ -190,6 +159,7 @@ class OccupancyGrid {
 
  private:
   friend class TileCursor;
+  friend struct GridStorage;  // src/tile.h
   void EnsureCovers(const Eigen::Array2i& min_cell, const Eigen::Array2i& max_cell);
   // The tile (ti, tj) owned by this grid (its chunk and itself cloned if shared, or created);
   // the grid must cover it.
@@ -202,5 +172,43 @@ class OccupancyGrid {
   int chunk_x0_ = 0, chunk_y0_ = 0, chunks_w_ = 0, chunks_h_ = 0;  // in chunks
   std::vector<std::shared_ptr<TileChunk>> chunks_;
 };
+
+// Reads cells of one grid as At() does, looking the block up again only when a read leaves the
+// block of the last one: for walks that stay mostly within a block (rays, windows). The grid
+// must not be written while the reader is in use.
+class CellReader {
+ public:
+  explicit CellReader(const OccupancyGrid& grid) : grid_(&grid) {}
+  const GridCell& At(int i, int j) {
+    if ((i >> kBlockBits) != bi_ || (j >> kBlockBits) != bj_) {
+      bi_ = i >> kBlockBits;
+      bj_ = j >> kBlockBits;
+      cells_ = grid_->BlockCells(i, j);
+    }
+    return cells_ ? cells_[static_cast<size_t>(BlockIndex(i, j))] : OccupancyGrid::kUnknown;
+  }
+
+ private:
+  const OccupancyGrid* grid_;
+  int bi_ = std::numeric_limits<int>::min(), bj_ = 0;
+  const GridCell* cells_ = nullptr;
+};
+
+// Walks the cells a ray from (ox, oy) along (dx, dy) (cell units; GridRay) enters, in order, the
+// start cell left out, while they are entered at t <= tmax: f(i, j, cell) per cell, which
+// returns false to stop there. Returns the number of cells visited.
+template <class F>
+long WalkRay(const OccupancyGrid& grid, double ox, double oy, double dx, double dy, double tmax,
+             F&& f) {
+  GridRay ray(ox, oy, dx, dy);
+  CellReader reader(grid);
+  long cells = 0;
+  while (ray.exit_t() <= tmax) {
+    ray.Step();
+    ++cells;
+    if (!f(ray.i(), ray.j(), reader.At(ray.i(), ray.j()))) break;
+  }
+  return cells;
+}
 
 }  // namespace rbpf::mapper

@@ -112,7 +112,7 @@ class World {
 
   // Distance from the laser origin along a world-frame direction to the first obstacle cell
   // boundary or landmark disc; `max_range` if none is closer (exact grid traversal,
-  // Amanatides & Woo 1987).
+  // mapper::GridRay).
   double CastRay(double x, double y, double angle, double max_range) const;
 
   // Squared distance in cells from a cell centre to the nearest obstacle cell centre (exact
