@@ -4,10 +4,14 @@
 
 #include "cli.h"
 #include "mapper/error.h"
+#include "mapper/json.h"
 #include "mapper/relations.h"
 #include "sim/metrics.h"
 
 namespace {
+
+// The figures with 6 decimals, as the text output's precision allows comparing them.
+constexpr rbpf::mapper::JsonFormat kFigures{/*indent=*/-1, /*digits=*/6, /*fixed=*/true};
 
 int Run(int argc, char** argv) {
   const auto app = rbpf::apps::NewApp(
@@ -36,11 +40,15 @@ int Run(int argc, char** argv) {
                                      truth);
     const auto e = rbpf::sim::EvaluateTrajectory(a, b);
     if (json) {
-      std::printf(
-          "{\"poses\": %zu, \"missing\": %zu, \"ate_rmse_m\": %.6f, \"ate_first_pose_rmse_m\": "
-          "%.6f, \"ate_max_m\": %.6f, \"rpe_trans_per_m\": %.6f, \"rpe_rot_deg_per_m\": %.6f}\n",
-          e.poses, missing, e.ate_rmse_m, e.ate_first_pose_rmse_m, e.ate_max_m, e.rpe_trans_per_m,
-          e.rpe_rot_deg_per_m);
+      rbpf::mapper::Json j;
+      j["poses"] = e.poses;
+      j["missing"] = missing;
+      j["ate_rmse_m"] = e.ate_rmse_m;
+      j["ate_first_pose_rmse_m"] = e.ate_first_pose_rmse_m;
+      j["ate_max_m"] = e.ate_max_m;
+      j["rpe_trans_per_m"] = e.rpe_trans_per_m;
+      j["rpe_rot_deg_per_m"] = e.rpe_rot_deg_per_m;
+      std::printf("%s\n", rbpf::mapper::WriteJson(j, kFigures).c_str());
     } else {
       std::printf("poses %zu paired, %zu without a truth timestamp\n", e.poses, missing);
       std::printf(
@@ -59,12 +67,16 @@ int Run(int argc, char** argv) {
                                    " relations of " + relations +
                                    " has both timestamps in the trajectory");
   if (json) {
-    std::printf(
-        "{\"relations\": %zu, \"used\": %zu, \"missing\": %zu,\n"
-        " \"translation_m\": {\"mean\": %.6f, \"std\": %.6f, \"max\": %.6f},\n"
-        " \"rotation_deg\": {\"mean\": %.6f, \"std\": %.6f, \"max\": %.6f}}\n",
-        r.relations, r.used, r.missing, r.translation_m.mean, r.translation_m.stddev,
-        r.translation_m.max, r.rotation_deg.mean, r.rotation_deg.stddev, r.rotation_deg.max);
+    const auto spread = [](const auto& e) {
+      return rbpf::mapper::Json{{"mean", e.mean}, {"std", e.stddev}, {"max", e.max}};
+    };
+    rbpf::mapper::Json j;
+    j["relations"] = r.relations;
+    j["used"] = r.used;
+    j["missing"] = r.missing;
+    j["translation_m"] = spread(r.translation_m);
+    j["rotation_deg"] = spread(r.rotation_deg);
+    std::printf("%s\n", rbpf::mapper::WriteJson(j, kFigures).c_str());
   } else {
     std::printf("relations %zu, used %zu, missing %zu (timestamps not in the trajectory)\n",
                 r.relations, r.used, r.missing);

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "mapper/error.h"
+#include "mapper/json.h"
 #include "mapper/map_io.h"
 #include "mapper/output_dir.h"
 #include "mapper/text.h"
@@ -101,19 +102,20 @@ int Run(int argc, char** argv) {
   mapper::WriteFileAtomic(out + "/odometry.txt", PosesText(stamps, odom));
   sim::WriteWorldPng(world, {{odom, {220, 40, 40}}, {truth, {30, 90, 230}}}, out + "/world.png");
   const std::string status = result.timed_out ? "timeout" : sim::ToString(result.status);
-  const std::string json =
-      "{\"status\": \"" + status + "\", \"seed\": " + std::to_string(seed) +
-      ", \"scans\": " + std::to_string(result.scans) + ", \"sim_time_s\": " + Fmt(result.time_s) +
-      ", \"distance_m\": " + Fmt(result.distance_m) +
-      ", \"collisions\": " + std::to_string(result.collisions) +
-      ", \"odometry_ate_rmse_m\": " + Fmt(odo.ate_rmse_m) +
-      ", \"odometry_ate_first_pose_rmse_m\": " + Fmt(odo.ate_first_pose_rmse_m) +
-      ", \"odometry_rpe_trans_per_m\": " + Fmt(odo.rpe_trans_per_m) +
-      ", \"odometry_rpe_rot_deg_per_m\": " + Fmt(odo.rpe_rot_deg_per_m) +
-      ", \"wall_s\": " + Fmt(wall_s) +
-      ", \"sim_seconds_per_wall_second\": " + Fmt(wall_s > 0 ? result.time_s / wall_s : 0.0) +
-      "}\n";
-  mapper::WriteFileAtomic(out + "/summary.json", json);
+  mapper::Json json;
+  json["status"] = status;
+  json["seed"] = seed;
+  json["scans"] = result.scans;
+  json["sim_time_s"] = result.time_s;
+  json["distance_m"] = result.distance_m;
+  json["collisions"] = result.collisions;
+  json["odometry_ate_rmse_m"] = odo.ate_rmse_m;
+  json["odometry_ate_first_pose_rmse_m"] = odo.ate_first_pose_rmse_m;
+  json["odometry_rpe_trans_per_m"] = odo.rpe_trans_per_m;
+  json["odometry_rpe_rot_deg_per_m"] = odo.rpe_rot_deg_per_m;
+  json["wall_s"] = wall_s;
+  json["sim_seconds_per_wall_second"] = wall_s > 0 ? result.time_s / wall_s : 0.0;
+  mapper::WriteFileAtomic(out + "/summary.json", mapper::WriteJson(json) + "\n");
   out_dir.Commit();
   std::printf("route %s after %.1f s, %.1f m, %zu scans, %ld collisions\n", status.c_str(),
               result.time_s, result.distance_m, result.scans, result.collisions);

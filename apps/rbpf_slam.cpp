@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "mapper/carmen_log.h"
 #include "mapper/error.h"
+#include "mapper/json.h"
 #include "mapper/laser_odometry.h"
 #include "mapper/map_io.h"
 #include "mapper/options.h"
@@ -30,8 +31,6 @@ struct ScanRecord {
   Pose2 odom;
   int step;  // filter update that processed it, -1 if not processed
 };
-
-std::string Json(double v) { return mapper::JsonNumber(v); }
 
 int Run(int argc, char** argv) {
   const mapper::MapperOptions defaults = mapper::LoadMapperOptions("", {});
@@ -174,30 +173,28 @@ int Run(int argc, char** argv) {
   mapper::WriteOctomap(best.map, options.octomap_height_m, out + "/map.bt");
 
   const double rss = apps::PeakRssMb();
-  std::ostringstream js;
-  js << "{\n"
-     << "  \"scans_read\": " << reader.scans_read() << ",\n"
-     << "  \"scans_processed\": " << st.updates << ",\n"
-     << "  \"scans_skipped_malformed\": " << reader.malformed() << ",\n"
-     << "  \"first_malformed\": " << mapper::JsonString(reader.first_malformed()) << ",\n"
-     << "  \"particles\": " << options.particles << ",\n"
-     << "  \"threads\": " << (options.threads > 0 ? options.threads : 0) << ",\n"
-     << "  \"seed\": " << options.seed << ",\n"
-     << "  \"resamples\": " << st.resamples << ",\n"
-     << "  \"proposals\": " << st.proposals << ",\n"
-     << "  \"proposal_fallbacks\": " << st.fallbacks << ",\n"
-     << "  \"heading_drift_rad_per_m\": " << Json(st.heading_drift_rad_per_m) << ",\n"
-     << "  \"odometry_scale_error\": " << Json(st.odometry_scale_error) << ",\n"
-     << "  \"distinct_tiles\": " << distinct_tiles << ",\n"
-     << "  \"peak_live_tiles\": " << st.peak_live_tiles << ",\n"
-     << "  \"tile_bytes\": " << mapper::kBlockBytes << ",\n"
-     << "  \"wall_s\": " << Json(wall) << ",\n"
-     << "  \"cpu_s\": " << Json(cpu) << ",\n"
-     << "  \"realtime_factor\": " << Json((t_max - t_min) / std::max(wall, 1e-9)) << ",\n"
-     << "  \"peak_rss_mb_filter\": " << Json(filter_rss) << ",\n"
-     << "  \"peak_rss_mb\": " << Json(rss) << "\n"
-     << "}\n";
-  mapper::WriteFileAtomic(out + "/stats.json", js.str());
+  mapper::Json js;
+  js["scans_read"] = reader.scans_read();
+  js["scans_processed"] = st.updates;
+  js["scans_skipped_malformed"] = reader.malformed();
+  js["first_malformed"] = reader.first_malformed();
+  js["particles"] = options.particles;
+  js["threads"] = options.threads > 0 ? options.threads : 0;
+  js["seed"] = options.seed;
+  js["resamples"] = st.resamples;
+  js["proposals"] = st.proposals;
+  js["proposal_fallbacks"] = st.fallbacks;
+  js["heading_drift_rad_per_m"] = st.heading_drift_rad_per_m;
+  js["odometry_scale_error"] = st.odometry_scale_error;
+  js["distinct_tiles"] = distinct_tiles;
+  js["peak_live_tiles"] = st.peak_live_tiles;
+  js["tile_bytes"] = mapper::kBlockBytes;
+  js["wall_s"] = wall;
+  js["cpu_s"] = cpu;
+  js["realtime_factor"] = (t_max - t_min) / std::max(wall, 1e-9);
+  js["peak_rss_mb_filter"] = filter_rss;
+  js["peak_rss_mb"] = rss;
+  mapper::WriteFileAtomic(out + "/stats.json", mapper::WriteJson(js, {/*indent=*/2}) + "\n");
   out_dir.Commit();
 
   std::printf("scans read %zu, processed %zu, malformed %zu%s%s\n", reader.scans_read(), st.updates,

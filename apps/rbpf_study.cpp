@@ -1,7 +1,6 @@
 // rbpf-study: many rbpf-explore runs (worlds x strategies x seeds), resumable and shardable,
 // and the report that merges them.
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,6 +10,7 @@
 
 #include "cli.h"
 #include "mapper/error.h"
+#include "mapper/json.h"
 #include "study/report.h"
 #include "study/runner.h"
 #include "study/study.h"
@@ -88,11 +88,13 @@ int Run(const Command& c) {
         if (out.ok) {
           std::string detail;
           try {
-            const YAML::Node j = YAML::LoadFile(o.out_dir + "/runs/" + r.id + "/summary.json");
+            const mapper::Json j =
+                mapper::ReadJsonFile(o.out_dir + "/runs/" + r.id + "/summary.json");
             char d[200];
             std::snprintf(d, sizeof d, "%s, coverage %.3f, %.0f m, ATE %.3f m",
-                          j["termination"].Scalar().c_str(), j["coverage"].as<double>(),
-                          j["distance_m"].as<double>(), j["ate_rmse_m"].as<double>());
+                          j.at("termination").get<std::string>().c_str(),
+                          j.at("coverage").get<double>(), j.at("distance_m").get<double>(),
+                          j.at("ate_rmse_m").get<double>());
             detail = d;
           } catch (const std::exception&) {
             detail = "finished";

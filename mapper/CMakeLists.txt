@@ -4,6 +4,7 @@ add_library(rbpf_mapper
   src/carmen_log.cpp
   src/distance_transform.cpp
   src/gnuplot.cpp
+  src/json.cpp
   src/laser_odometry.cpp
   src/laser_scan.cpp
   src/map_io.cpp
@@ -26,5 +27,5 @@ add_library(rbpf_mapper
 add_library(rbpf::mapper ALIAS rbpf_mapper)
 target_include_directories(rbpf_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rbpf_mapper
-  PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp
-  PRIVATE rbpf_warnings PNG::PNG Threads::Threads nlohmann_json::nlohmann_json fmt::fmt)
+  PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE rbpf_warnings PNG::PNG Threads::Threads fmt::fmt)

@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(mapper_tests
   mapper/carmen_log_test.cpp
   mapper/grid_ray_test.cpp
+  mapper/json_test.cpp
   mapper/laser_odometry_test.cpp
   mapper/map_io_test.cpp
   mapper/motion_model_test.cpp

@@ -12,6 +12,7 @@
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/gnuplot.h"
+#include "mapper/json.h"
 #include "mapper/map_io.h"
 #include "mapper/text.h"
 #include "mapper/yaml_config.h"
@@ -44,9 +45,7 @@ namespace {
 
 std::string Num(double v) { return mapper::JsonNumber(v); }
 
-std::string PoseJson(const Pose2& p) {
-  return "[" + Num(p.x) + ", " + Num(p.y) + ", " + Num(p.theta) + "]";
-}
+mapper::Json PoseJson(const Pose2& p) { return mapper::Json::array({p.x, p.y, p.theta}); }
 
 // Decision-time percentiles: 0 when no decision was timed.
 double Percentile(const std::vector<double>& v, double q) {
@@ -208,29 +207,34 @@ void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot) const {
 
 void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot) {
   if (!frames_dir_.empty()) WriteFrame(d, robot);
-  std::string s = "{\"decision\": " + std::to_string(decisions_count_) +
-                  ", \"time_s\": " + Num(sim_->time()) + ", \"previous_goal_ended\": \"" + reason +
-                  "\", \"status\": \"" + ToString(d.status) + "\", \"robot\": " + PoseJson(robot) +
-                  ", \"frontiers\": " + std::to_string(d.frontiers) +
-                  ", \"reachable_frontiers\": " + std::to_string(d.reachable_frontiers) +
-                  ", \"tried_frontiers\": " + std::to_string(d.frontiers_tried) +
-                  (d.cut_off ? ", \"cut_off\": true" : "") +
-                  ", \"chosen\": " + std::to_string(d.chosen) + ", \"candidates\": [";
-  for (size_t i = 0; i < d.ranked.size(); ++i) {
-    const Candidate& c = d.ranked[i].candidate;
-    if (i) s += ", ";
-    s += "{\"type\": \"" + std::string(ToString(c.type)) + "\", \"target\": " + PoseJson(c.goal) +
-         ", \"cost_m\": " + Num(c.path_m) + ", \"score\": " + Num(c.score) + ", \"terms\": {";
-    for (size_t k = 0; k < c.terms.size(); ++k)
-      s += (k ? ", \"" : "\"") + c.terms[k].first + "\": " + Num(c.terms[k].second);
-    s += "}";
-    if (!d.ranked[i].usable()) s += ", \"rejected\": \"" + d.ranked[i].RejectionText() + "\"";
-    s += "}";
+  mapper::Json j;
+  j["decision"] = decisions_count_;
+  j["time_s"] = sim_->time();
+  j["previous_goal_ended"] = reason;
+  j["status"] = ToString(d.status);
+  j["robot"] = PoseJson(robot);
+  j["frontiers"] = d.frontiers;
+  j["reachable_frontiers"] = d.reachable_frontiers;
+  j["tried_frontiers"] = d.frontiers_tried;
+  if (d.cut_off) j["cut_off"] = true;
+  j["chosen"] = d.chosen;
+  mapper::Json& candidates = j["candidates"] = mapper::Json::array();
+  for (const RankedCandidate& rc : d.ranked) {
+    const Candidate& c = rc.candidate;
+    mapper::Json e;
+    e["type"] = ToString(c.type);
+    e["target"] = PoseJson(c.goal);
+    e["cost_m"] = c.path_m;
+    e["score"] = c.score;
+    mapper::Json& terms = e["terms"] = mapper::Json::object();
+    for (const auto& [name, value] : c.terms) terms[name] = value;
+    if (!rc.usable()) e["rejected"] = rc.RejectionText();
+    candidates.push_back(std::move(e));
   }
   double len = 0.0;
   for (size_t i = 1; i < d.path.size(); ++i) len += (d.path[i] - d.path[i - 1]).norm();
-  s += "], \"path_length_m\": " + Num(len) + "}\n";
-  decisions_ += s;
+  j["path_length_m"] = len;
+  decisions_ += mapper::WriteJson(j) + "\n";
 }
 
 std::vector<Pose2> ExplorationRun::BestPath() const {
@@ -624,31 +628,35 @@ void ExplorationRun::RecordLog(const std::vector<std::string>& header) {
 }
 
 bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
-  std::string s =
-      "{\"termination\": \"" + std::string(ToString(r.termination)) +
-      "\", \"coverage\": " + Num(r.coverage) + ", \"distance_m\": " + Num(r.distance_m) +
-      ", \"time_s\": " + Num(r.time_s) + ", \"decisions\": " + std::to_string(r.decisions) +
-      ", \"collisions\": " + std::to_string(r.collisions) +
-      ", \"escapes\": " + std::to_string(r.escapes) +
-      ", \"frontiers_left\": " + std::to_string(r.frontiers_left) +
-      ", \"frontiers_tried\": " + std::to_string(r.frontiers_tried) +
-      ", \"ate_rmse_m\": " + Num(r.ate_rmse_m) + ", \"map_accuracy\": " + Num(r.map_accuracy) +
-      ", \"map_entropy_bits\": " + Num(r.map_entropy_bits) +
-      ", \"map_entropy_bits_per_m2\": " + Num(r.map_entropy_bits_per_m2) +
-      ", \"trajectory_entropy_bits\": " + Num(r.trajectory_entropy_bits) +
-      ", \"joint_entropy_bits\": " + Num(r.joint_entropy_bits) +
-      ", \"gain_rank_correlation\": " + Num(r.gain_rank_correlation) +
-      ", \"gain_pairs\": " + std::to_string(r.gain_pairs) +
-      ", \"decision_time_p50_s\": " + Num(r.decision_time_p50_s) +
-      ", \"decision_time_p95_s\": " + Num(r.decision_time_p95_s) +
-      ", \"wall_s\": " + Num(r.wall_s) + ", \"strategy\": \"" + r.strategy +
-      "\", \"seed\": " + std::to_string(r.seed);
-  for (const auto& m : r.milestones) {
+  mapper::Json j;
+  j["termination"] = ToString(r.termination);
+  j["coverage"] = r.coverage;
+  j["distance_m"] = r.distance_m;
+  j["time_s"] = r.time_s;
+  j["decisions"] = r.decisions;
+  j["collisions"] = r.collisions;
+  j["escapes"] = r.escapes;
+  j["frontiers_left"] = r.frontiers_left;
+  j["frontiers_tried"] = r.frontiers_tried;
+  j["ate_rmse_m"] = r.ate_rmse_m;
+  j["map_accuracy"] = r.map_accuracy;
+  j["map_entropy_bits"] = r.map_entropy_bits;
+  j["map_entropy_bits_per_m2"] = r.map_entropy_bits_per_m2;
+  j["trajectory_entropy_bits"] = r.trajectory_entropy_bits;
+  j["joint_entropy_bits"] = r.joint_entropy_bits;
+  j["gain_rank_correlation"] = r.gain_rank_correlation;
+  j["gain_pairs"] = r.gain_pairs;
+  j["decision_time_p50_s"] = r.decision_time_p50_s;
+  j["decision_time_p95_s"] = r.decision_time_p95_s;
+  j["wall_s"] = r.wall_s;
+  j["strategy"] = r.strategy;
+  j["seed"] = r.seed;
+  for (const auto& m : r.milestones) {  // null: not reached
     const std::string pct = std::to_string(static_cast<int>(std::lround(m.coverage * 100)));
-    s += ", \"distance_to_" + pct + "_m\": " + (m.distance_m < 0 ? "null" : Num(m.distance_m)) +
-         ", \"time_to_" + pct + "_s\": " + (m.time_s < 0 ? "null" : Num(m.time_s));
+    j["distance_to_" + pct + "_m"] = m.distance_m < 0 ? mapper::Json() : mapper::Json(m.distance_m);
+    j["time_to_" + pct + "_s"] = m.time_s < 0 ? mapper::Json() : mapper::Json(m.time_s);
   }
-  s += "}\n";
+  const std::string s = mapper::WriteJson(j) + "\n";
   mapper::WriteFileAtomic(dir + "/summary.json", s);
   mapper::WriteFileAtomic(dir + "/entropy.csv", entropy_);
   mapper::WriteFileAtomic(dir + "/decisions.jsonl", decisions_);

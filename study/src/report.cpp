@@ -18,6 +18,7 @@
 
 #include "mapper/error.h"
 #include "mapper/gnuplot.h"
+#include "mapper/json.h"
 #include "mapper/map_io.h"
 #include "stats/statistics.h"
 
@@ -45,26 +46,15 @@ double ParseNumber(const std::string& s) {
   return *end == '\0' ? v : kNaN;
 }
 
-YAML::Node LoadJson(const fs::path& file) {
-  try {
-    YAML::Node n = YAML::LoadFile(file.string());
-    if (!n.IsMap()) throw InputError(file.string() + ": not a JSON object");
-    return n;
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                     ": malformed JSON: " + e.msg);
-  }
-}
-
-std::string Field(const YAML::Node& n, const fs::path& file, const std::string& key) {
-  if (!n[key] || !n[key].IsScalar())
+std::string Field(const mapper::Json& n, const fs::path& file, const std::string& key) {
+  if (!n.contains(key) || !(n[key].is_string() || n[key].is_number() || n[key].is_boolean()))
     throw InputError(file.string() + ": missing field '" + key + "'");
-  return n[key].Scalar();
+  return mapper::ScalarText(n[key]);
 }
 
 RunRecord ReadRun(const fs::path& dir) {
   const fs::path run_json = dir / "run.json", summary_json = dir / "summary.json";
-  const YAML::Node r = LoadJson(run_json);
+  const mapper::Json r = mapper::ReadJsonFile(run_json.string());
   RunRecord rec;
   rec.dir = dir.string();
   rec.id = Field(r, run_json, "id");
@@ -78,11 +68,12 @@ RunRecord ReadRun(const fs::path& dir) {
   rec.max_distance_m = ParseNumber(Field(r, run_json, "max_distance_m"));
   rec.max_time_s = ParseNumber(Field(r, run_json, "max_time_s"));
   rec.run_wall_s = ParseNumber(Field(r, run_json, "wall_s"));
-  if (r["sets"] && r["sets"].IsSequence())
-    for (const auto& s : r["sets"]) rec.sets += (rec.sets.empty() ? "" : " ") + s.Scalar();
-  const YAML::Node s = LoadJson(summary_json);
-  for (const auto& kv : s)
-    rec.summary.emplace_back(kv.first.Scalar(), kv.second.IsNull() ? "" : kv.second.Scalar());
+  if (r.contains("sets") && r["sets"].is_array())
+    for (const auto& s : r["sets"])
+      rec.sets += (rec.sets.empty() ? "" : " ") + mapper::ScalarText(s);
+  const mapper::Json s = mapper::ReadJsonFile(summary_json.string());
+  for (const auto& [key, value] : s.items())
+    rec.summary.emplace_back(key, mapper::ScalarText(value));
   return rec;
 }
 

@@ -12,16 +12,19 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <thread>
 
 #include "mapper/error.h"
+#include "mapper/json.h"
 #include "mapper/map_io.h"
 #include "mapper/output_dir.h"
 #include "mapper/text.h"
@@ -31,6 +34,7 @@ namespace {
 
 using mapper::InputError;
 namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Clock = std::chrono::steady_clock;
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -59,6 +63,31 @@ class StopSignals {
 
 std::string Num(double v) { return mapper::Significant(v, 15); }
 
+// run.json: one line, numbers with 15 significant digits (budgets and wall times as given).
+std::string WriteRunJson(const mapper::Json& j) {
+  return mapper::WriteJson(j, {/*indent=*/-1, /*digits=*/15}) + "\n";
+}
+
+mapper::Json RunJsonValue(const Study& study, const StudyRun& r, const RunOutcome& o,
+                          const std::string& machine, const std::string& version) {
+  mapper::Json j;
+  j["id"] = r.id;
+  j["study"] = study.name;
+  j["world"] = r.world;
+  j["label"] = r.label;
+  j["strategy"] = r.strategy;
+  j["seed"] = r.seed;
+  j["max_distance_m"] = r.max_distance_m;
+  j["max_time_s"] = r.max_time_s;
+  j["sets"] = r.sets;
+  j["exit_code"] = o.exit_code;
+  j["wall_s"] = o.wall_s;
+  j["machine"] = machine;
+  j["version"] = version;
+  j["fingerprint"] = RunFingerprint(r);
+  return j;
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -85,32 +114,37 @@ bool Finished(const fs::path& dir, const Study& study, const StudyRun& run) {
   // missing map.pgm): otherwise the run is done again.
   if (!mapper::VerifyOutputs(dir.string()).empty()) return false;
   try {
-    const YAML::Node n = YAML::LoadFile(json.string());
-    if (!n["fingerprint"]) return false;
-    if (n["fingerprint"].Scalar() == RunFingerprint(run)) return true;
-    if (!n["max_distance_m"] || !n["max_time_s"]) return false;
+    const mapper::Json n = mapper::ReadJsonFile(json.string());
+    const auto text = [&](const mapper::Json& o, const char* key) {
+      return o.contains(key) && o[key].is_string() ? o[key].get<std::string>() : std::string();
+    };
+    const auto number = [&](const mapper::Json& o, const char* key) {
+      return o.contains(key) && o[key].is_number() ? o[key].get<double>() : kNaN;
+    };
+    if (text(n, "fingerprint") == RunFingerprint(run)) return true;
     StudyRun old = run;
-    old.max_distance_m = n["max_distance_m"].as<double>();
-    old.max_time_s = n["max_time_s"].as<double>();
-    if (n["fingerprint"].Scalar() != RunFingerprint(old)) return false;
-    const YAML::Node s = YAML::LoadFile((dir / "summary.json").string());
-    if (!s["termination"] || !s["distance_m"] || !s["time_s"]) return false;
-    if (s["termination"].Scalar() == "budget" ||
-        !(s["distance_m"].as<double>() < run.max_distance_m) ||
-        !(s["time_s"].as<double>() < run.max_time_s))
+    old.max_distance_m = number(n, "max_distance_m");
+    old.max_time_s = number(n, "max_time_s");
+    if (!(std::isfinite(old.max_distance_m) && std::isfinite(old.max_time_s))) return false;
+    if (text(n, "fingerprint") != RunFingerprint(old)) return false;
+    const mapper::Json s = mapper::ReadJsonFile((dir / "summary.json").string());
+    if (text(s, "termination").empty() || text(s, "termination") == "budget" ||
+        !(number(s, "distance_m") < run.max_distance_m) || !(number(s, "time_s") < run.max_time_s))
       return false;
     RunOutcome o;
-    o.exit_code = n["exit_code"] ? n["exit_code"].as<int>() : 0;
-    o.wall_s = n["wall_s"] ? n["wall_s"].as<double>() : 0.0;
-    std::string text = RunJson(study, run, o, n["machine"] ? n["machine"].Scalar() : "",
-                               n["version"] ? n["version"].Scalar() : "");
-    const YAML::Node under = n["ran_under"] ? n["ran_under"] : n;  // the budget it ran under
-    text.insert(text.rfind('}'),
-                ", \"ran_under\": {\"max_distance_m\": " + under["max_distance_m"].Scalar() +
-                    ", \"max_time_s\": " + under["max_time_s"].Scalar() + "}");
-    mapper::WriteFileAtomic(json.string(), text);
+    o.exit_code = n.contains("exit_code") && n["exit_code"].is_number_integer()
+                      ? n["exit_code"].get<int>()
+                      : 0;
+    o.wall_s = std::isfinite(number(n, "wall_s")) ? number(n, "wall_s") : 0.0;
+    mapper::Json j = RunJsonValue(study, run, o, text(n, "machine"), text(n, "version"));
+    // The budget it ran under: the first one, when it was carried over before.
+    const mapper::Json& under =
+        n.contains("ran_under") && n["ran_under"].is_object() ? n["ran_under"] : n;
+    j["ran_under"] = {{"max_distance_m", number(under, "max_distance_m")},
+                      {"max_time_s", number(under, "max_time_s")}};
+    mapper::WriteFileAtomic(json.string(), WriteRunJson(j));
     return true;
-  } catch (const YAML::Exception&) {
+  } catch (const InputError&) {
     return false;
   }
 }
@@ -160,17 +194,7 @@ std::string RunFingerprint(const StudyRun& r) {
 
 std::string RunJson(const Study& study, const StudyRun& r, const RunOutcome& o,
                     const std::string& machine, const std::string& version) {
-  std::string sets = "[";
-  for (size_t i = 0; i < r.sets.size(); ++i) sets += (i ? ", " : "") + JsonString(r.sets[i]);
-  sets += "]";
-  return "{\"id\": " + JsonString(r.id) + ", \"study\": " + JsonString(study.name) +
-         ", \"world\": " + JsonString(r.world) + ", \"label\": " + JsonString(r.label) +
-         ", \"strategy\": " + JsonString(r.strategy) + ", \"seed\": " + std::to_string(r.seed) +
-         ", \"max_distance_m\": " + Num(r.max_distance_m) +
-         ", \"max_time_s\": " + Num(r.max_time_s) + ", \"sets\": " + sets +
-         ", \"exit_code\": " + std::to_string(o.exit_code) + ", \"wall_s\": " + Num(o.wall_s) +
-         ", \"machine\": " + JsonString(machine) + ", \"version\": " + JsonString(version) +
-         ", \"fingerprint\": " + JsonString(RunFingerprint(r)) + "}\n";
+  return WriteRunJson(RunJsonValue(study, r, o, machine, version));
 }
 
 std::string MachineDescription() {
