@@ -6,6 +6,7 @@ rbpf_embed_text(final_gp_cpp plots/final.gp rbpf::exploration kFinalPlotGp)
 add_library(rbpf_exploration
   src/entropy.cpp
   src/explorer.cpp
+  src/goal_supervisor.cpp
   src/frontier.cpp
   src/information_gain.cpp
   src/navigation.cpp

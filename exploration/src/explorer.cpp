@@ -54,16 +54,6 @@ double Percentile(const std::vector<double>& v, double q) {
 
 }  // namespace
 
-const char* ToString(Termination t) {
-  static constexpr const char* kNames[] = {"complete", "budget", "stuck", "no-reachable-goal",
-                                           "interrupted"};
-  return kNames[static_cast<int>(t)];
-}
-
-Termination TerminationOf(DecisionStatus s) {
-  return s == DecisionStatus::kComplete ? Termination::kComplete : Termination::kNoReachableGoal;
-}
-
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                                     const std::vector<std::string>& sets,
                                     std::string* merged_yaml) {
@@ -176,7 +166,7 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
 
 ExplorationRun::~ExplorationRun() = default;
 
-void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot) const {
+void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot, long number) const {
   const MapSnapshot& m = planner_->snapshot();
   if (m.width == 0) return;
   mapper::Canvas c(m.width, m.height, m.origin.x(), m.origin.y(), m.resolution);
@@ -201,14 +191,15 @@ void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot) const {
   if (const Candidate* b = d.best()) c.Dot(b->goal.x, b->goal.y, 3, {30, 80, 230});
   c.Dot(robot.x, robot.y, 3, {0, 170, 0});
   char name[32];
-  std::snprintf(name, sizeof name, "/decision_%04ld.png", decisions_count_);
+  std::snprintf(name, sizeof name, "/decision_%04ld.png", number);
   c.WritePng(frames_dir_ + name);
 }
 
-void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot) {
-  if (!frames_dir_.empty()) WriteFrame(d, robot);
+void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot,
+                                 long number) {
+  if (!frames_dir_.empty()) WriteFrame(d, robot, number);
   mapper::Json j;
-  j["decision"] = decisions_count_;
+  j["decision"] = number;
   j["time_s"] = sim_->time();
   j["previous_goal_ended"] = reason;
   j["status"] = ToString(d.status);
@@ -280,87 +271,35 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.seed = seed_;
   result.strategy = options_.strategy;
   result.milestones = {{0.90}, {0.95}, {0.99}};
-  Pose2 est_at_update, odom_at_update, est_now;
-  bool have_update = false, has_goal = false, need_decision = true, need_check = false;
-  bool collided = false;
-  Candidate current;
-  std::string end_reason = "start";
-  const double radius = wo.robot.radius_m;
-  // Free for the follower: a passable cell of the current costmap (clear of walls by the radius,
-  // half the safety margin and half a cell, as the paths are), or on
-  // the way out of the tight spot the goal was sent from: the path's first kExemptStart_m, or its
-  // first leg (to where the wavefront started, up to 1 m away) and kExemptBeyondLeg_m more.
-  constexpr double kExemptStart_m = 0.6, kExemptBeyondLeg_m = 0.2;
-  Eigen::Vector2d goal_start(0.0, 0.0);
-  Pose2 odom_at_send;  // where the current goal was sent from (odometry frame)
-  double exempt_m = kExemptStart_m;
-  // The costmap cell under (x, y), or -1 where there is no map to say (then anything goes).
-  auto cell_at = [&](double x, double y) -> long {
-    const Costmap& cm = planner_->costmap();
-    if (!cm.map || cm.map->width == 0) return -1;
-    const Eigen::Vector2i c = cm.map->CellOf({x, y});
-    return cm.map->Inside(c.x(), c.y()) ? static_cast<long>(cm.map->Index(c.x(), c.y())) : -1;
-  };
-  const std::function<bool(double, double)> free = [&](double x, double y) {
-    if ((Eigen::Vector2d(x, y) - goal_start).norm() < exempt_m) return true;
-    const long i = cell_at(x, y);
-    return i < 0 || planner_->costmap().level[static_cast<size_t>(i)] != 0;  // passable
-  };
-  // The arc a command would drive must not touch a mapped wall (clearance >= radius), on the way
-  // out of a tight spot too.
-  const std::function<bool(double, double)> arc_free = [&](double x, double y) {
-    const long i = cell_at(x, y);
-    return i < 0 || planner_->costmap().clearance_m[static_cast<size_t>(i)] >= radius;
-  };
   // Predicted map gain of each executed goal against the drop of the weighted map entropy
   // while it was pursued (from its decision to the next).
   double predicted = std::numeric_limits<double>::quiet_NaN(), entropy_at_send = 0.0;
-  auto close_goal = [&]() {
+  GoalSupervisor::Events events;
+  events.decision = [&](const Decision& d, const std::string& reason, const Pose2& robot,
+                        long number) { LogDecision(d, reason, robot, number); };
+  events.goal_sent = [&](const Candidate& c) {
+    predicted = c.predicted_map_gain_bits;
+    entropy_at_send = last_uncertainty_.map_bits;
+  };
+  events.goal_closed = [&]() {
     if (!std::isnan(predicted))
       gains_.push_back({predicted, entropy_at_send - last_uncertainty_.map_bits});
     predicted = std::numeric_limits<double>::quiet_NaN();
   };
-  auto send = [&](const Decision& d, const std::string& reason) {
-    close_goal();
-    LogDecision(d, reason, est_now);
-    predicted = d.best()->predicted_map_gain_bits;
-    entropy_at_send = last_uncertainty_.map_bits;
-    ++decisions_count_;
-    current = *d.best();
-    nav.SendGoal(current.goal, d.path);
-    has_goal = true;
-    collided = false;  // a contact before this goal is not this goal's failure
-    goal_start = est_now.translation();
-    odom_at_send = sim_->odometry();
-    exempt_m = d.path.size() > 1
-                   ? std::max(kExemptStart_m, (d.path[1] - d.path[0]).norm() + kExemptBeyondLeg_m)
-                   : kExemptStart_m;
-  };
-  // What the recent scans saw, for the follower's arcs: a map point goes to the odometry frame
-  // through the current estimate (the estimate's error cancels: the robot, the arc and the hits
-  // are all where odometry says relative to one another).
-  ScanObstacles obstacles;
-  Pose2 odom_T_map;
-  sim::ScanCheck scans;
-  scans.clearance = [&](double x, double y) {
-    return obstacles.Clearance(odom_T_map * Eigen::Vector2d(x, y));
-  };
-  ContactRecovery recovery(radius, wo.robot.max_turn_rate);
-  std::optional<mapper::LaserScan> last_scan;
-  const mapper::LaserScan* fresh_scan = nullptr;
-  // The goal of the last contact, if it was not yet the second contact on the way to it; goals
-  // within kSameGoal_m of each other are the same goal.
-  std::optional<Eigen::Vector2d> contact_goal;
-  constexpr double kSameGoal_m = 0.3;
-  // A goal that ends stuck having brought the robot less than this far starts an escape.
-  constexpr double kNoProgress_m = 0.25;
-  int failed_escapes = 0, no_goal_escapes = 0;
-  int retry_rounds = options_.retry_rounds;
-  // Every remaining frontier was tried while the robot stood where plans start, in this run of
-  // no-goal decisions (the escapes that follow may leave it in a pocket: that does not undo it).
-  bool tried_all_seen = false;
+  SupervisorOptions so;
+  so.hysteresis = options_.hysteresis;
+  so.ratio = options_.ratio;
+  so.retry_rounds = options_.retry_rounds;
+  so.robot_radius_m = wo.robot.radius_m;
+  so.max_turn_rate = wo.robot.max_turn_rate;
+  GoalSupervisor supervisor(*planner_, nav, so, std::move(events));
+
+  Pose2 est_at_update, odom_at_update, est_now;
+  bool have_update = false, collided = false;
   SensorModel sensor;  // the laser, from its first scan
-  OdometryTrail trail;
+  const auto robot_state = [&]() {
+    return RobotState{sim_->time(), sim_->odometry(), est_now, sim_->robot().velocity(), collided};
+  };
   while (true) {
     if (stop_ && stop_->load(std::memory_order_relaxed)) {
       result.termination = Termination::kInterrupted;
@@ -371,60 +310,17 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       result.termination = Termination::kBudget;
       break;
     }
-    sim::Twist cmd;
-    if (recovery.active()) {
-      cmd = recovery.Step(sim_->odometry(), fresh_scan, collided);
-      if (!recovery.active()) {
-        ++escapes_;
-        failed_escapes = recovery.succeeded() ? 0 : failed_escapes + 1;
-        if (failed_escapes >= 5) {
-          result.termination = Termination::kStuck;
-          break;
-        }
-        need_decision = true;
-      }
-    } else if (has_goal) {
-      odom_T_map = sim_->odometry() * est_now.inverse();
-      scans.velocity = sim_->robot().velocity();  // the base's measured velocity
-      cmd = nav.Step(est_now, sim_->time(), free, collided, arc_free, &scans);
-    }
-    if (has_goal && nav.status() != NavStatus::kActive) {
-      end_reason = ToString(nav.status());
-      // A contact ends the goal and starts an escape planned on the scan. It is not the goal's
-      // failure the first time (the pose estimate is off near walls); a second contact on the
-      // way to the same goal sets it aside.
-      // Closer to what the scans see than the follower allows, in every direction it could
-      // drive, is handled the same way, without the bump.
-      bool set_aside = nav.status() != NavStatus::kPreemptedByUs;
-      if ((collided || nav.too_close()) && nav.status() == NavStatus::kAbortedUnreachable) {
-        end_reason = collided ? "contact" : "too-close";
-        const bool again =
-            contact_goal && (current.goal.translation() - *contact_goal).norm() < kSameGoal_m;
-        if (again)
-          contact_goal.reset();
-        else
-          contact_goal = current.goal.translation();
-        set_aside = again;
-        if (last_scan) recovery.Start(*last_scan, sim_->odometry());
-      }
-      // Stuck without having got anywhere (the path leads into what the scans see, the follower
-      // turns away and back): the escape gets the robot out of the spot first, or the next goal
-      // would start there again.
-      if (nav.status() == NavStatus::kAbortedStuck && last_scan &&
-          (sim_->odometry().translation() - odom_at_send.translation()).norm() < kNoProgress_m)
-        recovery.Start(*last_scan, sim_->odometry());
-      // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
-      // cannot resolve from there is not chosen again until the map around it changes.
-      if (set_aside) planner_->SetAside(current.goal.translation(), end_reason);
-      has_goal = false;
-      need_decision = !recovery.active();
+    std::optional<Termination> end;
+    const sim::Twist cmd = supervisor.Control(robot_state(), &end);
+    if (end) {
+      result.termination = *end;
+      break;
     }
     const sim::StepOutput out = sim_->Step(cmd);
-    trail.Add(sim_->odometry().translation());
     if (log_ && out.odometry) log_->Odometry(*out.odometry);
     if (log_ && out.scan) log_->Scan(*out.scan);
     collided = out.collided;
-    fresh_scan = nullptr;
+    supervisor.Sensed(sim_->odometry(), out.scan ? &out.scan->scan : nullptr);
     if (out.scan) {
       if (sensor.angles_rad.empty()) {
         for (float a : out.scan->scan.angles_rad) sensor.angles_rad.push_back(a);
@@ -433,21 +329,18 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
                 ? std::min(out.scan->scan.max_range_m, slam_->options().max_usable_range_m)
                 : slam_->options().max_usable_range_m;
       }
-      last_scan = out.scan->scan;
-      obstacles.Add(out.scan->scan);
-      fresh_scan = &*last_scan;
       true_path_.push_back(out.scan->truth);
       if (slam_->AddScan(out.scan->scan)) {
         est_at_update = slam_->best().pose;
         odom_at_update = out.scan->scan.odom;
         have_update = true;
         RecordUpdate(*out.scan);
-        need_check = true;
+        supervisor.MapUpdated();
         if (progress) {
           const double f = std::max(sim_->time() / options_.max_time_s,
                                     sim_->robot().distance() / options_.max_distance_m);
           progress({last_coverage_, sim_->robot().distance(), sim_->time(), std::min(1.0, f),
-                    current.goal, has_goal});
+                    supervisor.goal().goal, supervisor.has_goal()});
         }
         for (auto& m : result.milestones)
           if (m.distance_m < 0.0 && last_coverage_ >= m.coverage) {
@@ -457,107 +350,20 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       }
     }
     if (have_update) est_now = est_at_update * mapper::Between(odom_at_update, sim_->odometry());
-    if (recovery.active()) continue;
-    if (!have_update || (!need_decision && !need_check)) continue;
-    // The costmap's obstacle layer: the last scans' endpoints, from the odometry frame to the
-    // map through the current estimate.
-    {
-      const Pose2 map_T_odom = est_now * sim_->odometry().inverse();
-      std::vector<Eigen::Vector2d> seen = obstacles.Points();
-      for (Eigen::Vector2d& p : seen) p = map_T_odom * p;
-      planner_->SetObstacles(std::move(seen));
-    }
-
-    if (need_decision) {
-      const FilterState filter{ViewOf(*slam_), sensor, &slam_->options()};
-      const Decision d = planner_->Decide(slam_->best().map, est_now, true, &filter);
-      decision_times_.push_back(d.seconds);
-      need_decision = need_check = false;
-      if (d.status == DecisionStatus::kGoal) {
-        send(d, end_reason);
-        no_goal_escapes = 0;
-        tried_all_seen = false;
-      } else if (d.status == DecisionStatus::kNoReachableGoal && no_goal_escapes < 3 && last_scan) {
-        tried_all_seen = tried_all_seen || d.placed;
-        // Nothing reachable from here (the robot may stand where the map has no room for it,
-        // or every goal failed from this spot): move on the scan, then ask again. Not placed
-        // (boxed in, cut off, no room on the map): back the way it came, along its track.
-        LogDecision(d, end_reason, est_now);
-        ++decisions_count_;
-        ++no_goal_escapes;
-        recovery.Start(*last_scan, sim_->odometry(),
-                       d.placed ? std::numeric_limits<double>::quiet_NaN()
-                                : trail.HeadingBack(sim_->odometry().translation(), 1.0));
-        end_reason = "no-reachable-goal";
-        if (!recovery.active()) {
-          result.termination = TerminationOf(d.status);
-          break;
-        }
-      } else {
-        LogDecision(d, end_reason, est_now);
-        // After the escapes, frontiers whose goals were all tried and set aside while the map
-        // around them stays unchanged are not reachable by this robot: exploration is complete
-        // (as explore_lite ends when only blacklisted frontiers remain; the summary counts them).
-        // The robot standing where no plan can start is not.
-        const bool tried_all =
-            d.status == DecisionStatus::kNoReachableGoal && (d.placed || tried_all_seen);
-        // Before that, the goals that failed get another chance from where the robot is now (a
-        // door that a path from the other side could not pass, a follower stuck on a corner).
-        if (tried_all && retry_rounds > 0 && planner_->ForgetFailures() > 0) {
-          --retry_rounds;
-          ++decisions_count_;
-          no_goal_escapes = 0;
-          tried_all_seen = false;
-          end_reason = "retry-failed-goals";
-          need_decision = true;
-          continue;
-        }
-        result.termination = tried_all ? Termination::kComplete : TerminationOf(d.status);
-        break;
-      }
-      continue;
-    }
-    // A check after a map update: is the goal's frontier still there, is there a clearly
-    // better goal?
-    need_check = false;
+    if (!have_update || !supervisor.Due()) continue;
     const FilterState filter{ViewOf(*slam_), sensor, &slam_->options()};
-    const Decision d = planner_->Decide(slam_->best().map, est_now, /*plan_path=*/false, &filter);
-    decision_times_.push_back(d.seconds);
-    // The current goal is kept while a frontier it serves remains: a ranked candidate whose
-    // frontier has a cell within reach of the goal.
-    const Candidate* kept = nullptr;
-    const double keep_reach = 1.0;
-    // A loop-closing or revisiting goal serves no frontier: it is kept until it ends, unless
-    // exploration itself is over.
-    if (current.frontier < 0 && !d.ranked.empty()) continue;
-    for (const auto& rc : d.ranked) {
-      if (!rc.usable() || rc.candidate.frontier < 0) continue;
-      const Frontier& f = planner_->frontiers()[static_cast<size_t>(rc.candidate.frontier)];
-      for (const auto& cell : f.cells)
-        if ((planner_->snapshot().Center(cell.x(), cell.y()) - current.goal.translation()).norm() <
-            keep_reach) {
-          kept = &rc.candidate;
-          break;
-        }
-      if (kept) break;
+    if (const auto e = supervisor.Decide(slam_->best().map, robot_state(), &filter)) {
+      result.termination = *e;
+      break;
     }
-    const Candidate* best = d.best();
-    std::string why;
-    if (!kept)
-      why = "goal-explored";
-    else if (planner_->strategy().preempts() && best && best != kept &&
-             best->score >
-                 kept->score + options_.hysteresis + options_.ratio * std::abs(kept->score))
-      why = "preempted-by-us";
-    if (why.empty()) continue;
-    nav.Cancel();
-    has_goal = false;
-    end_reason = why;
-    need_decision = true;
   }
-  close_goal();
+  supervisor.GoalEnded();
+  decisions_count_ = supervisor.decisions();
+  escapes_ = supervisor.escapes();
+  decision_times_ = supervisor.decision_seconds();
   if (progress) {
-    progress({last_coverage_, sim_->robot().distance(), sim_->time(), 1.0, current.goal, has_goal});
+    progress({last_coverage_, sim_->robot().distance(), sim_->time(), 1.0, supervisor.goal().goal,
+              supervisor.has_goal()});
   }
   // Final figures.
   const mapper::Particle& best = slam_->best();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "exploration/entropy.h"
+#include "exploration/goal_supervisor.h"
 #include "exploration/information_gain.h"
 #include "exploration/navigation.h"
 #include "exploration/planner.h"
@@ -64,16 +65,6 @@ struct CoverageMilestone {
   double coverage = 0.0;
   double distance_m = -1.0, time_s = -1.0;  // -1: not reached
 };
-
-// How a run ended: no reachable frontier of useful size left untried (complete), the distance or
-// time budget spent, no progress after repeated escapes (stuck), or the robot standing where no
-// plan can start after the escapes (no-reachable-goal), or stopped from outside (interrupted: the
-// stop flag, Ctrl-C in rbpf-explore).
-enum class Termination { kComplete, kBudget, kStuck, kNoReachableGoal, kInterrupted };
-// "complete", "budget", "stuck", "no-reachable-goal", "interrupted"
-const char* ToString(Termination t);
-// A decision without a goal as a run's end (kGoal is not an end).
-Termination TerminationOf(DecisionStatus s);
 
 struct ExplorationResult {
   Termination termination = Termination::kBudget;  // set when the run ends
@@ -138,8 +129,8 @@ class ExplorationRun {
   const std::string& entropy_csv() const { return entropy_; }
 
  private:
-  void LogDecision(const Decision& d, const std::string& reason, const Pose2& robot);
-  void WriteFrame(const Decision& d, const Pose2& robot) const;
+  void LogDecision(const Decision& d, const std::string& reason, const Pose2& robot, long number);
+  void WriteFrame(const Decision& d, const Pose2& robot, long number) const;
   void RecordUpdate(const sim::SimScan& scan);
   std::vector<Pose2> BestPath() const;  // the best particle's path, one pose per update
   // That path and the truth at the same updates: the last k of each, k the shorter's length.
