@@ -7,6 +7,7 @@ add_library(rbpf_exploration
   src/entropy.cpp
   src/explorer.cpp
   src/goal_supervisor.cpp
+  src/run_record.cpp
   src/frontier.cpp
   src/information_gain.cpp
   src/navigation.cpp

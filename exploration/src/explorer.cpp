@@ -12,7 +12,6 @@
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/gnuplot.h"
-#include "mapper/json.h"
 #include "mapper/map_io.h"
 #include "mapper/text.h"
 #include "mapper/yaml_config.h"
@@ -42,10 +41,6 @@ mapper::MapperOptions LoadExplorationMapperOptions(const std::string& config_pat
 }
 
 namespace {
-
-std::string Num(double v) { return mapper::JsonNumber(v); }
-
-mapper::Json PoseJson(const Pose2& p) { return mapper::Json::array({p.x, p.y, p.theta}); }
 
 // Decision-time percentiles: 0 when no decision was timed.
 double Percentile(const std::vector<double>& v, double q) {
@@ -159,9 +154,6 @@ ExplorationRun::ExplorationRun(const sim::World& world, const mapper::MapperOpti
                  static_cast<int>(std::floor(lo.y() / res))};
   region_.max = {static_cast<int>(std::ceil(hi.x() / res)) - 1,
                  static_cast<int>(std::ceil(hi.y() / res)) - 1};
-  entropy_ =
-      "time_s,distance_m,map_entropy_bits,coverage,ate_m,trajectory_entropy_bits,"
-      "joint_entropy_bits\n";
 }
 
 ExplorationRun::~ExplorationRun() = default;
@@ -198,34 +190,7 @@ void ExplorationRun::WriteFrame(const Decision& d, const Pose2& robot, long numb
 void ExplorationRun::LogDecision(const Decision& d, const std::string& reason, const Pose2& robot,
                                  long number) {
   if (!frames_dir_.empty()) WriteFrame(d, robot, number);
-  mapper::Json j;
-  j["decision"] = number;
-  j["time_s"] = sim_->time();
-  j["previous_goal_ended"] = reason;
-  j["status"] = ToString(d.status);
-  j["robot"] = PoseJson(robot);
-  j["frontiers"] = d.frontiers;
-  j["reachable_frontiers"] = d.reachable_frontiers;
-  j["tried_frontiers"] = d.frontiers_tried;
-  if (d.cut_off) j["cut_off"] = true;
-  j["chosen"] = d.chosen;
-  mapper::Json& candidates = j["candidates"] = mapper::Json::array();
-  for (const RankedCandidate& rc : d.ranked) {
-    const Candidate& c = rc.candidate;
-    mapper::Json e;
-    e["type"] = ToString(c.type);
-    e["target"] = PoseJson(c.goal);
-    e["cost_m"] = c.path_m;
-    e["score"] = c.score;
-    mapper::Json& terms = e["terms"] = mapper::Json::object();
-    for (const auto& [name, value] : c.terms) terms[name] = value;
-    if (!rc.usable()) e["rejected"] = rc.RejectionText();
-    candidates.push_back(std::move(e));
-  }
-  double len = 0.0;
-  for (size_t i = 1; i < d.path.size(); ++i) len += (d.path[i] - d.path[i - 1]).norm();
-  j["path_length_m"] = len;
-  decisions_ += mapper::WriteJson(j) + "\n";
+  record_.Decision(d, reason, robot, number, sim_->time());
 }
 
 std::vector<Pose2> ExplorationRun::BestPath() const {
@@ -256,10 +221,7 @@ void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   const PathFit fit = BestPathFit();
   const double ate = fit.ate_rmse_m;
   last_coverage_ = sim::Coverage(world_, reachable_, best.map, fit.world_T_map);
-  entropy_ += Num(sim_->time()) + "," + Num(sim_->robot().distance()) + "," +
-              Num(last_uncertainty_.map_bits) + "," + Num(last_coverage_) + "," + Num(ate) + "," +
-              Num(last_uncertainty_.trajectory_bits) + "," + Num(last_uncertainty_.joint_bits) +
-              "\n";
+  record_.Update(sim_->time(), sim_->robot().distance(), last_uncertainty_, last_coverage_, ate);
 }
 
 ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInfo&)>& progress) {
@@ -271,21 +233,13 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.seed = seed_;
   result.strategy = options_.strategy;
   result.milestones = {{0.90}, {0.95}, {0.99}};
-  // Predicted map gain of each executed goal against the drop of the weighted map entropy
-  // while it was pursued (from its decision to the next).
-  double predicted = std::numeric_limits<double>::quiet_NaN(), entropy_at_send = 0.0;
   GoalSupervisor::Events events;
   events.decision = [&](const Decision& d, const std::string& reason, const Pose2& robot,
                         long number) { LogDecision(d, reason, robot, number); };
   events.goal_sent = [&](const Candidate& c) {
-    predicted = c.predicted_map_gain_bits;
-    entropy_at_send = last_uncertainty_.map_bits;
+    record_.GoalSent(c.predicted_map_gain_bits, last_uncertainty_.map_bits);
   };
-  events.goal_closed = [&]() {
-    if (!std::isnan(predicted))
-      gains_.push_back({predicted, entropy_at_send - last_uncertainty_.map_bits});
-    predicted = std::numeric_limits<double>::quiet_NaN();
-  };
+  events.goal_closed = [&]() { record_.GoalClosed(last_uncertainty_.map_bits); };
   SupervisorOptions so;
   so.hysteresis = options_.hysteresis;
   so.ratio = options_.ratio;
@@ -384,8 +338,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       MapEntropyBitsPerM2(u.map_bits, region_, slam_->options().delta_m);
   result.trajectory_entropy_bits = u.trajectory_bits;
   result.joint_entropy_bits = u.joint_bits;
-  result.gain_pairs = gains_.size();
-  result.gain_rank_correlation = stats::SpearmanCorrelation(gains_);
+  result.gain_pairs = record_.gains().size();
+  result.gain_rank_correlation = stats::SpearmanCorrelation(record_.gains());
   result.decision_time_p50_s = Percentile(decision_times_, 0.5);
   result.decision_time_p95_s = Percentile(decision_times_, 0.95);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -434,58 +388,21 @@ void ExplorationRun::RecordLog(const std::vector<std::string>& header) {
 }
 
 bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) const {
-  mapper::Json j;
-  j["termination"] = ToString(r.termination);
-  j["coverage"] = r.coverage;
-  j["distance_m"] = r.distance_m;
-  j["time_s"] = r.time_s;
-  j["decisions"] = r.decisions;
-  j["collisions"] = r.collisions;
-  j["escapes"] = r.escapes;
-  j["frontiers_left"] = r.frontiers_left;
-  j["frontiers_tried"] = r.frontiers_tried;
-  j["ate_rmse_m"] = r.ate_rmse_m;
-  j["map_accuracy"] = r.map_accuracy;
-  j["map_entropy_bits"] = r.map_entropy_bits;
-  j["map_entropy_bits_per_m2"] = r.map_entropy_bits_per_m2;
-  j["trajectory_entropy_bits"] = r.trajectory_entropy_bits;
-  j["joint_entropy_bits"] = r.joint_entropy_bits;
-  j["gain_rank_correlation"] = r.gain_rank_correlation;
-  j["gain_pairs"] = r.gain_pairs;
-  j["decision_time_p50_s"] = r.decision_time_p50_s;
-  j["decision_time_p95_s"] = r.decision_time_p95_s;
-  j["wall_s"] = r.wall_s;
-  j["strategy"] = r.strategy;
-  j["seed"] = r.seed;
-  for (const auto& m : r.milestones) {  // null: not reached
-    const std::string pct = std::to_string(static_cast<int>(std::lround(m.coverage * 100)));
-    j["distance_to_" + pct + "_m"] = m.distance_m < 0 ? mapper::Json() : mapper::Json(m.distance_m);
-    j["time_to_" + pct + "_s"] = m.time_s < 0 ? mapper::Json() : mapper::Json(m.time_s);
-  }
-  const std::string s = mapper::WriteJson(j) + "\n";
-  mapper::WriteFileAtomic(dir + "/summary.json", s);
-  mapper::WriteFileAtomic(dir + "/entropy.csv", entropy_);
-  mapper::WriteFileAtomic(dir + "/decisions.jsonl", decisions_);
+  mapper::WriteFileAtomic(dir + "/summary.json", SummaryJson(r));
+  mapper::WriteFileAtomic(dir + "/entropy.csv", record_.entropy_csv());
+  mapper::WriteFileAtomic(dir + "/decisions.jsonl", record_.decisions_jsonl());
   // trajectory.tum: the best particle's path, one pose per mapper update, in the frame of its
   // map (map.yaml's); truth.tum: the true poses at the same updates, in the world's frame
   // (TUM: timestamp tx ty tz qx qy qz qw, docs/formats.md §2.2). `evo_ape tum truth.tum
   // trajectory.tum -a` aligns them as summary.json's ate_rmse_m does.
   {
     const PathPairs p = BestPathWithTruth();
-    std::string est_text = "# timestamp tx ty tz qx qy qz qw (best particle, map frame)\n";
-    std::string truth_text = "# timestamp tx ty tz qx qy qz qw (true pose, world frame)\n";
-    auto tum = [](double t, const Pose2& x) {
-      char line[200];
-      std::snprintf(line, sizeof line, "%.3f %.6f %.6f 0 0 0 %.9f %.9f\n", t, x.x, x.y,
-                    std::sin(0.5 * x.theta), std::cos(0.5 * x.theta));
-      return std::string(line);
-    };
-    for (size_t i = 0; i < p.times_s.size(); ++i) {
-      est_text += tum(p.times_s[i], p.estimate[i]);
-      truth_text += tum(p.times_s[i], p.truth[i]);
-    }
-    mapper::WriteFileAtomic(dir + "/trajectory.tum", est_text);
-    mapper::WriteFileAtomic(dir + "/truth.tum", truth_text);
+    mapper::WriteFileAtomic(dir + "/trajectory.tum",
+                            TumText("# timestamp tx ty tz qx qy qz qw (best particle, map frame)",
+                                    p.times_s, p.estimate));
+    mapper::WriteFileAtomic(
+        dir + "/truth.tum",
+        TumText("# timestamp tx ty tz qx qy qz qw (true pose, world frame)", p.times_s, p.truth));
   }
   if (log_) {
     mapper::WriteFileAtomic(dir + "/log.clf", log_->text());

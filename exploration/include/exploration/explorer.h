@@ -12,6 +12,7 @@
 #include "exploration/information_gain.h"
 #include "exploration/navigation.h"
 #include "exploration/planner.h"
+#include "exploration/run_record.h"
 #include "mapper/options.h"
 #include "mapper/rbpf.h"
 #include "sim/carmen_writer.h"
@@ -125,8 +126,8 @@ class ExplorationRun {
   bool Write(const std::string& dir, const ExplorationResult& result) const;
 
   const mapper::RbpfSlam& slam() const { return *slam_; }
-  const std::string& decisions_jsonl() const { return decisions_; }
-  const std::string& entropy_csv() const { return entropy_; }
+  const std::string& decisions_jsonl() const { return record_.decisions_jsonl(); }
+  const std::string& entropy_csv() const { return record_.entropy_csv(); }
 
  private:
   void LogDecision(const Decision& d, const std::string& reason, const Pose2& robot, long number);
@@ -155,7 +156,7 @@ class ExplorationRun {
   std::unique_ptr<ExplorationPlanner> planner_;
   sim::ReachableArea reachable_;
   mapper::CellBox region_;
-  std::string decisions_, entropy_;
+  RunRecord record_;
   std::vector<Pose2> truth_at_update_, true_path_;
   // Simulated time of each mapper update [s], one per entry of truth_at_update_.
   std::vector<double> update_times_;
@@ -163,7 +164,6 @@ class ExplorationRun {
   long decisions_count_ = 0;
   long escapes_ = 0;
   FilterUncertainty last_uncertainty_;
-  std::vector<std::pair<double, double>> gains_;  // (predicted, realized) map gain per goal
   std::string frames_dir_;
   const std::atomic<bool>* stop_ = nullptr;
   std::unique_ptr<sim::CarmenLogWriter> log_;
