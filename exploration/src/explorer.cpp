@@ -13,6 +13,7 @@
 #include "mapper/error.h"
 #include "mapper/gnuplot.h"
 #include "mapper/map_io.h"
+#include "mapper/settings.h"
 #include "mapper/text.h"
 #include "mapper/yaml_config.h"
 #include "stats/statistics.h"
@@ -49,6 +50,104 @@ double Percentile(const std::vector<double>& v, double q) {
 
 }  // namespace
 
+const mapper::SettingsTable<ExplorerOptions>& ExplorerSettings() {
+  // Every number within a range that keeps a decision's work and a run's length bounded
+  // (wide: 10x and more what any world or study of the project uses).
+  static const mapper::SettingsTable<ExplorerOptions> table = [] {
+    constexpr double kTiny = 1e-9;  // the lower bound of a setting that must be > 0
+    const auto radians = [](double deg) { return deg * M_PI / 180.0; };
+    mapper::SettingsTable<ExplorerOptions> t;
+    t.Text(
+        "strategy", [](auto& o) -> auto& { return o.strategy; },
+        [](const std::string& s) {
+          return FindStrategy(s) ? std::string()
+                                 : "unknown strategy '" + s + "' (" + StrategyNameList() + ")";
+        });
+    t.Number(
+        "maxDistance", kTiny, 1e6, [](auto& o) -> auto& { return o.max_distance_m; });
+    t.Number(
+        "maxTime", kTiny, 1e7, [](auto& o) -> auto& { return o.max_time_s; });
+    t.Number(
+        "frontier.minSize", 0.0, 100.0,
+        [](auto& o) -> auto& { return o.planner.frontier.min_size_m; });
+    t.Number(
+        "frontier.clusterGap", 0.0, 10.0,
+        [](auto& o) -> auto& { return o.planner.frontier.cluster_gap_m; });
+    t.Number(
+        "frontier.minUnknownArea", 0.0, 1e4,
+        [](auto& o) -> auto& { return o.planner.frontier.min_unknown_area_m2; });
+    t.Number(
+        "frontier.reachExtra", 0.0, 10.0,
+        [](auto& o) -> auto& { return o.planner.frontier.reach_extra_m; });
+    t.Number(
+        "planner.maxIterations", 1, 10000000,
+        [](auto& o) -> auto& { return o.planner.path.max_iterations; });
+    t.Number(
+        "planner.guideTube", 0.0, 1000.0,
+        [](auto& o) -> auto& { return o.planner.path.guide_tube_m; });
+    t.Number(
+        "planner.attempts", 1, 10000, [](auto& o) -> auto& { return o.planner.path_attempts; });
+    t.Number(
+        "planner.setAsideWindow", kTiny, 1000.0,
+        [](auto& o) -> auto& { return o.planner.set_aside_window_m; });
+    t.Number(
+        "safetyMargin", 0.0, 10.0, [](auto& o) -> auto& { return o.planner.safety_margin_m; });
+    t.Number(
+        "replan.hysteresis", 0.0, 1e6, [](auto& o) -> auto& { return o.hysteresis; });
+    t.Number(
+        "replan.ratio", 0.0, 1e3, [](auto& o) -> auto& { return o.ratio; });
+    t.Number(
+        "progressTimeout", kTiny, 1e6, [](auto& o) -> auto& { return o.progress_timeout_s; });
+    t.Number(
+        "viewMargin", 0.0, 180.0, [](auto& o) -> auto& { return o.view_margin_rad; }, +radians);
+    t.Number(
+        "retryFailed", 0, 1000, [](auto& o) -> auto& { return o.retry_rounds; });
+    t.Number(
+        "exploreLite.potentialScale", -1e6, 1e6,
+        [](auto& o) -> auto& { return o.explore_lite.potential_scale; });
+    t.Number(
+        "exploreLite.gainScale", -1e6, 1e6,
+        [](auto& o) -> auto& { return o.explore_lite.gain_scale; });
+    t.Number(
+        "exploreLite.progressTimeout", kTiny, 1e6,
+        [](auto& o) -> auto& { return o.explore_lite.progress_timeout_s; });
+    t.Number(
+        "ig.alpha", 0.0, 1e9, [](auto& o) -> auto& { return o.ig.alpha; });
+    t.Number(
+        "ig.beams", 1, 10000, [](auto& o) -> auto& { return o.ig.beams; });
+    t.Number(
+        "ig.pathStep", 0.01, 1000.0, [](auto& o) -> auto& { return o.ig.path_step_m; });
+    t.Number(
+        "ig.turnStep", 0.01, 2.0 * M_PI, [](auto& o) -> auto& { return o.ig.turn_step_rad; });
+    t.Number(
+        "ig.unknownFreePath", kTiny, 1000.0,
+        [](auto& o) -> auto& { return o.ig.unknown_free_path_m; });
+    t.Number(
+        "ig.particleMass", kTiny, 1.0, [](auto& o) -> auto& { return o.ig.particle_mass; });
+    t.Number(
+        "ig.maxParticles", 1, 10000, [](auto& o) -> auto& { return o.ig.max_particles; });
+    t.Number(
+        "ig.maxCandidates", 1, 10000, [](auto& o) -> auto& { return o.ig.max_candidates; });
+    t.Number(
+        "ig.budget", 0.0, 1e6, [](auto& o) -> auto& { return o.ig.budget_s; });
+    t.Number(
+        "ig.trajectorySteps", 1, 100000, [](auto& o) -> auto& { return o.ig.trajectory_steps; });
+    t.Number(
+        "ig.loopMin", 0.0, 1e6, [](auto& o) -> auto& { return o.ig.loop_min_m; });
+    t.Number(
+        "ig.loopRatio", kTiny, 1e3, [](auto& o) -> auto& { return o.ig.loop_ratio; });
+    t.Number(
+        "ig.maxLoopActions", 0, 10000, [](auto& o) -> auto& { return o.ig.max_loop_actions; });
+    t.Number(
+        "ig.maxRevisitActions", 0, 10000,
+        [](auto& o) -> auto& { return o.ig.max_revisit_actions; });
+    t.Number(
+        "ig.revisitSpacing", 0.01, 1e6, [](auto& o) -> auto& { return o.ig.revisit_spacing_m; });
+    return t;
+  }();
+  return table;
+}
+
 ExplorerOptions LoadExplorerOptions(const std::string& config_path,
                                     const std::vector<std::string>& sets,
                                     std::string* merged_yaml) {
@@ -57,50 +156,7 @@ ExplorerOptions LoadExplorerOptions(const std::string& config_path,
   if (!config_path.empty()) cfg.MergeFile(config_path);
   for (const auto& s : sets) cfg.Set(s);
   ExplorerOptions o;
-  o.strategy = cfg.GetString("strategy");
-  if (!FindStrategy(o.strategy))
-    throw InputError(cfg.Where("strategy") + ": unknown strategy '" + o.strategy + "' (" +
-                     StrategyNameList() + ")");
-  // Every number within a range that keeps a decision's work and a run's length bounded
-  // (wide: 10x and more what any world or study of the project uses).
-  const auto D = [&](const char* key, double lo, double hi) { return cfg.GetDouble(key, lo, hi); };
-  const auto I = [&](const char* key, long lo, long hi) { return cfg.GetInt(key, lo, hi); };
-  constexpr double kTiny = 1e-9;  // the lower bound of a setting that must be > 0
-  o.max_distance_m = D("maxDistance", kTiny, 1e6);
-  o.max_time_s = D("maxTime", kTiny, 1e7);
-  o.planner.frontier.min_size_m = D("frontier.minSize", 0.0, 100.0);
-  o.planner.frontier.cluster_gap_m = D("frontier.clusterGap", 0.0, 10.0);
-  o.planner.frontier.min_unknown_area_m2 = D("frontier.minUnknownArea", 0.0, 1e4);
-  o.planner.frontier.reach_extra_m = D("frontier.reachExtra", 0.0, 10.0);
-  o.planner.path.max_iterations = static_cast<unsigned>(I("planner.maxIterations", 1, 10000000));
-  o.planner.path.guide_tube_m = D("planner.guideTube", 0.0, 1000.0);
-  o.planner.path_attempts = I("planner.attempts", 1, 10000);
-  o.planner.set_aside_window_m = D("planner.setAsideWindow", kTiny, 1000.0);
-  o.planner.safety_margin_m = D("safetyMargin", 0.0, 10.0);
-  o.hysteresis = D("replan.hysteresis", 0.0, 1e6);
-  o.ratio = D("replan.ratio", 0.0, 1e3);
-  o.progress_timeout_s = D("progressTimeout", kTiny, 1e6);
-  o.view_margin_rad = D("viewMargin", 0.0, 180.0) * M_PI / 180.0;
-  o.retry_rounds = I("retryFailed", 0, 1000);
-  o.explore_lite.potential_scale = D("exploreLite.potentialScale", -1e6, 1e6);
-  o.explore_lite.gain_scale = D("exploreLite.gainScale", -1e6, 1e6);
-  o.explore_lite.progress_timeout_s = D("exploreLite.progressTimeout", kTiny, 1e6);
-  InformationGainOptions& ig = o.ig;
-  ig.alpha = D("ig.alpha", 0.0, 1e9);
-  ig.beams = I("ig.beams", 1, 10000);
-  ig.path_step_m = D("ig.pathStep", 0.01, 1000.0);
-  ig.turn_step_rad = D("ig.turnStep", 0.01, 2.0 * M_PI);
-  ig.unknown_free_path_m = D("ig.unknownFreePath", kTiny, 1000.0);
-  ig.particle_mass = D("ig.particleMass", kTiny, 1.0);
-  ig.max_particles = I("ig.maxParticles", 1, 10000);
-  ig.max_candidates = I("ig.maxCandidates", 1, 10000);
-  ig.budget_s = D("ig.budget", 0.0, 1e6);
-  ig.trajectory_steps = I("ig.trajectorySteps", 1, 100000);
-  ig.loop_min_m = D("ig.loopMin", 0.0, 1e6);
-  ig.loop_ratio = D("ig.loopRatio", kTiny, 1e3);
-  ig.max_loop_actions = I("ig.maxLoopActions", 0, 10000);
-  ig.max_revisit_actions = I("ig.maxRevisitActions", 0, 10000);
-  ig.revisit_spacing_m = D("ig.revisitSpacing", 0.01, 1e6);
+  ExplorerSettings().Load(cfg, &o);
   if (merged_yaml) *merged_yaml = cfg.Yaml();
   return o;
 }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "mapper/error.h"
+#include "mapper/settings.h"
 #include "mapper/text.h"
 
 namespace rbpf::mapper {
@@ -331,5 +332,29 @@ std::string StrictConfig::GetString(const std::string& path) const {
   return Descend(merged_, path).Scalar();
 }
 YAML::Node StrictConfig::GetNode(const std::string& path) const { return Descend(merged_, path); }
+
+}  // namespace rbpf::mapper
+
+namespace rbpf::mapper {
+namespace {
+
+void CollectLeafKeys(const YAML::Node& node, const std::string& prefix,
+                     std::vector<std::string>* keys) {
+  for (const auto& kv : node) {
+    const std::string key = prefix + kv.first.Scalar();
+    if (kv.second.IsMap())
+      CollectLeafKeys(kv.second, key + ".", keys);
+    else
+      keys->push_back(key);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> YamlLeafKeys(const YAML::Node& node) {
+  std::vector<std::string> keys;
+  if (node.IsMap()) CollectLeafKeys(node, "", &keys);
+  return keys;
+}
 
 }  // namespace rbpf::mapper

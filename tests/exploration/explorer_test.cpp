@@ -2,7 +2,9 @@
 #include "exploration/explorer.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <fstream>
@@ -81,46 +83,33 @@ TEST(Explorer, BadOptionsAreInputErrors) {
 }
 
 // The struct defaults of ExplorerOptions are exploration/config/default.yaml's: a robot's program
-// that fills the options itself gets what rbpf-explore loads.
+// that fills the options itself gets what rbpf-explore loads. The settings table declares every
+// key of the file, and only those.
 TEST(Explorer, StructDefaultsAreTheYamlDefaults) {
-  const ExplorerOptions y = LoadExplorerOptions("", {});
-  const ExplorerOptions s;
-  EXPECT_EQ(y.strategy, s.strategy);
-  EXPECT_DOUBLE_EQ(y.max_distance_m, s.max_distance_m);
-  EXPECT_DOUBLE_EQ(y.max_time_s, s.max_time_s);
-  EXPECT_DOUBLE_EQ(y.planner.frontier.min_size_m, s.planner.frontier.min_size_m);
-  EXPECT_DOUBLE_EQ(y.planner.frontier.cluster_gap_m, s.planner.frontier.cluster_gap_m);
-  EXPECT_DOUBLE_EQ(y.planner.frontier.min_unknown_area_m2, s.planner.frontier.min_unknown_area_m2);
-  EXPECT_DOUBLE_EQ(y.planner.frontier.reach_extra_m, s.planner.frontier.reach_extra_m);
-  EXPECT_EQ(y.planner.path.max_iterations, s.planner.path.max_iterations);
-  EXPECT_DOUBLE_EQ(y.planner.path.guide_tube_m, s.planner.path.guide_tube_m);
-  EXPECT_EQ(y.planner.path_attempts, s.planner.path_attempts);
-  EXPECT_DOUBLE_EQ(y.planner.set_aside_window_m, s.planner.set_aside_window_m);
-  EXPECT_DOUBLE_EQ(y.planner.safety_margin_m, s.planner.safety_margin_m);
-  EXPECT_DOUBLE_EQ(y.hysteresis, s.hysteresis);
-  EXPECT_DOUBLE_EQ(y.ratio, s.ratio);
-  EXPECT_DOUBLE_EQ(y.progress_timeout_s, s.progress_timeout_s);
-  EXPECT_DOUBLE_EQ(y.view_margin_rad, s.view_margin_rad);
-  EXPECT_EQ(y.retry_rounds, s.retry_rounds);
-  EXPECT_DOUBLE_EQ(y.explore_lite.potential_scale, s.explore_lite.potential_scale);
-  EXPECT_DOUBLE_EQ(y.explore_lite.gain_scale, s.explore_lite.gain_scale);
-  EXPECT_DOUBLE_EQ(y.explore_lite.progress_timeout_s, s.explore_lite.progress_timeout_s);
-  const InformationGainOptions &yi = y.ig, &si = s.ig;
-  EXPECT_DOUBLE_EQ(yi.alpha, si.alpha);
-  EXPECT_EQ(yi.beams, si.beams);
-  EXPECT_DOUBLE_EQ(yi.path_step_m, si.path_step_m);
-  EXPECT_DOUBLE_EQ(yi.turn_step_rad, si.turn_step_rad);
-  EXPECT_DOUBLE_EQ(yi.unknown_free_path_m, si.unknown_free_path_m);
-  EXPECT_DOUBLE_EQ(yi.particle_mass, si.particle_mass);
-  EXPECT_EQ(yi.max_particles, si.max_particles);
-  EXPECT_EQ(yi.max_candidates, si.max_candidates);
-  EXPECT_DOUBLE_EQ(yi.budget_s, si.budget_s);
-  EXPECT_EQ(yi.trajectory_steps, si.trajectory_steps);
-  EXPECT_DOUBLE_EQ(yi.loop_min_m, si.loop_min_m);
-  EXPECT_DOUBLE_EQ(yi.loop_ratio, si.loop_ratio);
-  EXPECT_EQ(yi.max_loop_actions, si.max_loop_actions);
-  EXPECT_EQ(yi.max_revisit_actions, si.max_revisit_actions);
-  EXPECT_DOUBLE_EQ(yi.revisit_spacing_m, si.revisit_spacing_m);
+  const mapper::SettingsTable<ExplorerOptions>& table = ExplorerSettings();
+  const std::vector<std::string> differ =
+      table.Differences(LoadExplorerOptions("", {}), ExplorerOptions{});
+  EXPECT_TRUE(differ.empty()) << ::testing::PrintToString(differ);
+  std::vector<std::string> declared = table.Keys(),
+                           in_yaml = mapper::YamlLeafKeys(YAML::Load(DefaultExplorerYaml()));
+  std::sort(declared.begin(), declared.end());
+  std::sort(in_yaml.begin(), in_yaml.end());
+  EXPECT_EQ(declared, in_yaml);
+}
+
+// A struct filled by a program is checked against the same ranges as the file's values.
+TEST(Explorer, CheckNamesTheFirstSettingOutOfRange) {
+  ExplorerOptions o;
+  EXPECT_EQ(ExplorerSettings().Check(o), "");
+  o.ig.beams = 0;
+  EXPECT_EQ(ExplorerSettings().Check(o), "ig.beams: 0 is outside [1, 10000]");
+  o = ExplorerOptions{};
+  o.view_margin_rad = M_PI;  // 180 degrees: the bound
+  EXPECT_EQ(ExplorerSettings().Check(o), "");
+  o.strategy = "magic";
+  EXPECT_NE(ExplorerSettings().Check(o).find("strategy: unknown strategy 'magic'"),
+            std::string::npos);
+  EXPECT_EQ(ExplorerSettings().Range("maxDistance"), "[1e-09, 1e+06]");
 }
 
 // A run whose stop flag is set ends `interrupted` at once, and its outputs can still be written.

@@ -15,6 +15,7 @@
 #include "exploration/run_record.h"
 #include "mapper/options.h"
 #include "mapper/rbpf.h"
+#include "mapper/settings.h"
 #include "sim/carmen_writer.h"
 #include "sim/metrics.h"
 #include "sim/simulator.h"
@@ -41,6 +42,9 @@ struct ExplorerOptions {
 };
 
 const std::string& DefaultExplorerYaml();
+// Every key of DefaultExplorerYaml() with its range and its member of ExplorerOptions: loads
+// the options, and checks a struct a program filled itself (Check: "" when valid).
+const mapper::SettingsTable<ExplorerOptions>& ExplorerSettings();
 
 // The mapper's options for exploration: mapper/config/default.yaml, then the exploration profile
 // exploration/config/mapper.yaml, then `config_path` (if not empty), then `sets`.

@@ -21,11 +21,11 @@ class GridRay {
         sj_(dy > 0 ? 1 : -1),
         dtx_(dx != 0.0 ? std::abs(1.0 / dx) : kInf),
         dty_(dy != 0.0 ? std::abs(1.0 / dy) : kInf),
-        tx_(dx > 0   ? (i_ + 1 - ox) / dx
-            : dx < 0 ? (ox - i_) / -dx
+        tx_(dx > 0   ? (i_ + 1 - ox) * dtx_
+            : dx < 0 ? (ox - i_) * dtx_
                      : kInf),
-        ty_(dy > 0   ? (j_ + 1 - oy) / dy
-            : dy < 0 ? (oy - j_) / -dy
+        ty_(dy > 0   ? (j_ + 1 - oy) * dty_
+            : dy < 0 ? (oy - j_) * dty_
                      : kInf) {}
 
   // The cell the ray is in.
