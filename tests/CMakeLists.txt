@@ -70,7 +70,7 @@ rbpf_app_test(apps.eval_missing_file 2 "none.relations: cannot open file"
   $<TARGET_FILE:rbpf-eval> --relations ${bin}/none.relations --trajectory ${bin}/none.txt)
 rbpf_app_test(apps.sim_missing_world 2 "nowhere.yaml: cannot open world file"
   $<TARGET_FILE:rbpf-sim> --world ${bin}/nowhere.yaml --route ${worlds}/tiny/route.yaml --out ${bin}/sim0)
-rbpf_app_test(apps.sim_bad_set 2 "key 'laser.noise' must be >= 0"
+rbpf_app_test(apps.sim_bad_set 2 "key 'laser.noise' must be in \\[0, 10\\]"
   $<TARGET_FILE:rbpf-sim> --world ${worlds}/tiny/world.yaml --route ${worlds}/tiny/route.yaml
   --set laser.noise=-1 --out ${bin}/sim1)
 rbpf_app_test(apps.sim_bad_seed 2 "--seed x: must be an integer in \\[0, 9223372036854775807\\]"

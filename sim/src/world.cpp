@@ -7,6 +7,7 @@
 #include "mapper/distance_transform.h"
 #include "mapper/error.h"
 #include "mapper/grid_ray.h"
+#include "mapper/settings.h"
 #include "mapper/text.h"
 #include "mapper/yaml_config.h"
 
@@ -45,90 +46,124 @@ std::string Dirname(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
-class Checker {
- public:
-  explicit Checker(const StrictConfig& cfg) : cfg_(cfg) {}
-  double Double(const std::string& key, double lo, double hi, const char* what) const {
-    const double v = cfg_.GetDouble(key);
-    if (!(v >= lo && v <= hi)) throw InputError(cfg_.Where(key) + " " + what);
-    return v;
-  }
-  double Positive(const std::string& key, double hi = 1e6) const {
-    const double v = cfg_.GetDouble(key);
-    if (!(v > 0.0 && v <= hi))
-      throw InputError(cfg_.Where(key) + " must be > 0 and <= " + Fmt(hi) + ", got " + Fmt(v));
-    return v;
-  }
-  double NonNegative(const std::string& key, double hi = 1e6) const {
-    const double v = cfg_.GetDouble(key);
-    if (!(v >= 0.0 && v <= hi))
-      throw InputError(cfg_.Where(key) + " must be >= 0 and <= " + Fmt(hi) + ", got " + Fmt(v));
-    return v;
-  }
-  static std::string Fmt(double v) { return mapper::Significant(v); }
-
- private:
-  const StrictConfig& cfg_;
-};
+std::string Fmt(double v) { return mapper::Significant(v); }
 
 }  // namespace
+
+const mapper::SettingsTable<WorldOptions>& WorldSettings() {
+  using Table = mapper::SettingsTable<WorldOptions>;
+  static const Table table = [] {
+    const auto radians = [](double deg) { return deg * M_PI / 180.0; };
+    Table t;
+    // The map's path is resolved against the world file's folder, and the landmarks are a
+    // list: LoadWorldOptions reads both.
+    t.Custom(
+        "map", [](const mapper::StrictConfig&, WorldOptions&) {},
+        [](const WorldOptions& a, const WorldOptions& b) { return a.map_yaml == b.map_yaml; });
+    t.Choice(
+        "unknown", [](auto& o) -> auto& { return o.unknown_is_occupied; },
+        std::vector<std::pair<std::string, bool>>{{"occupied", true}, {"free", false}});
+    t.Number(
+        "occupiedThreshold", 1, 100, [](auto& o) -> auto& { return o.occupied_threshold; });
+    t.Seed(
+        "seed", [](auto& o) -> auto& { return o.seed; });
+    t.Number(
+        "start.x", -1e6, 1e6, [](auto& o) -> auto& { return o.start.x; });
+    t.Number(
+        "start.y", -1e6, 1e6, [](auto& o) -> auto& { return o.start.y; });
+    t.Custom(
+        "start.theta",
+        [](const mapper::StrictConfig& cfg, WorldOptions& o) {
+          o.start.theta = mapper::NormalizeAngle(cfg.GetDouble("start.theta", -1e6, 1e6));
+        },
+        [](const WorldOptions& a, const WorldOptions& b) {
+          return a.start.theta == b.start.theta;
+        });
+    t.Positive(
+        "robot.radius", 10.0, [](auto& o) -> auto& { return o.robot.radius_m; });
+    t.Positive(
+        "robot.maxSpeed", 20.0, [](auto& o) -> auto& { return o.robot.max_speed; });
+    t.Positive(
+        "robot.maxTurnRate", 20.0, [](auto& o) -> auto& { return o.robot.max_turn_rate; });
+    t.Positive(
+        "robot.maxAccel", 100.0, [](auto& o) -> auto& { return o.robot.max_accel; });
+    t.Positive(
+        "robot.maxTurnAccel", 100.0, [](auto& o) -> auto& { return o.robot.max_turn_accel; });
+    t.Number(
+        "laser.beams", 1, 100000, [](auto& o) -> auto& { return o.laser.beams; });
+    t.Number(
+        "laser.fov", 0.0, 360.0, [](auto& o) -> auto& { return o.laser.fov_rad; }, +radians,
+        Table::Low::kOpen);
+    t.Positive(
+        "laser.maxRange", 1000.0, [](auto& o) -> auto& { return o.laser.max_range_m; });
+    t.Number(
+        "laser.noise", 0.0, 10.0, [](auto& o) -> auto& { return o.laser.noise_m; });
+    t.Number(
+        "laser.dropProbability", 0.0, 1.0,
+        [](auto& o) -> auto& { return o.laser.drop_probability; });
+    t.Positive(
+        "laser.rate", 1000.0, [](auto& o) -> auto& { return o.laser.rate_hz; });
+    t.Number(
+        "laser.offsetX", -5.0, 5.0, [](auto& o) -> auto& { return o.laser.offset_x_m; });
+    t.Number(
+        "odometry.alpha1", 0.0, 10.0, [](auto& o) -> auto& { return o.odometry.alpha1; });
+    t.Number(
+        "odometry.alpha2", 0.0, 10.0, [](auto& o) -> auto& { return o.odometry.alpha2; });
+    t.Number(
+        "odometry.alpha3", 0.0, 10.0, [](auto& o) -> auto& { return o.odometry.alpha3; });
+    t.Number(
+        "odometry.alpha4", 0.0, 10.0, [](auto& o) -> auto& { return o.odometry.alpha4; });
+    t.Positive(
+        "odometry.rate", 1000.0, [](auto& o) -> auto& { return o.odometry.rate_hz; });
+    t.Number(
+        "odometry.scaleError", -0.5, 0.5, [](auto& o) -> auto& { return o.odometry.scale_error; });
+    t.Number(
+        "odometry.headingDrift", -1.0, 1.0,
+        [](auto& o) -> auto& { return o.odometry.heading_drift_rad_per_m; });
+    t.Positive(
+        "follower.lookahead", 100.0, [](auto& o) -> auto& { return o.follower.lookahead_m; });
+    t.Positive(
+        "follower.goalTolerance", 100.0,
+        [](auto& o) -> auto& { return o.follower.goal_tolerance_m; });
+    t.Number(
+        "follower.turnInPlace", 0.0, M_PI,
+        [](auto& o) -> auto& { return o.follower.turn_in_place_rad; });
+    t.Positive(
+        "follower.stuckTime", 1e5, [](auto& o) -> auto& { return o.follower.stuck_time_s; });
+    t.Positive(
+        "follower.stuckProgress", 100.0,
+        [](auto& o) -> auto& { return o.follower.stuck_progress_m; });
+    t.Number(
+        "follower.blockedLookahead", 0.0, 100.0,
+        [](auto& o) -> auto& { return o.follower.blocked_lookahead_m; });
+    t.Number(
+        "follower.arcCheck", 0.0, 100.0, [](auto& o) -> auto& { return o.follower.arc_check_s; });
+    t.Number(
+        "follower.scanClearance", 0.0, 10.0,
+        [](auto& o) -> auto& { return o.follower.scan_clearance_m; });
+    t.Custom(
+        "landmarks", [](const mapper::StrictConfig&, WorldOptions&) {},
+        [](const WorldOptions& a, const WorldOptions& b) {
+          return a.landmarks.size() == b.landmarks.size();
+        });
+    t.Number(
+        "step", 1e-4, 0.1, [](auto& o) -> auto& { return o.step_s; });
+    return t;
+  }();
+  return table;
+}
 
 WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<std::string>& sets,
                               std::string* merged_yaml) {
   StrictConfig cfg(DefaultWorldYaml(), "sim/config/world_default.yaml");
   cfg.MergeFile(world_path, "world file");
   for (const auto& s : sets) cfg.Set(s);
-  const Checker c(cfg);
 
   WorldOptions o;
   const std::string map = cfg.GetString("map");
   if (map.empty()) throw InputError(world_path + ": missing key 'map' (the map_server YAML)");
   o.map_yaml = map[0] == '/' ? map : Dirname(world_path) + "/" + map;
-  const std::string unknown = cfg.GetString("unknown");
-  if (unknown != "occupied" && unknown != "free")
-    throw InputError(cfg.Where("unknown") + " must be 'occupied' or 'free', got '" + unknown + "'");
-  o.unknown_is_occupied = unknown == "occupied";
-  o.occupied_threshold = cfg.GetInt("occupiedThreshold");
-  if (o.occupied_threshold < 1 || o.occupied_threshold > 100)
-    throw InputError(cfg.Where("occupiedThreshold") + " must be in [1, 100]");
-  o.seed = cfg.GetSeed("seed");
-  o.start = {cfg.GetDouble("start.x", -1e6, 1e6), cfg.GetDouble("start.y", -1e6, 1e6),
-             mapper::NormalizeAngle(cfg.GetDouble("start.theta", -1e6, 1e6))};
-
-  o.robot.radius_m = c.Positive("robot.radius", 10.0);
-  o.robot.max_speed = c.Positive("robot.maxSpeed", 20.0);
-  o.robot.max_turn_rate = c.Positive("robot.maxTurnRate", 20.0);
-  o.robot.max_accel = c.Positive("robot.maxAccel", 100.0);
-  o.robot.max_turn_accel = c.Positive("robot.maxTurnAccel", 100.0);
-
-  o.laser.beams = cfg.GetInt("laser.beams");
-  if (o.laser.beams < 1 || o.laser.beams > 100000)
-    throw InputError(cfg.Where("laser.beams") + " must be in [1, 100000]");
-  o.laser.fov_rad = c.Double("laser.fov", 0.0, 360.0, "must be in (0, 360] deg") * M_PI / 180.0;
-  if (o.laser.fov_rad <= 0.0) throw InputError(cfg.Where("laser.fov") + " must be > 0");
-  o.laser.max_range_m = c.Positive("laser.maxRange", 1000.0);
-  o.laser.noise_m = c.NonNegative("laser.noise", 10.0);
-  o.laser.drop_probability = c.Double("laser.dropProbability", 0.0, 1.0, "must be in [0, 1]");
-  o.laser.rate_hz = c.Positive("laser.rate", 1000.0);
-  o.laser.offset_x_m = c.Double("laser.offsetX", -5.0, 5.0, "must be in [-5, 5] m");
-
-  o.odometry.alpha1 = c.NonNegative("odometry.alpha1", 10.0);
-  o.odometry.alpha2 = c.NonNegative("odometry.alpha2", 10.0);
-  o.odometry.alpha3 = c.NonNegative("odometry.alpha3", 10.0);
-  o.odometry.alpha4 = c.NonNegative("odometry.alpha4", 10.0);
-  o.odometry.rate_hz = c.Positive("odometry.rate", 1000.0);
-  o.odometry.scale_error = c.Double("odometry.scaleError", -0.5, 0.5, "must be in [-0.5, 0.5]");
-  o.odometry.heading_drift_rad_per_m =
-      c.Double("odometry.headingDrift", -1.0, 1.0, "must be in [-1, 1] rad/m");
-
-  o.follower.lookahead_m = c.Positive("follower.lookahead", 100.0);
-  o.follower.goal_tolerance_m = c.Positive("follower.goalTolerance", 100.0);
-  o.follower.turn_in_place_rad = c.Double("follower.turnInPlace", 0.0, M_PI, "must be in [0, pi]");
-  o.follower.stuck_time_s = c.Positive("follower.stuckTime", 1e5);
-  o.follower.stuck_progress_m = c.Positive("follower.stuckProgress", 100.0);
-  o.follower.blocked_lookahead_m = c.NonNegative("follower.blockedLookahead", 100.0);
-  o.follower.arc_check_s = c.NonNegative("follower.arcCheck", 100.0);
-  o.follower.scan_clearance_m = c.NonNegative("follower.scanClearance", 10.0);
+  WorldSettings().Load(cfg, &o);
 
   const YAML::Node lm = cfg.GetNode("landmarks");
   for (const auto& item : lm) {
@@ -162,7 +197,6 @@ WorldOptions LoadWorldOptions(const std::string& world_path, const std::vector<s
       throw InputError(where + ": landmark radius must be in (0, 100) m");
     o.landmarks.push_back(l);
   }
-  o.step_s = c.Double("step", 1e-4, 0.1, "must be in [0.0001, 0.1] s");
   if (1.0 / o.laser.rate_hz < o.step_s || 1.0 / o.odometry.rate_hz < o.step_s)
     throw InputError(cfg.Where("step") + " must be at most the laser and odometry periods");
   if (merged_yaml) *merged_yaml = cfg.Yaml();
@@ -285,11 +319,11 @@ World LoadWorld(const std::string& world_path, const std::vector<std::string>& s
   const Pose2& s = world.options().start;
   const Eigen::Vector2i cell = world.CellOf(s.x, s.y);
   if (!world.map().Inside(cell.x(), cell.y()))
-    throw InputError(world_path + ": key 'start' (" + Checker::Fmt(s.x) + ", " + Checker::Fmt(s.y) +
+    throw InputError(world_path + ": key 'start' (" + Fmt(s.x) + ", " + Fmt(s.y) +
                      ") is outside the map " + world.options().map_yaml);
   if (world.DiscCollides(s.x, s.y, world.options().robot.radius_m))
-    throw InputError(world_path + ": key 'start' (" + Checker::Fmt(s.x) + ", " + Checker::Fmt(s.y) +
-                     ") puts the robot (radius " + Checker::Fmt(world.options().robot.radius_m) +
+    throw InputError(world_path + ": key 'start' (" + Fmt(s.x) + ", " + Fmt(s.y) +
+                     ") puts the robot (radius " + Fmt(world.options().robot.radius_m) +
                      " m) inside an obstacle");
   return world;
 }

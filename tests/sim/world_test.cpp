@@ -1,7 +1,9 @@
 #include "sim/world.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -111,8 +113,8 @@ TEST(World, BadWorldFilesNameTheFileAndKey) {
   WriteText(f, "map: map.yaml\nstart: {x: 3, y: 3, theta: 0}\n");
   EXPECT_NO_THROW(LoadWorld(f, {}));
   ExpectWorldError(f, {"laser.noise=-0.1"},
-                   "--set laser.noise=-0.1: key 'laser.noise' must be >= 0");
-  ExpectWorldError(f, {"odometry.alpha3=-1"}, "key 'odometry.alpha3' must be >= 0");
+                   "--set laser.noise=-0.1: key 'laser.noise' must be in [0, 10]");
+  ExpectWorldError(f, {"odometry.alpha3=-1"}, "key 'odometry.alpha3' must be in [0, 10]");
   ExpectWorldError(f, {"robot.radius=x"}, "must be a finite number");
   ExpectWorldError(f, {"start.x=0.5"}, "key 'start' (0.5, 3) puts the robot");
   ExpectWorldError(f, {"start.x=50"}, "is outside the map");
@@ -148,41 +150,21 @@ TEST(World, SetOverridesAnyKeyIncludingLists) {
 // The struct defaults of WorldOptions are sim/config/world_default.yaml's: a program that fills
 // the options itself gets the world a file without those keys gives.
 TEST(World, StructDefaultsAreTheYamlDefaults) {
+  // tiny sets its map, start pose and seed (1, the default); every other key is the file's.
   const WorldOptions y =
       LoadWorldOptions(std::string(RBPF_SOURCE_DIR) + "/worlds/tiny/world.yaml", {});
-  const WorldOptions s;
-  EXPECT_EQ(y.unknown_is_occupied, s.unknown_is_occupied);
-  EXPECT_EQ(y.occupied_threshold, s.occupied_threshold);
-  EXPECT_EQ(y.seed, s.seed);  // tiny sets 1, the default
-  EXPECT_DOUBLE_EQ(y.robot.radius_m, s.robot.radius_m);
-  EXPECT_DOUBLE_EQ(y.robot.max_speed, s.robot.max_speed);
-  EXPECT_DOUBLE_EQ(y.robot.max_turn_rate, s.robot.max_turn_rate);
-  EXPECT_DOUBLE_EQ(y.robot.max_accel, s.robot.max_accel);
-  EXPECT_DOUBLE_EQ(y.robot.max_turn_accel, s.robot.max_turn_accel);
-  EXPECT_EQ(y.laser.beams, s.laser.beams);
-  EXPECT_DOUBLE_EQ(y.laser.fov_rad, s.laser.fov_rad);
-  EXPECT_DOUBLE_EQ(y.laser.max_range_m, s.laser.max_range_m);
-  EXPECT_DOUBLE_EQ(y.laser.noise_m, s.laser.noise_m);
-  EXPECT_DOUBLE_EQ(y.laser.drop_probability, s.laser.drop_probability);
-  EXPECT_DOUBLE_EQ(y.laser.rate_hz, s.laser.rate_hz);
-  EXPECT_DOUBLE_EQ(y.laser.offset_x_m, s.laser.offset_x_m);
-  EXPECT_DOUBLE_EQ(y.odometry.alpha1, s.odometry.alpha1);
-  EXPECT_DOUBLE_EQ(y.odometry.alpha2, s.odometry.alpha2);
-  EXPECT_DOUBLE_EQ(y.odometry.alpha3, s.odometry.alpha3);
-  EXPECT_DOUBLE_EQ(y.odometry.alpha4, s.odometry.alpha4);
-  EXPECT_DOUBLE_EQ(y.odometry.rate_hz, s.odometry.rate_hz);
-  EXPECT_DOUBLE_EQ(y.odometry.scale_error, s.odometry.scale_error);
-  EXPECT_DOUBLE_EQ(y.odometry.heading_drift_rad_per_m, s.odometry.heading_drift_rad_per_m);
-  EXPECT_DOUBLE_EQ(y.follower.lookahead_m, s.follower.lookahead_m);
-  EXPECT_DOUBLE_EQ(y.follower.goal_tolerance_m, s.follower.goal_tolerance_m);
-  EXPECT_DOUBLE_EQ(y.follower.turn_in_place_rad, s.follower.turn_in_place_rad);
-  EXPECT_DOUBLE_EQ(y.follower.stuck_time_s, s.follower.stuck_time_s);
-  EXPECT_DOUBLE_EQ(y.follower.stuck_progress_m, s.follower.stuck_progress_m);
-  EXPECT_DOUBLE_EQ(y.follower.blocked_lookahead_m, s.follower.blocked_lookahead_m);
-  EXPECT_DOUBLE_EQ(y.follower.arc_check_s, s.follower.arc_check_s);
-  EXPECT_DOUBLE_EQ(y.follower.scan_clearance_m, s.follower.scan_clearance_m);
-  EXPECT_EQ(y.landmarks.size(), s.landmarks.size());
-  EXPECT_DOUBLE_EQ(y.step_s, s.step_s);
+  const std::vector<std::string> differ = WorldSettings().Differences(y, WorldOptions{});
+  EXPECT_EQ(differ, (std::vector<std::string>{"map", "start.x", "start.y", "start.theta"}));
+  std::vector<std::string> declared = WorldSettings().Keys(),
+                           in_yaml = mapper::YamlLeafKeys(YAML::Load(DefaultWorldYaml()));
+  std::sort(declared.begin(), declared.end());
+  std::sort(in_yaml.begin(), in_yaml.end());
+  EXPECT_EQ(declared, in_yaml);
+  // A struct a program fills is checked against the same ranges.
+  WorldOptions o;
+  EXPECT_EQ(WorldSettings().Check(o), "");
+  o.robot.radius_m = 0.0;
+  EXPECT_EQ(WorldSettings().Check(o), "robot.radius: 0 is outside (0, 10]");
 }
 
 }  // namespace

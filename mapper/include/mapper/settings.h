@@ -24,34 +24,53 @@ namespace rbpf::mapper {
 template <class Options>
 class SettingsTable {
  public:
-  // A number in [lo, hi] at `get(options)` (a generic lambda returning a reference to the member:
-  // a floating-point or integer type). `convert` (increasing) takes the YAML unit to the
-  // struct's (degrees in the file, radians in the struct); the range is in the file's unit.
+  // How a range's lower end counts: [lo, hi] or (lo, hi] (a setting that must be > 0).
+  enum class Low { kClosed, kOpen };
+
+  // A number in [lo, hi] (or (lo, hi]) at `get(options)` (a generic lambda returning a
+  // reference to the member: a floating-point or integer type). `convert` (increasing) takes the
+  // YAML unit to the struct's (degrees in the file, radians in the struct); the range is in the
+  // file's unit.
   template <class Get>
   SettingsTable& Number(std::string key, double lo, double hi, Get get,
-                        double (*convert)(double) = nullptr) {
+                        double (*convert)(double) = nullptr, Low low = Low::kClosed) {
     using V = std::remove_reference_t<decltype(get(std::declval<Options&>()))>;
     static_assert(std::is_arithmetic_v<V>, "a number");
+    const bool open = low == Low::kOpen;
+    const std::string range = (open ? "(" : "[") + Significant(lo) + ", " + Significant(hi) + "]";
+    const auto inside = [=](double v, double a, double b) {
+      return (open ? v > a : v >= a) && v <= b;
+    };
     Entry e;
     e.key = key;
-    e.range = "[" + Significant(lo) + ", " + Significant(hi) + "]";
+    e.range = range;
     e.load = [=](const StrictConfig& cfg, Options& o) {
-      if constexpr (std::is_floating_point_v<V>)
-        get(o) = static_cast<V>(convert ? convert(cfg.GetDouble(key, lo, hi))
-                                        : cfg.GetDouble(key, lo, hi));
-      else
-        get(o) = static_cast<V>(cfg.GetInt(key, static_cast<long>(lo), static_cast<long>(hi)));
+      if constexpr (std::is_floating_point_v<V>) {
+        const double v = open ? cfg.GetDouble(key) : cfg.GetDouble(key, lo, hi);
+        if (!inside(v, lo, hi))
+          throw InputError(cfg.Where(key) + " must be in " + range + ", got " + Significant(v));
+        get(o) = static_cast<V>(convert ? convert(v) : v);
+      } else {
+        get(o) = static_cast<V>(
+            cfg.GetInt(key, static_cast<long>(open ? lo + 1 : lo), static_cast<long>(hi)));
+      }
     };
     e.same = [=](const Options& a, const Options& b) { return Same(get(a), get(b)); };
     e.check = [=](const Options& o) -> std::string {
-      const double v = static_cast<double>(get(o));
-      if (convert ? v >= convert(lo) && v <= convert(hi) : v >= lo && v <= hi) return "";
       // In the struct's unit.
+      const double v = static_cast<double>(get(o));
       const double a = convert ? convert(lo) : lo, b = convert ? convert(hi) : hi;
-      return Significant(v) + " is outside [" + Significant(a) + ", " + Significant(b) + "]";
+      if (inside(v, a, b)) return "";
+      return Significant(v) + " is outside " + (open ? "(" : "[") + Significant(a) + ", " +
+             Significant(b) + "]";
     };
     entries_.push_back(std::move(e));
     return *this;
+  }
+  // The same, (lo, hi]: a setting that must be > lo.
+  template <class Get>
+  SettingsTable& Positive(std::string key, double hi, Get get) {
+    return Number(std::move(key), 0.0, hi, get, nullptr, Low::kOpen);
   }
   // A number without a range of its own (a Validate() of the struct checks it).
   template <class Get>
@@ -100,14 +119,16 @@ class SettingsTable {
         },
         [=](const Options& a, const Options& b) { return get(a) == get(b); });
   }
-  // Any other kind: how to load it, and whether two structs agree on it.
+  // Any other kind: how to load it, whether two structs agree on it, and (optionally) what is
+  // wrong with a struct's value ("" when nothing).
   SettingsTable& Custom(std::string key, std::function<void(const StrictConfig&, Options&)> load,
-                        std::function<bool(const Options&, const Options&)> same) {
+                        std::function<bool(const Options&, const Options&)> same,
+                        std::function<std::string(const Options&)> check = nullptr) {
     Entry e;
     e.key = std::move(key);
     e.load = std::move(load);
     e.same = std::move(same);
-    e.check = [](const Options&) { return std::string(); };
+    e.check = check ? std::move(check) : [](const Options&) { return std::string(); };
     entries_.push_back(std::move(e));
     return *this;
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mapper/pose2.h"
+#include "mapper/settings.h"
 #include "sim/truth_map.h"
 
 namespace rbpf::sim {
@@ -70,6 +71,9 @@ struct WorldOptions {
 
 // The embedded default world file.
 const std::string& DefaultWorldYaml();
+// Every key of DefaultWorldYaml() with its range and its member of WorldOptions: loads the
+// options, and checks a struct a program filled itself (Check: "" when valid).
+const mapper::SettingsTable<WorldOptions>& WorldSettings();
 
 // Reads a world file over the defaults, applies `--set` overrides, validates. Throws InputError
 // naming the file (and line) and key.
