@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mapper/error.h"
+#include "mapper/settings.h"
 #include "mapper/yaml_config.h"
 
 namespace rbpf::mapper {
@@ -13,20 +14,6 @@ const std::string& DefaultMapperConfigYaml() {
   static const std::string text(kDefaultMapperYaml);
   return text;
 }
-
-namespace {
-
-// A key whose value is one of two names: the matching value, or InputError naming the key.
-template <class E>
-E GetChoice(const StrictConfig& cfg, const std::string& key, const char* a, E value_a,
-            const char* b, E value_b) {
-  const std::string v = cfg.GetString(key);
-  if (v == a) return value_a;
-  if (v == b) return value_b;
-  throw InputError(cfg.Where(key) + " must be '" + a + "' or '" + b + "', got '" + v + "'");
-}
-
-}  // namespace
 
 // Every numeric setting has a range that keeps the filter's computation finite and bounded:
 // noise, search boxes and steps large enough to send poses beyond the map's size limit, or to
@@ -111,6 +98,144 @@ void MapperOptions::Validate(const std::function<std::string(const std::string&)
           "must be in (0, 1000] m");
 }
 
+const SettingsTable<MapperOptions>& MapperSettings() {
+  // The ranges are MapperOptions::Validate's: some depend on one another (maxUrange <= maxRange).
+  static const SettingsTable<MapperOptions> table = [] {
+    SettingsTable<MapperOptions> t;
+    t.Number(
+        "particles", [](auto& o) -> auto& { return o.particles; });
+    t.Seed(
+        "seed", [](auto& o) -> auto& { return o.seed; });
+    t.Number(
+        "threads", [](auto& o) -> auto& { return o.threads; });
+    t.Number(
+        "delta", [](auto& o) -> auto& { return o.delta_m; });
+    t.Number(
+        "occupancy.hit", [](auto& o) -> auto& { return o.occupancy.hit; });
+    t.Number(
+        "occupancy.miss", [](auto& o) -> auto& { return o.occupancy.miss; });
+    t.Number(
+        "occupancy.min", [](auto& o) -> auto& { return o.occupancy.min; });
+    t.Number(
+        "occupancy.max", [](auto& o) -> auto& { return o.occupancy.max; });
+    t.Number(
+        "maxRange", [](auto& o) -> auto& { return o.max_range_m; });
+    t.Number(
+        "maxUrange", [](auto& o) -> auto& { return o.max_usable_range_m; });
+    t.Number(
+        "rangeMargin", [](auto& o) -> auto& { return o.range_margin_m; });
+    t.Choice(
+        "beamAngles", [](auto& o) -> auto& { return o.beam_angles; },
+        std::vector<std::pair<std::string, BeamAngles>>{{"carmen", BeamAngles::kCarmen},
+                                                        {"symmetric", BeamAngles::kSymmetric}});
+    t.Custom(
+        "laserOffset",
+        [](const StrictConfig& cfg, MapperOptions& o) {
+          if (cfg.GetString("laserOffset") == "auto")
+            o.laser_offset_m.reset();
+          else
+            o.laser_offset_m = cfg.GetDouble("laserOffset");
+        },
+        [](const MapperOptions& a, const MapperOptions& b) {
+          return a.laser_offset_m == b.laser_offset_m;
+        });
+    t.Number(
+        "sigma", [](auto& o) -> auto& { return o.sigma; });
+    t.Number(
+        "kernelSize", [](auto& o) -> auto& { return o.kernel_size; });
+    t.Number(
+        "lstep", [](auto& o) -> auto& { return o.lstep_m; });
+    t.Number(
+        "astep", [](auto& o) -> auto& { return o.astep_rad; });
+    t.Number(
+        "iterations", [](auto& o) -> auto& { return o.iterations; });
+    t.Number(
+        "lsigma", [](auto& o) -> auto& { return o.lsigma; });
+    t.Number(
+        "ogain", [](auto& o) -> auto& { return o.ogain; });
+    t.Number(
+        "lskip", [](auto& o) -> auto& { return o.lskip; });
+    t.Number(
+        "minimumScore", [](auto& o) -> auto& { return o.minimum_score; });
+    t.Number(
+        "unknownScore", [](auto& o) -> auto& { return o.unknown_score; });
+    t.Number(
+        "srr", [](auto& o) -> auto& { return o.srr; });
+    t.Number(
+        "srt", [](auto& o) -> auto& { return o.srt; });
+    t.Number(
+        "str", [](auto& o) -> auto& { return o.str; });
+    t.Number(
+        "stt", [](auto& o) -> auto& { return o.stt; });
+    t.Number(
+        "proposal.samples", [](auto& o) -> auto& { return o.proposal.samples; });
+    t.Number(
+        "proposal.xyRange", [](auto& o) -> auto& { return o.proposal.xy_range_m; });
+    t.Number(
+        "proposal.thetaRange", [](auto& o) -> auto& { return o.proposal.theta_range_rad; });
+    t.Number(
+        "proposal.minBeams", [](auto& o) -> auto& { return o.proposal.min_beams; });
+    t.Number(
+        "proposal.startSpread", [](auto& o) -> auto& { return o.proposal.start_spread; });
+    t.Number(
+        "proposal.modePrior", [](auto& o) -> auto& { return o.proposal.mode_prior; });
+    t.Flag(
+        "proposal.outsideMass", [](auto& o) -> auto& { return o.proposal.outside_mass; });
+    t.Number(
+        "proposal.outsideMassMargin",
+        [](auto& o) -> auto& { return o.proposal.outside_mass_margin; });
+    t.Flag(
+        "odometryCorrection.enabled",
+        [](auto& o) -> auto& { return o.odometry_correction.enabled; });
+    t.Number(
+        "odometryCorrection.minSigmaXy",
+        [](auto& o) -> auto& { return o.odometry_correction.min_sigma_xy_m; });
+    t.Number(
+        "odometryCorrection.minSigmaTheta",
+        [](auto& o) -> auto& { return o.odometry_correction.min_sigma_theta_rad; });
+    t.Number(
+        "odometryCorrection.window", [](auto& o) -> auto& { return o.odometry_correction.window; });
+    t.Number(
+        "odometryCorrection.beamStride",
+        [](auto& o) -> auto& { return o.odometry_correction.beam_stride; });
+    t.Number(
+        "odometryCorrection.surfaceGap",
+        [](auto& o) -> auto& { return o.odometry_correction.surface_gap; });
+    t.Number(
+        "odometryCorrection.iterations",
+        [](auto& o) -> auto& { return o.odometry_correction.iterations; });
+    t.Flag(
+        "odometryCalibration.enabled",
+        [](auto& o) -> auto& { return o.odometry_calibration.enabled; });
+    t.Number(
+        "odometryCalibration.window",
+        [](auto& o) -> auto& { return o.odometry_calibration.window_m; });
+    t.Number(
+        "odometryCalibration.prior",
+        [](auto& o) -> auto& { return o.odometry_calibration.prior_m; });
+    t.Flag(
+        "odometryCalibration.scale", [](auto& o) -> auto& { return o.odometry_calibration.scale; });
+    t.Number(
+        "linearUpdate", [](auto& o) -> auto& { return o.linear_update_m; });
+    t.Number(
+        "angularUpdate", [](auto& o) -> auto& { return o.angular_update_rad; });
+    t.Number(
+        "temporalUpdate", [](auto& o) -> auto& { return o.temporal_update_s; });
+    t.Number(
+        "resampleThreshold", [](auto& o) -> auto& { return o.resample_threshold; });
+    t.Number(
+        "octomapHeight", [](auto& o) -> auto& { return o.octomap_height_m; });
+    t.Number(
+        "maxOdometryStep", [](auto& o) -> auto& { return o.max_odometry_step_m; });
+    t.Choice(
+        "trajectoryEstimate", [](auto& o) -> auto& { return o.trajectory_estimate; },
+        std::vector<std::pair<std::string, TrajectoryEstimate>>{
+            {"mean", TrajectoryEstimate::kMean}, {"sample", TrajectoryEstimate::kSample}});
+    return t;
+  }();
+  return table;
+}
+
 MapperOptions LoadMapperOptions(const std::string& config_path,
                                 const std::vector<std::string>& sets) {
   return LoadMapperOptions(MapperProfile{}, config_path, sets);
@@ -125,55 +250,7 @@ MapperOptions LoadMapperOptions(const MapperProfile& profile, const std::string&
   for (const auto& s : sets) cfg.Set(s);
 
   MapperOptions o;
-  o.particles = cfg.GetInt("particles");
-  o.seed = cfg.GetSeed("seed");
-  o.threads = cfg.GetInt("threads");
-  o.delta_m = cfg.GetDouble("delta");
-  o.occupancy = {cfg.GetDouble("occupancy.hit"), cfg.GetDouble("occupancy.miss"),
-                 cfg.GetDouble("occupancy.min"), cfg.GetDouble("occupancy.max")};
-  o.max_range_m = cfg.GetDouble("maxRange");
-  o.max_usable_range_m = cfg.GetDouble("maxUrange");
-  o.range_margin_m = cfg.GetDouble("rangeMargin");
-  o.beam_angles = GetChoice(cfg, "beamAngles", "carmen", BeamAngles::kCarmen, "symmetric",
-                            BeamAngles::kSymmetric);
-  const std::string offset = cfg.GetString("laserOffset");
-  if (offset != "auto") o.laser_offset_m = cfg.GetDouble("laserOffset");
-  o.sigma = cfg.GetDouble("sigma");
-  o.kernel_size = cfg.GetInt("kernelSize");
-  o.lstep_m = cfg.GetDouble("lstep");
-  o.astep_rad = cfg.GetDouble("astep");
-  o.iterations = cfg.GetInt("iterations");
-  o.lsigma = cfg.GetDouble("lsigma");
-  o.ogain = cfg.GetDouble("ogain");
-  o.lskip = cfg.GetInt("lskip");
-  o.minimum_score = cfg.GetDouble("minimumScore");
-  o.unknown_score = cfg.GetDouble("unknownScore");
-  o.srr = cfg.GetDouble("srr");
-  o.srt = cfg.GetDouble("srt");
-  o.str = cfg.GetDouble("str");
-  o.stt = cfg.GetDouble("stt");
-  o.proposal = {cfg.GetInt("proposal.samples"),        cfg.GetDouble("proposal.xyRange"),
-                cfg.GetDouble("proposal.thetaRange"),  cfg.GetInt("proposal.minBeams"),
-                cfg.GetDouble("proposal.startSpread"), cfg.GetDouble("proposal.modePrior"),
-                cfg.GetBool("proposal.outsideMass"),   cfg.GetDouble("proposal.outsideMassMargin")};
-  o.odometry_correction = {cfg.GetBool("odometryCorrection.enabled"),
-                           cfg.GetDouble("odometryCorrection.minSigmaXy"),
-                           cfg.GetDouble("odometryCorrection.minSigmaTheta"),
-                           cfg.GetInt("odometryCorrection.window"),
-                           cfg.GetInt("odometryCorrection.beamStride"),
-                           cfg.GetDouble("odometryCorrection.surfaceGap"),
-                           cfg.GetInt("odometryCorrection.iterations")};
-  o.odometry_calibration = {
-      cfg.GetBool("odometryCalibration.enabled"), cfg.GetDouble("odometryCalibration.window"),
-      cfg.GetDouble("odometryCalibration.prior"), cfg.GetBool("odometryCalibration.scale")};
-  o.linear_update_m = cfg.GetDouble("linearUpdate");
-  o.angular_update_rad = cfg.GetDouble("angularUpdate");
-  o.temporal_update_s = cfg.GetDouble("temporalUpdate");
-  o.resample_threshold = cfg.GetDouble("resampleThreshold");
-  o.octomap_height_m = cfg.GetDouble("octomapHeight");
-  o.max_odometry_step_m = cfg.GetDouble("maxOdometryStep");
-  o.trajectory_estimate = GetChoice(cfg, "trajectoryEstimate", "mean", TrajectoryEstimate::kMean,
-                                    "sample", TrajectoryEstimate::kSample);
+  MapperSettings().Load(cfg, &o);
   o.Validate([&](const std::string& key) { return cfg.Where(key); });
   if (merged_yaml) *merged_yaml = cfg.Yaml();
   return o;

@@ -1,10 +1,13 @@
 #include "mapper/options.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "mapper/error.h"
+#include "mapper/settings.h"
 
 namespace rbpf::mapper {
 namespace {
@@ -120,6 +123,22 @@ TEST(Options, TheStructsOwnDefaultsAreTheYamlDefaults) {
   EXPECT_EQ(y.odometry_correction.iterations, s.odometry_correction.iterations);
   EXPECT_DOUBLE_EQ(y.max_odometry_step_m, s.max_odometry_step_m);
   EXPECT_EQ(y.trajectory_estimate, s.trajectory_estimate);
+}
+
+// The settings table declares every key of mapper/config/default.yaml, and only those: a key
+// the file gains is loaded, or this fails.
+TEST(Options, TheTableDeclaresEveryKeyOfTheDefaults) {
+  std::vector<std::string> declared = MapperSettings().Keys(),
+                           in_yaml = YamlLeafKeys(YAML::Load(DefaultMapperConfigYaml()));
+  std::sort(declared.begin(), declared.end());
+  std::sort(in_yaml.begin(), in_yaml.end());
+  EXPECT_EQ(declared, in_yaml);
+  // Loading the defaults twice gives the same options, key by key.
+  EXPECT_TRUE(
+      MapperSettings().Differences(LoadMapperOptions("", {}), LoadMapperOptions("", {})).empty());
+  EXPECT_EQ(MapperSettings().Differences(LoadMapperOptions("", {"particles=7"}),
+                                         LoadMapperOptions("", {})),
+            std::vector<std::string>{"particles"});
 }
 
 }  // namespace

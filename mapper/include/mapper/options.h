@@ -98,6 +98,11 @@ struct MapperOptions {
 
 // The built-in defaults (the text of mapper/config/default.yaml).
 const std::string& DefaultMapperConfigYaml();
+template <class Options>
+class SettingsTable;
+// Every key of DefaultMapperConfigYaml() with its member of MapperOptions (the ranges are
+// Validate's): loads the options.
+const SettingsTable<MapperOptions>& MapperSettings();
 
 // Defaults, then `config_path` (if not empty), then each "key=value" of `sets`. Validated.
 // Throws InputError on unknown keys, wrong types and out-of-range values.
