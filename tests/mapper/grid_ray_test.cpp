@@ -93,6 +93,17 @@ TEST(GridRay, AxisAlignedAndCornerRays) {
   EXPECT_TRUE(std::isinf(still.exit_t()));
 }
 
+// A ray from a cell corner's diagonal whose edge parameters tie in floating point: the first
+// step goes along y, as the planner's simulated scans always stepped (its decisions are
+// reproduced byte for byte only with the same rounding of the first edge parameters).
+TEST(GridRay, AnExactTieStepsAlongYFirst) {
+  GridRay ray(82.571067811865504, 222.5710678118655, 0.70710678118654757, 0.70710678118654746);
+  EXPECT_TRUE(ray.at_corner());
+  ray.Step();
+  EXPECT_EQ(ray.i(), 82);
+  EXPECT_EQ(ray.j(), 223);
+}
+
 TEST(WalkRay, ReadsTheGridsCellsAlongTheRayAndStopsWhereAsked) {
   GridParams params;
   OccupancyGrid g(params);
