@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "exploration/test_maps.h"
 #include "mapper/occupancy_grid.h"
 #include "sim/follower.h"
 #include "sim/robot.h"
@@ -15,13 +16,7 @@
 namespace rbpf::exploration {
 namespace {
 
-std::vector<Eigen::Vector2d> Circle(double radius, int n) {
-  std::vector<Eigen::Vector2d> points;
-  for (int k = 0; k < n; ++k)
-    points.emplace_back(radius * std::cos(2.0 * M_PI * k / n),
-                        radius * std::sin(2.0 * M_PI * k / n));
-  return points;
-}
+using testing::Circle;
 
 struct Logged {
   std::string reason;

@@ -6,11 +6,14 @@
 
 #include <cmath>
 
+#include "exploration/test_maps.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/trajectory_tree.h"
 
 namespace rbpf::exploration {
 namespace {
+
+using testing::Circle;
 
 // Free rays from the origin to `ends` (no hits) integrated into a mapper grid.
 void IntegrateFreeRays(mapper::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& ends) {
@@ -22,15 +25,6 @@ std::vector<Eigen::Vector2d> CorridorEnds(double x) {
   std::vector<Eigen::Vector2d> ends;
   for (double y = -0.9; y <= 0.91; y += 0.05) ends.emplace_back(x, y);
   return ends;
-}
-
-// `n` points evenly on a circle of `radius` about the origin.
-std::vector<Eigen::Vector2d> Circle(double radius, int n) {
-  std::vector<Eigen::Vector2d> points;
-  for (int k = 0; k < n; ++k)
-    points.emplace_back(radius * std::cos(2.0 * M_PI * k / n),
-                        radius * std::sin(2.0 * M_PI * k / n));
-  return points;
 }
 
 // A planner configuration for a 0.1 m robot without safety margin.

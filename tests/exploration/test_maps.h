@@ -1,6 +1,8 @@
 // Hand-drawn and random map snapshots for the exploration tests.
 #pragma once
 
+#include <Eigen/Core>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -36,6 +38,15 @@ inline MapSnapshot RandomMap(std::mt19937& rng, int w, int h) {
     s = v < 1 ? CellState::kOccupied : v < 8 ? CellState::kFree : CellState::kUnknown;
   }
   return m;
+}
+
+// `n` points evenly on a circle of `radius` about the origin.
+inline std::vector<Eigen::Vector2d> Circle(double radius, int n) {
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < n; ++k)
+    points.emplace_back(radius * std::cos(2.0 * M_PI * k / n),
+                        radius * std::sin(2.0 * M_PI * k / n));
+  return points;
 }
 
 }  // namespace rbpf::exploration::testing
