@@ -57,7 +57,7 @@ int Run(int argc, char** argv) {
       std::printf("RPE %.3f %% of distance, %.3f deg per m (1 m segments)\n",
                   100.0 * e.rpe_trans_per_m, e.rpe_rot_deg_per_m);
     }
-    if (!!relations.empty()) return 0;
+    if (relations.empty()) return 0;
   }
   const auto rel = rbpf::mapper::ReadRelations(relations);
   const auto traj = rbpf::mapper::ReadTrajectory(trajectory);

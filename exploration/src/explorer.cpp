@@ -368,9 +368,6 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     }
   }
   supervisor.GoalEnded();
-  decisions_count_ = supervisor.decisions();
-  escapes_ = supervisor.escapes();
-  decision_times_ = supervisor.decision_seconds();
   if (progress) {
     progress({last_coverage_, sim_->robot().distance(), sim_->time(), 1.0, supervisor.goal().goal,
               supervisor.has_goal()});
@@ -380,9 +377,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.coverage = last_coverage_;
   result.distance_m = sim_->robot().distance();
   result.time_s = sim_->time();
-  result.decisions = decisions_count_;
+  result.decisions = supervisor.decisions();
   result.collisions = sim_->robot().collisions();
-  result.escapes = escapes_;
+  result.escapes = supervisor.escapes();
   result.frontiers_left = planner_->frontiers().size();
   for (const auto& f : planner_->frontiers()) result.frontiers_tried += f.tried();
   const PathFit fit = BestPathFit();
@@ -396,8 +393,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   result.joint_entropy_bits = u.joint_bits;
   result.gain_pairs = record_.gains().size();
   result.gain_rank_correlation = stats::SpearmanCorrelation(record_.gains());
-  result.decision_time_p50_s = Percentile(decision_times_, 0.5);
-  result.decision_time_p95_s = Percentile(decision_times_, 0.95);
+  result.decision_time_p50_s = Percentile(supervisor.decision_seconds(), 0.5);
+  result.decision_time_p95_s = Percentile(supervisor.decision_seconds(), 0.95);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }

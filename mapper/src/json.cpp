@@ -13,8 +13,8 @@ namespace rbpf::mapper {
 namespace {
 
 std::string Number(double v, const JsonFormat& f) {
-  if (!std::isfinite(v)) return "null";
-  return f.fixed ? fmt::format("{:.{}f}", v, f.digits) : Significant(v, f.digits);
+  if (!f.fixed) return JsonNumber(v, f.digits);
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, f.digits) : "null";
 }
 
 void Write(const Json& v, const JsonFormat& f, int depth, std::string* out) {

@@ -164,9 +164,6 @@ class ExplorationRun {
   std::vector<Pose2> truth_at_update_, true_path_;
   // Simulated time of each mapper update [s], one per entry of truth_at_update_.
   std::vector<double> update_times_;
-  std::vector<double> decision_times_;
-  long decisions_count_ = 0;
-  long escapes_ = 0;
   FilterUncertainty last_uncertainty_;
   std::string frames_dir_;
   const std::atomic<bool>* stop_ = nullptr;

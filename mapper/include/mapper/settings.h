@@ -46,8 +46,9 @@ class SettingsTable {
     e.range = range;
     e.load = [=](const StrictConfig& cfg, Options& o) {
       if constexpr (std::is_floating_point_v<V>) {
+        // A closed range is StrictConfig's own check; an open one is checked here.
         const double v = open ? cfg.GetDouble(key) : cfg.GetDouble(key, lo, hi);
-        if (!inside(v, lo, hi))
+        if (open && !inside(v, lo, hi))
           throw InputError(cfg.Where(key) + " must be in " + range + ", got " + Significant(v));
         get(o) = static_cast<V>(convert ? convert(v) : v);
       } else {
