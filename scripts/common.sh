@@ -12,9 +12,17 @@ PACKAGES=(build-essential cmake ninja-build pkg-config
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev libfmt-dev libcli11-dev gnuplot-nox)
 
+# What the tests need beyond the build: a live single-node Slurm (the cluster tests start one)
+# and GNU parallel. Debian's slurmd and slurmctld services start only with /etc/slurm/slurm.conf,
+# so installing them starts nothing on a machine without one.
+TEST_PACKAGES=(slurm-wlm munge parallel)
+
+# ensure_deps [PACKAGE...]: installs those missing of the given packages (default: PACKAGES).
 ensure_deps() {
+  local wanted=("$@")
+  [ ${#wanted[@]} -eq 0 ] && wanted=("${PACKAGES[@]}")
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0

@@ -4,6 +4,7 @@ rbpf_embed_text(distance_gp_cpp plots/distance_to_95.gp rbpf::study kDistanceTo9
 
 add_library(rbpf_study
   src/report.cpp
+  src/cluster.cpp
   src/runner.cpp
   src/study.cpp
   ${study_default_yaml_cpp}

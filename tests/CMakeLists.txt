@@ -130,7 +130,8 @@ add_executable(stats_tests stats/statistics_test.cpp)
 target_link_libraries(stats_tests PRIVATE rbpf::stats rbpf_warnings GTest::gtest_main)
 gtest_discover_tests(stats_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
-add_executable(study_tests study/study_test.cpp study/runner_test.cpp study/report_test.cpp)
+add_executable(study_tests study/study_test.cpp study/runner_test.cpp study/report_test.cpp
+  study/cluster_test.cpp)
 target_include_directories(study_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(commit-outputs study/commit_outputs.cpp)
 target_link_libraries(commit-outputs PRIVATE rbpf::mapper rbpf_warnings)
@@ -141,6 +142,28 @@ target_link_libraries(study_tests PRIVATE rbpf::study rbpf::stats rbpf::mapper y
   GTest::gtest_main)
 add_dependencies(study_tests rbpf-explore commit-outputs)
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+# Studies on a cluster, end to end: a live single-node Slurm started by a fixture (ctest label
+# `slurm`; skipped with the reason where Slurm is not installed or this is not root), and GNU
+# parallel's shards on the local host (`:`).
+add_executable(csv-diff csv_diff.cpp)
+target_link_libraries(csv-diff PRIVATE rbpf_warnings)
+set(slurm_state ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set(slurm_fixture ${CMAKE_CURRENT_SOURCE_DIR}/study/slurm_fixture.sh)
+add_test(NAME study.slurm_start COMMAND bash ${slurm_fixture} start ${slurm_state})
+add_test(NAME study.slurm_stop COMMAND bash ${slurm_fixture} stop ${slurm_state})
+set_tests_properties(study.slurm_start PROPERTIES FIXTURES_SETUP slurm LABELS slurm)
+set_tests_properties(study.slurm_stop PROPERTIES FIXTURES_CLEANUP slurm LABELS slurm)
+foreach(mode submit resume)
+  add_test(NAME study.slurm_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/slurm_test.sh
+    ${mode} $<TARGET_FILE_DIR:rbpf-study> ${PROJECT_SOURCE_DIR} ${bin}/slurm_${mode}
+    $<TARGET_FILE:csv-diff> ${slurm_state})
+  set_tests_properties(study.slurm_${mode} PROPERTIES FIXTURES_REQUIRED slurm LABELS slurm
+    SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK slurm_node)
+endforeach()
+add_test(NAME study.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/parallel_test.sh
+  $<TARGET_FILE_DIR:rbpf-study> ${PROJECT_SOURCE_DIR} ${bin}/parallel $<TARGET_FILE:csv-diff>)
+set_tests_properties(study.parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # Hostile input end to end (tests/reliability_test.sh): every defect of the reliability review
 # reproduced against the built tools, each with the exit code and message it must give.
@@ -164,5 +187,22 @@ rbpf_app_test(apps.study_bad_shard 2 "--shard 3/2: expected K/N"
   $<TARGET_FILE:rbpf-study> run ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --shard 3/2 --out ${bin}/study_bad)
 rbpf_app_test(apps.study_list 0 "tiny.frontier.s1"
   $<TARGET_FILE:rbpf-study> list ${PROJECT_SOURCE_DIR}/studies/smoke.yaml)
+rbpf_app_test(apps.study_submit_dry_run 0
+  "would run: sbatch --parsable --job-name=rbpf-study-smoke --array=1-2%1 --cpus-per-task=2 "
+  $<TARGET_FILE:rbpf-study> submit ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --out ${bin}/submit_dry
+  --tasks 2 --throttle 1 --dry-run)
+rbpf_app_test(apps.study_submit_too_many_tasks 2 "--tasks 9: must be an integer from 1 to 8"
+  $<TARGET_FILE:rbpf-study> submit ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --out ${bin}/submit_bad
+  --tasks 9 --dry-run)
+rbpf_app_test(apps.study_submit_bad_time 2 "--time '4 h': must be one word"
+  $<TARGET_FILE:rbpf-study> submit ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --out ${bin}/submit_bad
+  --time "4 h" --dry-run)
+rbpf_app_test(apps.study_submit_no_slurm 2 "sbatch is not on the PATH"
+  /usr/bin/env PATH=/nonexistent $<TARGET_FILE:rbpf-study> submit
+  ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --out ${bin}/submit_bad)
+rbpf_app_test(apps.study_resume_takes_no_study 2 "takes no STUDY and no --out"
+  $<TARGET_FILE:rbpf-study> submit ${PROJECT_SOURCE_DIR}/studies/smoke.yaml --resume ${bin}/x --dry-run)
+rbpf_app_test(apps.study_status_not_submitted 2 "not a submitted study"
+  $<TARGET_FILE:rbpf-study> status ${studies})
 rbpf_app_test(apps.study_report_nothing 2 "no finished runs"
   $<TARGET_FILE:rbpf-study> report ${studies} --out ${bin}/study_report_bad)

@@ -21,6 +21,7 @@
 #include "mapper/json.h"
 #include "mapper/map_io.h"
 #include "stats/statistics.h"
+#include "study/cluster.h"
 
 namespace rbpf::study {
 
@@ -432,6 +433,7 @@ void PlotDistanceTo95(const std::vector<Group>& groups, const std::vector<std::s
   d << "# world";
   for (const auto& l : labels) d << " " << l << ".median q1 q3";
   d << "\n";
+  bool any = false;
   for (const auto& g : groups) {
     d << g.world;
     for (const auto& l : labels) {
@@ -449,6 +451,7 @@ void PlotDistanceTo95(const std::vector<Group>& groups, const std::vector<std::s
         continue;
       }
       d << " " << s.median << " " << s.q1 << " " << (std::isfinite(s.q3) ? s.q3 : cap);
+      any = true;
     }
     d << "\n";
   }
@@ -456,7 +459,7 @@ void PlotDistanceTo95(const std::vector<Group>& groups, const std::vector<std::s
   const std::string png = (out / "distance_to_95.png").string();
   const std::string tmp = png + ".tmp";
   Gnuplot("out = " + GnuplotString(tmp) + "\ndata = " + GnuplotString(data) + "\n" +
-              LabelVars(labels) + kDistanceTo95PlotGp,
+              LabelVars(labels) + (any ? "" : "empty = 1\n") + kDistanceTo95PlotGp,
           tmp, png);
 }
 
@@ -470,12 +473,25 @@ std::string RunRecord::Text(const std::string& key) const {
   return "";
 }
 
-std::vector<RunRecord> CollectRuns(const std::vector<std::string>& dirs) {
+std::vector<RunRecord> CollectRuns(const std::vector<std::string>& given) {
+  // A sharded study folder (a submit folder, GNU parallel's) stands for its shard folders.
+  std::vector<std::string> dirs;
+  std::set<std::string> shard_dirs;
+  for (const auto& d : given) {
+    if (!fs::is_directory(d)) throw InputError(d + ": no such folder");
+    const std::vector<std::string> shards = ShardFolders(d);
+    if (!fs::exists(fs::path(d) / "run.json") && !fs::is_directory(fs::path(d) / "runs") &&
+        !shards.empty()) {
+      dirs.insert(dirs.end(), shards.begin(), shards.end());
+      shard_dirs.insert(shards.begin(), shards.end());
+    } else {
+      dirs.push_back(d);
+    }
+  }
   std::vector<RunRecord> runs;
   std::map<std::string, std::string> where;
   for (const auto& d : dirs) {
     const fs::path dir(d);
-    if (!fs::is_directory(dir)) throw InputError(d + ": no such folder");
     std::vector<fs::path> candidates;
     if (fs::is_regular_file(dir / "run.json")) {
       candidates.push_back(dir);
@@ -487,7 +503,10 @@ std::vector<RunRecord> CollectRuns(const std::vector<std::string>& dirs) {
           candidates.push_back(e.path());
     }
     std::sort(candidates.begin(), candidates.end());
-    if (candidates.empty()) throw InputError(d + ": no finished runs (no runs/<id>/run.json)");
+    if (candidates.empty()) {
+      if (shard_dirs.count(d)) continue;  // a shard with nothing finished yet
+      throw InputError(d + ": no finished runs (no runs/<id>/run.json)");
+    }
     for (const auto& c : candidates) {
       RunRecord r = ReadRun(c);
       const auto [it, fresh] = where.emplace(r.id, c.string());
@@ -496,6 +515,7 @@ std::vector<RunRecord> CollectRuns(const std::vector<std::string>& dirs) {
       runs.push_back(std::move(r));
     }
   }
+  if (runs.empty()) throw InputError(given.front() + ": no finished runs in its shard folders");
   // Worlds and labels in the order the studies list them (each folder's copy of its study file,
   // the first folder first), then any others by name; seeds ascending.
   std::map<std::string, size_t> world_rank, label_rank;

@@ -2,6 +2,7 @@
 #include "study/runner.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
@@ -197,6 +198,13 @@ std::string RunJson(const Study& study, const StudyRun& r, const RunOutcome& o,
   return WriteRunJson(RunJsonValue(study, r, o, machine, version));
 }
 
+int UsableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 std::string MachineDescription() {
   std::string model = "unknown CPU";
   {
@@ -227,7 +235,7 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
                       const RunnerOptions& options,
                       const std::function<void(const RunnerStatus&)>& on_status,
                       const std::function<void(const StudyRun&, const RunOutcome&)>& on_finish) {
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = UsableCores();
   const int jobs = options.jobs > 0 ? options.jobs : cores;
   const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
   if (access(options.explorer.c_str(), X_OK) != 0)
@@ -335,6 +343,12 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
     if (it == children.end()) continue;
     Child c = std::move(it->second);
     children.erase(it);
+    if (g_stop) {
+      // The stop reached the run too (a scheduler signals the whole job): interrupted, not
+      // failed; it is redone by the next invocation.
+      fs::remove_all(c.tmp, ec);
+      continue;
+    }
     RunOutcome o;
     o.wall_s = std::chrono::duration<double>(Clock::now() - c.start).count();
     o.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);

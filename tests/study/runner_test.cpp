@@ -351,8 +351,39 @@ TEST(Report, MergingTwoShardFoldersEqualsTheFullStudy) {
   };
   EXPECT_EQ(without_wall(ReadText(dir / "report_merged/summary.md")),
             without_wall(ReadText(dir / "report_whole/summary.md")));
+  // A folder of shard folders (what `submit` and scripts/study-parallel.sh write) stands for
+  // its shards; a shard with nothing finished yet is no error.
+  const fs::path sharded = dir / "sharded";
+  fs::create_directories(sharded / "shard3");
+  fs::copy(a, sharded / "shard1", fs::copy_options::recursive);
+  fs::copy(b, sharded / "shard2", fs::copy_options::recursive);
+  const std::vector<RunRecord> from_shards = CollectRuns({sharded.string()});
+  ASSERT_EQ(from_shards.size(), 12u);
+  for (size_t i = 0; i < from_shards.size(); ++i) {
+    EXPECT_EQ(from_shards[i].id, s.runs[i].id);
+    EXPECT_EQ(from_shards[i].summary, whole[i].summary);
+  }
   EXPECT_THROW(CollectRuns({a.string(), a.string()}), mapper::InputError);
   EXPECT_THROW(CollectRuns({(dir / "nothing").string()}), mapper::InputError);
+  fs::create_directories(dir / "empty_shards" / "shard1");
+  EXPECT_THROW(CollectRuns({(dir / "empty_shards").string()}), mapper::InputError);
+}
+
+TEST(Report, NoRunReaching95PercentIsAnEmptyPlotNotAnError) {
+  const auto dir = TempDir("never95");
+  const std::string explorer = FakeExplorer(dir);
+  // The fake explorer's seed 2 never reaches 95 % coverage (distance_to_95_m null).
+  const Study s = LoadStudy(StudyFile(
+      dir, "name: never95\nworlds: [tiny]\nstrategies: [frontier, ig-map]\nseeds: [2]\n"));
+  ASSERT_EQ(RunStudy(s, s.runs, Options(dir / "out", explorer, 2), nullptr, nullptr).done, 2u);
+  const fs::path report = dir / "report";
+  bool plotted = false;
+  EXPECT_NO_THROW(plotted = WriteReport(CollectRuns({(dir / "out").string()}), report.string()));
+  EXPECT_NE(ReadText(report / "data/distance_to_95.dat").find("tiny ? ? ? ? ? ?"),
+            std::string::npos);
+  if (plotted) {
+    EXPECT_TRUE(fs::is_regular_file(report / "distance_to_95.png"));
+  }
 }
 
 TEST(Report, SummaryTablesFromKnownRuns) {

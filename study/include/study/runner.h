@@ -10,10 +10,10 @@
 namespace rbpf::study {
 
 struct RunnerOptions {
-  std::string out_dir;   // the study's output folder: OUT/runs/<id>/ per finished run
-  int jobs = 0;          // parallel rbpf-explore processes (0 = the machine's cores)
-  int threads = 0;       // mapper threads per run (0 = max(1, cores / jobs)); the output does
-                         // not depend on it
+  std::string out_dir;  // the study's output folder: OUT/runs/<id>/ per finished run
+  int jobs = 0;         // parallel rbpf-explore processes (0 = UsableCores())
+  int threads = 0;  // mapper threads per run (0 = max(1, UsableCores() / jobs)); the output does
+                    // not depend on it
   std::string explorer;  // the rbpf-explore executable
   std::string version;   // recorded in each run.json
 };
@@ -52,6 +52,10 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
                       const RunnerOptions& options,
                       const std::function<void(const RunnerStatus&)>& on_status,
                       const std::function<void(const StudyRun&, const RunOutcome&)>& on_finish);
+
+// The cores this process may run on (its CPU affinity: what a scheduler such as Slurm gave it,
+// else the machine's).
+int UsableCores();
 
 // "<cpu model>, <n> cores, <OS>" of this machine (no host name, no paths).
 std::string MachineDescription();
