@@ -251,8 +251,12 @@ int Submit(const Command& c) {
     ApplySlurmOptions(c, &r.slurm);
     const study::Study s = study::LoadStudy(r.study);
     const study::FolderProgress p = study::ReadProgress(s, r.shards, dir);
-    std::string report_state;
-    const std::map<int, std::string> states = study::TaskStates(r, &report_state);
+    std::string report_state, error;
+    const std::map<int, std::string> states = study::TaskStates(r, &report_state, &error);
+    if (!error.empty())
+      throw mapper::InputError(error +
+                               ": cannot tell which shards are still queued; nothing "
+                               "resubmitted (try again when Slurm answers)");
     std::vector<int> todo, queued;
     for (const auto& sp : p.shards) {
       if (sp.finished()) continue;
@@ -320,10 +324,11 @@ int Status(const Command& c) {
   const study::SubmitRecord r = study::ReadSubmitRecord(dir);
   const study::Study s = study::LoadStudy(r.study);
   const study::FolderProgress p = study::ReadProgress(s, r.shards, dir);
-  const bool slurm = study::OnPath("squeue");
-  std::string report_state;
+  bool slurm = study::OnPath("squeue");
+  std::string report_state, error;
   const std::map<int, std::string> states =
-      slurm ? study::TaskStates(r, &report_state) : std::map<int, std::string>{};
+      slurm ? study::TaskStates(r, &report_state, &error) : std::map<int, std::string>{};
+  if (!error.empty()) slurm = false;  // no answer: the folders alone tell
   std::string jobs;
   for (const auto& sub : r.submissions)
     jobs += (jobs.empty() ? "" : ", ") + sub.array_job + " (" + Shards(sub.shards) + ")";
@@ -352,8 +357,10 @@ int Status(const Command& c) {
     runs += sp.runs;
   }
   std::printf("%5s  %-11s %6zu %6zu %8zu %8zu\n", "total", "", done, failed, running, pending);
-  if (!slurm)
-    std::printf("(squeue is not on the PATH: the states above are from the folders only)\n");
+  if (!error.empty())
+    std::printf("(%s: the counts above are from the folders only)\n", error.c_str());
+  else if (!slurm)
+    std::printf("(squeue is not on the PATH: the counts above are from the folders only)\n");
   if (done == runs) {
     std::printf("all %zu runs done\n", runs);
   } else {

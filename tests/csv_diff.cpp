@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "csv.h"
+
 namespace {
 
 using Row = std::vector<std::string>;
@@ -19,43 +21,7 @@ bool ReadCsv(const std::string& path, std::vector<Row>* rows) {
   if (!in) return false;
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
-  Row row;
-  std::string cell;
-  bool quoted = false, any = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-      any = true;
-    } else if (c == ',') {
-      row.push_back(cell);
-      cell.clear();
-    } else if (c == '\n' || c == '\r') {
-      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      row.push_back(cell);
-      rows->push_back(row);
-      row.clear();
-      cell.clear();
-      any = false;
-    } else {
-      cell += c;
-      any = true;
-    }
-  }
-  if (any || !cell.empty() || !row.empty()) {
-    row.push_back(cell);
-    rows->push_back(row);
-  }
+  *rows = rbpf::testing::ParseCsv(ss.str());
   return true;
 }
 

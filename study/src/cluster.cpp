@@ -427,9 +427,11 @@ bool IsActive(const std::string& state) {
                       [&](const char* s) { return state == s; }) != std::end(kActive);
 }
 
-std::map<int, std::string> TaskStates(const SubmitRecord& r, std::string* report_state) {
+std::map<int, std::string> TaskStates(const SubmitRecord& r, std::string* report_state,
+                                      std::string* error) {
   std::map<int, std::string> states;
   if (report_state) report_state->clear();
+  if (error) error->clear();
   const bool squeue = OnPath("squeue"), sacct = OnPath("sacct");
   // job id -> (task or -1 for the job itself) -> state
   auto query = [&](const std::string& job) {
@@ -452,7 +454,13 @@ std::map<int, std::string> TaskStates(const SubmitRecord& r, std::string* report
       // All states: an ended task stays in squeue for MinJobAge (300 s by default).
       const CommandResult q =
           RunCommand({"squeue", "-h", "-r", "-t", "all", "-j", job, "-o", "%i|%T"});
-      if (q.exit_code == 0) parse(q.out);
+      if (q.exit_code == 0) {
+        parse(q.out);
+      } else if (error && error->empty() && q.err.find("Invalid job id") == std::string::npos) {
+        const std::vector<std::string> lines = Lines(q.err.empty() ? q.out : q.err);
+        *error = "squeue -j " + job + ": " +
+                 (lines.empty() ? "exit " + std::to_string(q.exit_code) : lines.front());
+      }
     }
     if (sacct) {
       // Only where accounting is on; without it sacct fails and says so, which is no state.

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include "csv.h"
 #include "stats/statistics.h"
 #include "study/runner.h"
 #include "study/study_test_util.h"
@@ -16,42 +17,11 @@ namespace rbpf::study {
 namespace {
 
 namespace fs = std::filesystem;
+using rbpf::testing::ParseCsv;
 using stats::Spread;
 using stats::SpreadOf;
 using testing::ReadText;
 using testing::TempDir;
-
-std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1);
-  std::string cur;
-  bool quoted = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      rows.back().push_back(cur);
-      cur.clear();
-    } else if (c == '\n') {
-      rows.back().push_back(cur);
-      cur.clear();
-      rows.emplace_back();
-    } else {
-      cur += c;
-    }
-  }
-  if (rows.back().empty()) rows.pop_back();
-  return rows;
-}
 
 TEST(SmokeStudy, ReportMatchesTheRunFolders) {
   const auto dir = TempDir("smoke");

@@ -109,8 +109,11 @@ bool OnPath(const std::string& program);
 // Slurm's states of the tasks of a record's jobs: shard -> state of its latest submission's
 // task ("PENDING", "RUNNING", "COMPLETING", ... from squeue; "COMPLETED", "CANCELLED",
 // "TIMEOUT", "FAILED", ... from sacct where accounting exists). A task neither knows is absent.
-// `report_state` gets the latest report job's state ("" when unknown).
-std::map<int, std::string> TaskStates(const SubmitRecord& record, std::string* report_state);
+// `report_state` gets the latest report job's state ("" when unknown). `error` gets squeue's
+// message when it failed for another reason than a job it no longer knows (the controller did
+// not answer, say): then the absent states mean nothing.
+std::map<int, std::string> TaskStates(const SubmitRecord& record, std::string* report_state,
+                                      std::string* error = nullptr);
 // Whether a state is a job still in Slurm's hands (pending, running, completing, ...).
 bool IsActive(const std::string& state);
 
