@@ -266,6 +266,20 @@ int Submit(const Command& c) {
     if (!queued.empty())
       std::printf("%s still in Slurm's queue: not resubmitted\n", Shards(queued).c_str());
     if (todo.empty()) {
+      const bool reported = std::filesystem::is_regular_file(dir + "/report/summary.md");
+      if (queued.empty() && r.slurm.report && !reported && !study::IsActive(report_state)) {
+        // Every shard finished, but the report job did not run (the last task ran out of time
+        // as it ended, say): the report alone.
+        if (c.dry_run) return 0;
+        WriteScript(dir + "/report.sh", study::ReportScript(r, dir));
+        r.submissions.back().report_job =
+            Sbatch(study::ReportArgs(r, dir, ""), dir + "/report.sh", "report job");
+        study::WriteSubmitRecord(dir, r);
+        std::printf(
+            "every shard is finished; sent the report job alone: Slurm job %s (%s/report/)\n",
+            r.submissions.back().report_job.c_str(), dir.c_str());
+        return 0;
+      }
       std::printf("nothing to resume: %s\n",
                   queued.empty() ? "every shard is finished" : "the unfinished shards are queued");
       return 0;
@@ -307,9 +321,9 @@ int Submit(const Command& c) {
   SubmitShards(&r, dir, all, c.dry_run);
   if (c.dry_run) return 0;
   std::printf(
-      "%s: %zu runs in %d array tasks (about %zu runs each, %d at a time per task) as "
-      "Slurm job %s%s\n",
-      s.name.c_str(), s.runs.size(), r.shards,
+      "%s: %zu runs in %d array task%s (at most %zu runs each, %d at a time) as Slurm job "
+      "%s%s\n",
+      s.name.c_str(), s.runs.size(), r.shards, r.shards == 1 ? "" : "s",
       (s.runs.size() + static_cast<size_t>(r.shards) - 1) / static_cast<size_t>(r.shards),
       r.slurm.cpus, r.submissions.back().array_job.c_str(),
       r.submissions.back().report_job.empty()
@@ -332,8 +346,9 @@ int Status(const Command& c) {
   std::string jobs;
   for (const auto& sub : r.submissions)
     jobs += (jobs.empty() ? "" : ", ") + sub.array_job + " (" + Shards(sub.shards) + ")";
-  std::printf("%s: %zu runs in %d shards; Slurm job%s %s\n", r.name.c_str(), s.runs.size(),
-              r.shards, r.submissions.size() == 1 ? "" : "s", jobs.c_str());
+  std::printf("%s: %zu runs in %d shard%s; Slurm job%s %s\n", r.name.c_str(), s.runs.size(),
+              r.shards, r.shards == 1 ? "" : "s", r.submissions.size() == 1 ? "" : "s",
+              jobs.c_str());
   std::printf("%5s  %-11s %6s %6s %8s %8s\n", "shard", "slurm", "done", "failed", "running",
               "pending");
   size_t done = 0, failed = 0, running = 0, pending = 0, runs = 0;
@@ -392,8 +407,11 @@ int Status(const Command& c) {
   if (std::filesystem::is_regular_file(dir + "/report/summary.md"))
     std::printf("report: %s/report/summary.md\n", dir.c_str());
   else if (!report_job.empty())
-    std::printf("report: job %s %s\n", report_job.c_str(),
-                report_state.empty() ? "(state unknown)" : report_state.c_str());
+    std::printf("report: job %s %s%s\n", report_job.c_str(),
+                report_state.empty() ? "(state unknown)" : report_state.c_str(),
+                done == runs && slurm && !study::IsActive(report_state)
+                    ? ("; rbpf-study submit --resume " + dir + " sends it again").c_str()
+                    : "");
   return 0;
 }
 

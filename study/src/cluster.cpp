@@ -257,13 +257,11 @@ std::vector<std::string> ArrayArgs(const SubmitRecord& r, const std::string& dir
 
 std::vector<std::string> ReportArgs(const SubmitRecord& r, const std::string& dir,
                                     const std::string& array_job) {
-  std::vector<std::string> a = {
-      "--parsable",
-      "--job-name=rbpf-study-" + r.name + "-report",
-      "--dependency=afterok:" + array_job,
-      "--kill-on-invalid-dep=yes",
-      "--cpus-per-task=1",
-      "--output=" + (fs::path(dir) / "logs" / "report.job%j.log").string()};
+  std::vector<std::string> a = {"--parsable", "--job-name=rbpf-study-" + r.name + "-report"};
+  if (!array_job.empty())
+    a.insert(a.end(), {"--dependency=afterok:" + array_job, "--kill-on-invalid-dep=yes"});
+  a.insert(a.end(), {"--cpus-per-task=1",
+                     "--output=" + (fs::path(dir) / "logs" / "report.job%j.log").string()});
   AddSlurmPlacement(r.slurm, &a);
   return a;
 }

@@ -150,6 +150,11 @@ TEST(Cluster, SbatchArgumentsCarryEveryOption) {
   const std::vector<std::string> rep = ReportArgs(r, "/scratch/s", "101");
   EXPECT_NE(std::find(rep.begin(), rep.end(), "--dependency=afterok:101"), rep.end());
   EXPECT_NE(std::find(rep.begin(), rep.end(), "--kill-on-invalid-dep=yes"), rep.end());
+  // The report alone (every shard finished, the report job did not run): no dependency.
+  const std::vector<std::string> alone = ReportArgs(r, "/scratch/s", "");
+  EXPECT_TRUE(std::none_of(alone.begin(), alone.end(), [](const std::string& x) {
+    return x.rfind("--dependency", 0) == 0 || x.rfind("--kill-on-invalid-dep", 0) == 0;
+  }));
   SubmitRecord plain;
   plain.name = "p";
   plain.shards = 2;

@@ -70,7 +70,7 @@ std::string JobScript(const SubmitRecord& record, const std::string& dir);
 // The report job's script: rbpf-study report DIR --out DIR/report.
 std::string ReportScript(const SubmitRecord& record, const std::string& dir);
 // sbatch's options (before the script) for the array of the given shards and for the report
-// job after array `array_job`.
+// job after array `array_job` (at once when "").
 std::vector<std::string> ArrayArgs(const SubmitRecord& record, const std::string& dir,
                                    const std::vector<int>& shards);
 std::vector<std::string> ReportArgs(const SubmitRecord& record, const std::string& dir,
