@@ -31,6 +31,7 @@ if(RBPF_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
@@ -62,6 +63,8 @@ if(RBPF_FUZZ)
 else()
   add_subdirectory(apps)
 endif()
+
+include(cmake/Install.cmake)
 
 if(RBPF_BUILD_TESTS)
   enable_testing()

@@ -21,7 +21,9 @@ add_library(rbpf_exploration
   ${entropy_gp_cpp}
   ${final_gp_cpp})
 add_library(rbpf::exploration ALIAS rbpf_exploration)
-target_include_directories(rbpf_exploration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(rbpf_exploration PROPERTIES EXPORT_NAME exploration)
+target_include_directories(rbpf_exploration PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbpf_exploration
   PUBLIC rbpf::mapper rbpf::sim Eigen3::Eigen
-  PRIVATE rbpf::stats rbpf_warnings ompl::ompl)
+  PRIVATE rbpf::stats $<BUILD_INTERFACE:rbpf_warnings> ompl::ompl)

@@ -25,7 +25,9 @@ add_library(rbpf_mapper
   src/yaml_config.cpp
   ${default_yaml_cpp})
 add_library(rbpf::mapper ALIAS rbpf_mapper)
-target_include_directories(rbpf_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(rbpf_mapper PROPERTIES EXPORT_NAME mapper)
+target_include_directories(rbpf_mapper PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbpf_mapper
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE rbpf_warnings PNG::PNG Threads::Threads fmt::fmt)
+  PRIVATE $<BUILD_INTERFACE:rbpf_warnings> PNG::PNG Threads::Threads fmt::fmt)

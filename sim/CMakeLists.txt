@@ -12,7 +12,9 @@ add_library(rbpf_sim
   src/world.cpp
   ${world_default_yaml_cpp})
 add_library(rbpf::sim ALIAS rbpf_sim)
-target_include_directories(rbpf_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(rbpf_sim PROPERTIES EXPORT_NAME sim)
+target_include_directories(rbpf_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbpf_sim
   PUBLIC rbpf::mapper Eigen3::Eigen yaml-cpp::yaml-cpp
-  PRIVATE rbpf_warnings PNG::PNG)
+  PRIVATE $<BUILD_INTERFACE:rbpf_warnings> PNG::PNG)

@@ -11,7 +11,9 @@ add_library(rbpf_study
   ${curves_gp_cpp}
   ${distance_gp_cpp})
 add_library(rbpf::study ALIAS rbpf_study)
-target_include_directories(rbpf_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(rbpf_study PROPERTIES EXPORT_NAME study)
+target_include_directories(rbpf_study PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbpf_study
   PUBLIC yaml-cpp::yaml-cpp
-  PRIVATE rbpf::exploration rbpf::mapper rbpf::sim rbpf::stats rbpf_warnings)
+  PRIVATE rbpf::exploration rbpf::mapper rbpf::sim rbpf::stats $<BUILD_INTERFACE:rbpf_warnings>)

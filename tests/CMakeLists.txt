@@ -165,6 +165,15 @@ add_test(NAME study.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/para
   $<TARGET_FILE_DIR:rbpf-study> ${PROJECT_SOURCE_DIR} ${bin}/parallel $<TARGET_FILE:csv-diff>)
 set_tests_properties(study.parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# Installed like any CMake package: a consumer project finds it and calls the planner.
+set(consumer_flags "")
+if(RBPF_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME install.consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${bin}/install "${consumer_flags}")
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+
 # Hostile input end to end (tests/reliability_test.sh): every defect of the reliability review
 # reproduced against the built tools, each with the exit code and message it must give.
 add_executable(json-check json_check.cpp)
