@@ -334,6 +334,32 @@ void OccupancyGrid::IntegrateHits(const std::vector<Eigen::Vector2d>& endpoints)
   RepairField(flipped);
 }
 
+void OccupancyGrid::SetProbabilities(const Eigen::Array2i& corner, int width, int height,
+                                     const std::vector<float>& probabilities) {
+  if (width <= 0 || height <= 0) return;
+  if (probabilities.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
+    throw std::invalid_argument("SetProbabilities: width x height cells expected");
+  EnsureCovers(corner - params_.field_radius,
+               corner + Eigen::Array2i(width - 1, height - 1) + params_.field_radius);
+  std::vector<Eigen::Array2i> flipped;
+  TileCursor cursor(*this);
+  for (int row = 0; row < height; ++row)
+    for (int col = 0; col < width; ++col) {
+      const float p = probabilities[static_cast<size_t>(row) * static_cast<size_t>(width) +
+                                    static_cast<size_t>(col)];
+      if (std::isnan(p)) continue;
+      const double q = std::clamp(static_cast<double>(p), 1e-6, 1.0 - 1e-6);
+      const long l = std::lround(std::log(q / (1.0 - q)) * kLogOddsScale);
+      const int i = corner.x() + col, j = corner.y() + row;
+      GridCell& c = cursor.At(i, j);
+      const bool was = c.occupied();
+      c.log_odds = static_cast<std::int8_t>(std::clamp<long>(l, min_, max_));
+      c.field |= GridCell::kKnownBit;
+      if (was != c.occupied()) flipped.push_back({i, j});
+    }
+  RepairField(flipped);
+}
+
 void OccupancyGrid::RepairField(const std::vector<Eigen::Array2i>& changed) {
   if (changed.empty()) return;
   const int r = params_.field_radius;

@@ -9,7 +9,7 @@ rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.txt" 2>&1 ||
   { cat "$work/install.txt"; echo "FAIL: cmake --install"; exit 1; }
 for f in lib/cmake/rbpf_explore/rbpf_exploreConfig.cmake \
-  lib/cmake/rbpf_explore/rbpf_exploreConfigVersion.cmake include/exploration/planner.h \
+  lib/cmake/rbpf_explore/rbpf_exploreConfigVersion.cmake include/exploration/suggest.h \
   include/mapper/occupancy_grid.h bin/rbpf-explore bin/rbpf-study; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done

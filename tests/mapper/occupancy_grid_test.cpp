@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -284,6 +285,48 @@ TEST(OccupancyGrid, TraceLineMatchesBruteForce) {
 
 // The incrementally repaired likelihood field equals a from-scratch computation, for field radii
 // from 0 to the largest (the row-mask repair of freed cells depends on the radius).
+TEST(OccupancyGrid, SetProbabilitiesSetsKnownCellsAndRepairsTheField) {
+  OccupancyGrid g(Params());
+  // 30 x 20 cells from cell (-7, 4): random probabilities, a quarter unknown (NaN); then a
+  // second pass over part of it flips cells both ways.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const int w = 30, h = 20;
+  const Eigen::Array2i corner(-7, 4);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<float> p(static_cast<size_t>(w * h));
+    for (float& v : p) v = u(rng) < 0.25f ? std::nanf("") : u(rng);
+    OccupancyGrid before = g;
+    g.SetProbabilities(corner, w, h, p);
+    for (int row = 0; row < h; ++row)
+      for (int col = 0; col < w; ++col) {
+        const float v = p[static_cast<size_t>(row * w + col)];
+        const GridCell& c = g.At(corner.x() + col, corner.y() + row);
+        if (std::isnan(v)) {
+          EXPECT_EQ(c.known(), before.At(corner.x() + col, corner.y() + row).known());
+          EXPECT_EQ(c.log_odds, before.At(corner.x() + col, corner.y() + row).log_odds);
+          continue;
+        }
+        EXPECT_TRUE(c.known());
+        const double q = std::clamp(static_cast<double>(v), 1e-6, 1.0 - 1e-6);
+        const long want = std::clamp<long>(std::lround(std::log(q / (1 - q)) * kLogOddsScale),
+                                           g.min_log_odds(), g.max_log_odds());
+        EXPECT_EQ(c.log_odds, want);
+      }
+  }
+  // The likelihood field is what brute force says.
+  const int r = g.params().field_radius;
+  for (int j = corner.y() - 3; j < corner.y() + h + 3; ++j)
+    for (int i = corner.x() - 3; i < corner.x() + w + 3; ++i) {
+      int best = GridCell::kFar;
+      for (int dj = -r; dj <= r; ++dj)
+        for (int di = -r; di <= r; ++di)
+          if (g.At(i + di, j + dj).occupied()) best = std::min(best, di * di + dj * dj);
+      ASSERT_EQ(g.At(i, j).dist2(), best) << i << "," << j;
+    }
+  EXPECT_THROW(g.SetProbabilities(corner, 2, 2, {0.5f}), std::invalid_argument);
+}
+
 TEST(OccupancyGrid, FieldMatchesBruteForce) {
   for (int radius : {2, 0, 1, 4, kMaxFieldRadius}) {
     GridParams params = Params();

@@ -141,6 +141,14 @@ class OccupancyGrid {
   // Integrates hits only (no free-space update): each endpoint cell becomes more occupied.
   void IntegrateHits(const std::vector<Eigen::Vector2d>& endpoints);
 
+  // Sets the cells of the `width` x `height` rectangle whose lower-left cell is `corner` from
+  // occupancy probabilities, row by row from the bottom (row-major, as a ROS
+  // nav_msgs/OccupancyGrid stores its cells): a probability in [0, 1] makes a cell known with
+  // the clamped log-odds of that probability; NaN leaves it as it is. The likelihood field is
+  // repaired around every cell whose occupancy flipped. For maps from another SLAM system.
+  void SetProbabilities(const Eigen::Array2i& corner, int width, int height,
+                        const std::vector<float>& probabilities);
+
   // Recomputes the likelihood field of every cell within field_radius of `changed` cells.
   void RepairField(const std::vector<Eigen::Array2i>& changed);
 

@@ -1,15 +1,13 @@
-// "Where next?" from a program outside the project: loads a world (a map_server map and a start
-// pose), integrates one 360-degree scan taken there into an occupancy grid, and asks the
-// frontier planner for its ranked goals without planning a path (suggest only). Prints them and
-// exits 0 when there is at least one; 1 otherwise.
+// "Where next?" from a program outside the project, through the suggest-only API: a map_server
+// map in ROS's layout (here the world's own map, known only within 3 m of the start, as if the
+// robot had seen that much), the robot's pose, and the ranked goals back. Prints them and exits
+// 0 when there is at least one; 1 when there is none (with the reason); 2 on bad input.
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <vector>
 
-#include "exploration/planner.h"
-#include "exploration/strategy.h"
-#include "mapper/occupancy_grid.h"
+#include "exploration/suggest.h"
+#include "sim/truth_map.h"
 #include "sim/world.h"
 
 int main(int argc, char** argv) {
@@ -18,30 +16,28 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const rbpf::sim::World world = rbpf::sim::LoadWorld(argv[1], {});
-    const rbpf::mapper::Pose2 start = world.options().start;
-    rbpf::mapper::OccupancyGrid grid(rbpf::mapper::GridParams{});
-    const Eigen::Vector2d origin(start.x, start.y);
-    const double max_range = 6.0;
-    std::vector<Eigen::Vector2d> ends;
-    std::vector<bool> hit;
-    for (int b = 0; b < 360; ++b) {
-      const double a = b * M_PI / 180.0;
-      const double r = world.CastRay(origin.x(), origin.y(), a, max_range);
-      ends.push_back(origin + std::min(r, max_range) * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      hit.push_back(r < max_range);
-    }
-    grid.IntegrateScan(origin, ends, hit);
-    rbpf::exploration::ExplorationPlanner planner(rbpf::exploration::PlannerConfig{},
-                                                  rbpf::exploration::MakeFrontierStrategy(15.0));
-    const rbpf::exploration::Decision d = planner.Decide(grid, start, /*plan_path=*/false);
-    std::printf("%zu frontiers, %zu ranked goals\n", d.frontiers, d.ranked.size());
-    for (size_t i = 0; i < d.ranked.size() && i < 5; ++i) {
-      const auto& c = d.ranked[i].candidate;
-      std::printf("  %zu: goal (%.2f, %.2f) path %.2f m score %.3f\n", i + 1, c.goal.x, c.goal.y,
-                  c.path_m, c.score);
-    }
-    return d.status == rbpf::exploration::DecisionStatus::kGoal && !d.ranked.empty() ? 0 : 1;
+    const rbpf::sim::WorldOptions world = rbpf::sim::LoadWorldOptions(argv[1], {});
+    const rbpf::sim::TruthMap truth = rbpf::sim::LoadMapServer(world.map_yaml);
+    rbpf::exploration::MapMessage map;
+    map.width = truth.width;
+    map.height = truth.height;
+    map.resolution = truth.resolution;
+    map.origin = truth.origin;
+    for (int row = 0; row < truth.height; ++row)
+      for (int col = 0; col < truth.width; ++col) {
+        const double x = truth.origin.x + (col + 0.5) * truth.resolution;
+        const double y = truth.origin.y + (row + 0.5) * truth.resolution;
+        const bool seen = std::hypot(x - world.start.x, y - world.start.y) < 3.0;
+        map.data.push_back(seen ? truth.At(col, row) : std::int8_t{-1});
+      }
+    const rbpf::exploration::Suggestion s = rbpf::exploration::Suggest(map, world.start);
+    std::printf("%s: %zu frontiers, %zu goals%s%s\n", s.status.c_str(), s.frontiers, s.goals.size(),
+                s.reason.empty() ? "" : ": ", s.reason.c_str());
+    for (size_t i = 0; i < s.goals.size(); ++i)
+      std::printf("  %zu: %s goal (%.2f, %.2f, %.2f rad), path %.2f m, score %.3f\n", i + 1,
+                  s.goals[i].type.c_str(), s.goals[i].goal.x, s.goals[i].goal.y,
+                  s.goals[i].goal.theta, s.goals[i].path_m, s.goals[i].score);
+    return s.goals.empty() ? 1 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "where_next: %s\n", e.what());
     return 2;

@@ -1,0 +1,68 @@
+// "Where next?" for a map from any SLAM system: the suggest-only call of the decision library.
+// It takes an occupancy grid as ROS gives it (nav_msgs/OccupancyGrid: -1 unknown, 0..100
+// percent occupied, a resolution and an origin) and the robot's pose in the map frame, and
+// returns the ranked goals with their terms, or the reason there is none. It plans no path and
+// keeps no state: a robot's own planner sends the goal it likes and asks again when the map
+// changes. The information-gain strategies need this project's filter (the particles' maps);
+// with a map alone, use `frontier` or `explore-lite`.
+//
+// Example (a ROS 1 callback; any map of the same layout works):
+//
+//   rbpf::exploration::MapMessage map;
+//   map.width = msg.info.width;
+//   map.height = msg.info.height;
+//   map.resolution = msg.info.resolution;
+//   map.origin = {msg.info.origin.position.x, msg.info.origin.position.y,
+//                 tf2::getYaw(msg.info.origin.orientation)};
+//   map.data.assign(msg.data.begin(), msg.data.end());
+//   const rbpf::exploration::Suggestion s = rbpf::exploration::Suggest(map, robot_in_map);
+//   if (!s.goals.empty()) SendToMoveBase(s.goals.front().goal);
+//   else ROS_INFO("no goal: %s (%s)", s.status.c_str(), s.reason.c_str());
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "exploration/planner.h"
+#include "mapper/pose2.h"
+
+namespace rbpf::exploration {
+
+// An occupancy grid in ROS's layout: `data` row-major from the origin cell, row 0 at the bottom
+// (the origin's y), each -1 (unknown) or 0..100 (probability of occupation in percent).
+struct MapMessage {
+  int width = 0, height = 0;
+  double resolution = 0.05;  // m per cell
+  mapper::Pose2 origin;      // the lower-left corner of cell (0, 0) in the map frame
+  std::vector<std::int8_t> data;
+};
+
+struct SuggestOptions {
+  std::string strategy = "frontier";  // frontier | explore-lite (see the header comment)
+  PlannerConfig planner;              // robot size, margins, frontier options
+  size_t max_goals = 10;              // the best this many usable goals
+};
+
+struct SuggestedGoal {
+  mapper::Pose2 goal;                                 // map frame; the heading faces the unknown
+  std::string type;                                   // "frontier", "loop-closing", "revisit"
+  double score = 0.0;                                 // larger is better
+  double path_m = 0.0;                                // length of the grid path from the robot
+  std::vector<std::pair<std::string, double>> terms;  // the strategy's terms of the score
+};
+
+struct Suggestion {
+  std::string status;                // "goal", "complete", "no-reachable-goal"
+  std::string reason;                // why there is no goal ("" when there is one)
+  std::vector<SuggestedGoal> goals;  // best first
+  size_t frontiers = 0;              // frontiers found on the map
+};
+
+// The ranked goals on `map` for a robot at `robot` (map frame). Throws mapper::InputError naming
+// what is wrong with the map (size, resolution, a value outside -1..100) or the strategy.
+Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
+                   const SuggestOptions& options = {});
+
+}  // namespace rbpf::exploration
