@@ -2,6 +2,7 @@
 // and the report that merges them.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -190,9 +191,11 @@ void WriteScript(const std::string& path, const std::string& text) {
                                std::filesystem::perm_options::add);
 }
 
-// Sends the array of the given shards (and the report job after it) and records them.
+// Sends the array of the given shards (and the report job after it, and after the arrays
+// `also_after`) and records them.
 void SubmitShards(study::SubmitRecord* record, const std::string& dir,
-                  const std::vector<int>& shards, bool dry_run) {
+                  const std::vector<int>& shards, bool dry_run,
+                  const std::vector<std::string>& also_after = {}) {
   const std::string job = dir + "/job.sh", report = dir + "/report.sh";
   std::filesystem::create_directories(dir + "/logs");
   WriteScript(job, study::JobScript(*record, dir));
@@ -203,7 +206,8 @@ void SubmitShards(study::SubmitRecord* record, const std::string& dir,
     std::printf("would run: %s %s\n", line.c_str(), job.c_str());
     if (record->slurm.report) {
       line = "sbatch";
-      for (const auto& a : study::ReportArgs(*record, dir, "<array job>")) line += " " + a;
+      for (const auto& a : study::ReportArgs(*record, dir, "<array job>", also_after))
+        line += " " + a;
       std::printf("would run: %s %s\n", line.c_str(), report.c_str());
     }
     return;
@@ -216,7 +220,7 @@ void SubmitShards(study::SubmitRecord* record, const std::string& dir,
   study::WriteSubmitRecord(dir, *record);  // the array is recorded even if the report fails
   if (record->slurm.report) {
     record->submissions.back().report_job =
-        Sbatch(study::ReportArgs(*record, dir, sub.array_job), report, "report job");
+        Sbatch(study::ReportArgs(*record, dir, sub.array_job, also_after), report, "report job");
     study::WriteSubmitRecord(dir, *record);
   }
 }
@@ -284,11 +288,20 @@ int Submit(const Command& c) {
                   queued.empty() ? "every shard is finished" : "the unfinished shards are queued");
       return 0;
     }
-    // The old report job waits for the old array; the new one comes after the new array.
+    // The old report job waits for the old array; the new one comes after the new array, and
+    // after the older arrays whose tasks are still queued have ended.
     const std::string old_report = r.submissions.empty() ? "" : r.submissions.back().report_job;
     if (!c.dry_run && !old_report.empty() && study::IsActive(report_state))
       study::RunCommand({"scancel", old_report});
-    SubmitShards(&r, dir, todo, c.dry_run);
+    std::vector<std::string> also_after;
+    for (int k : queued)
+      for (auto it = r.submissions.rbegin(); it != r.submissions.rend(); ++it)
+        if (std::find(it->shards.begin(), it->shards.end(), k) != it->shards.end()) {
+          if (std::find(also_after.begin(), also_after.end(), it->array_job) == also_after.end())
+            also_after.push_back(it->array_job);
+          break;
+        }
+    SubmitShards(&r, dir, todo, c.dry_run, also_after);
     if (c.dry_run) return 0;
     std::printf("%s: resubmitted %s of %d as Slurm job %s%s\n", r.name.c_str(),
                 Shards(todo).c_str(), r.shards, r.submissions.back().array_job.c_str(),

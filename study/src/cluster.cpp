@@ -256,10 +256,17 @@ std::vector<std::string> ArrayArgs(const SubmitRecord& r, const std::string& dir
 }
 
 std::vector<std::string> ReportArgs(const SubmitRecord& r, const std::string& dir,
-                                    const std::string& array_job) {
+                                    const std::string& array_job,
+                                    const std::vector<std::string>& also_after) {
   std::vector<std::string> a = {"--parsable", "--job-name=rbpf-study-" + r.name + "-report"};
-  if (!array_job.empty())
-    a.insert(a.end(), {"--dependency=afterok:" + array_job, "--kill-on-invalid-dep=yes"});
+  if (!array_job.empty()) {
+    std::string dep = "--dependency=afterok:" + array_job;
+    if (!also_after.empty()) {
+      dep += ",afterany";
+      for (const auto& j : also_after) dep += ":" + j;
+    }
+    a.insert(a.end(), {dep, "--kill-on-invalid-dep=yes"});
+  }
   a.insert(a.end(), {"--cpus-per-task=1",
                      "--output=" + (fs::path(dir) / "logs" / "report.job%j.log").string()});
   AddSlurmPlacement(r.slurm, &a);

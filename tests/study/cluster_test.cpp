@@ -150,6 +150,10 @@ TEST(Cluster, SbatchArgumentsCarryEveryOption) {
   const std::vector<std::string> rep = ReportArgs(r, "/scratch/s", "101");
   EXPECT_NE(std::find(rep.begin(), rep.end(), "--dependency=afterok:101"), rep.end());
   EXPECT_NE(std::find(rep.begin(), rep.end(), "--kill-on-invalid-dep=yes"), rep.end());
+  // After a resumption while older tasks still run: and after those arrays ended at all.
+  const std::vector<std::string> both = ReportArgs(r, "/scratch/s", "110", {"101", "105"});
+  EXPECT_NE(std::find(both.begin(), both.end(), "--dependency=afterok:110,afterany:101:105"),
+            both.end());
   // The report alone (every shard finished, the report job did not run): no dependency.
   const std::vector<std::string> alone = ReportArgs(r, "/scratch/s", "");
   EXPECT_TRUE(std::none_of(alone.begin(), alone.end(), [](const std::string& x) {

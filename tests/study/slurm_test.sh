@@ -5,8 +5,9 @@
 #       `rbpf-study run` of the same study, timing and machine columns aside; then `cancel` of a
 #       throttled submission leaves its shards unfinished, not queued and resumable.
 #   slurm_test.sh resume ...   cancels one task while a run of it is in progress, checks that
-#       the run is neither kept nor counted failed, resumes that shard alone, and the end result
-#       equals the local run.
+#       the run is neither kept nor counted failed, resumes that shard alone at once (the other
+#       tasks may still run: the new report job waits for them), and the end result equals the
+#       local run.
 # Exit code 77 (ctest: skipped) where the fixture could not start Slurm here.
 set -uo pipefail
 mode=$1 apps=$2 src=$3 work=$4 csvdiff=$5 fixture=$6
@@ -107,14 +108,16 @@ run_in_progress() { [ -n "$(find "$work/cluster/shard1/runs" -maxdepth 1 -name '
 wait_for 120 run_in_progress
 scancel "${job}_1" || fail "scancel ${job}_1"
 echo "cancelled task ${job}_1 with a run in progress"
-wait_for 120 no_active_jobs
+task1_ended() { [ "$(squeue -h -t all -j "${job}_1" -o %T 2>/dev/null)" = CANCELLED ]; }
+wait_for 120 task1_ended
+# Resumed at once, while the other tasks may still be queued or running: the new report job
+# must wait for them too.
 "$study_tool" status "$work/cluster" > "$work/status.txt" || fail "status"
 cat "$work/status.txt"
 grep -Eq '^ +1 +CANCELLED ' "$work/status.txt" || fail "shard 1 is not shown CANCELLED"
 grep -q "shard 1 unfinished and not queued" "$work/status.txt" || fail "no resume hint for shard 1"
 [ -z "$(find "$work/cluster/shard1" -name '.tmp.*')" ] || fail "the cancelled run left its folder"
 [ -z "$(ls -A "$work/cluster/shard1/failed" 2>/dev/null)" ] || fail "the cancelled run counted as failed"
-[ ! -f "$work/cluster/report/runs.csv" ] || fail "the report ran although a task was cancelled"
 "$study_tool" submit --resume "$work/cluster" > "$work/resume.txt" || fail "resume"
 cat "$work/resume.txt"
 grep -q "resubmitted shard 1 of 4" "$work/resume.txt" || fail "resume did not resubmit shard 1 alone"

@@ -70,11 +70,13 @@ std::string JobScript(const SubmitRecord& record, const std::string& dir);
 // The report job's script: rbpf-study report DIR --out DIR/report.
 std::string ReportScript(const SubmitRecord& record, const std::string& dir);
 // sbatch's options (before the script) for the array of the given shards and for the report
-// job after array `array_job` (at once when "").
+// job after array `array_job` ended well (at once when "") and after the arrays `also_after`
+// ended at all (older arrays whose tasks are still queued when some shards are resubmitted).
 std::vector<std::string> ArrayArgs(const SubmitRecord& record, const std::string& dir,
                                    const std::vector<int>& shards);
 std::vector<std::string> ReportArgs(const SubmitRecord& record, const std::string& dir,
-                                    const std::string& array_job);
+                                    const std::string& array_job,
+                                    const std::vector<std::string>& also_after = {});
 
 // What a shard's folder says about its runs.
 struct ShardProgress {
