@@ -11,6 +11,7 @@ add_library(rbpf_exploration
   src/frontier.cpp
   src/information_gain.cpp
   src/navigation.cpp
+  src/options.cpp
   src/navigation_grid.cpp
   src/ompl_path_planner.cpp
   src/planner.cpp

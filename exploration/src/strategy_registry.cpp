@@ -5,8 +5,8 @@
 #include <deque>
 #include <mutex>
 
-#include "exploration/explorer.h"
 #include "exploration/information_gain.h"
+#include "exploration/options.h"
 
 namespace rbpf::exploration {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "exploration/explorer.h"
+#include "exploration/options.h"
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/occupancy_grid.h"

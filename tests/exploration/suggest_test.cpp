@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "exploration/explorer.h"
+#include "exploration/options.h"
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/occupancy_grid.h"
