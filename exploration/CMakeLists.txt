@@ -17,6 +17,7 @@ add_library(rbpf_exploration
   src/planner.cpp
   src/strategy.cpp
   src/strategy_registry.cpp
+  src/streaming.cpp
   src/suggest.cpp
   ${explorer_default_yaml_cpp}
   ${explorer_mapper_yaml_cpp}

@@ -44,7 +44,7 @@ add_executable(exploration_tests exploration/frontier_test.cpp exploration/path_
   exploration/planner_test.cpp exploration/explorer_test.cpp exploration/navigation_test.cpp
   exploration/entropy_test.cpp exploration/information_gain_test.cpp
   exploration/strategy_kit_test.cpp exploration/goal_supervisor_test.cpp
-  exploration/suggest_test.cpp)
+  exploration/suggest_test.cpp exploration/streaming_test.cpp)
 target_include_directories(exploration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(exploration_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf_warnings GTest::gtest_main)

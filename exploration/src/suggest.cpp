@@ -31,7 +31,7 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   if (options.strategy == "ig" || options.strategy == "ig-map")
     throw InputError("strategy '" + options.strategy +
                      "' needs the filter's particles; Suggest takes a map alone: use frontier "
-                     "or explore-lite");
+                     "or explore-lite, or StreamingExplorer with the scans");
 
   std::vector<float> p(cells);
   for (size_t k = 0; k < cells; ++k) {
@@ -52,13 +52,16 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   // The planner works in the grid's frame: its origin at the lower-left corner of cell (0, 0).
   const mapper::Pose2 map_T_grid = map.origin;
   const Decision d = planner.Decide(grid, map_T_grid.inverse() * robot, /*plan_path=*/false);
+  return SuggestionOf(d, map_T_grid, options.max_goals);
+}
 
+Suggestion SuggestionOf(const Decision& d, const mapper::Pose2& map_T_grid, size_t max_goals) {
   Suggestion s;
   s.status = ToString(d.status);
   s.frontiers = d.frontiers;
   for (const RankedCandidate& r : d.ranked) {
     if (!r.usable()) continue;
-    if (s.goals.size() >= options.max_goals) break;
+    if (s.goals.size() >= max_goals) break;
     SuggestedGoal g;
     g.goal = map_T_grid * r.candidate.goal;
     g.type = ToString(r.candidate.type);

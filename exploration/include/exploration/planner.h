@@ -80,8 +80,10 @@ class ExplorationPlanner {
  public:
   ExplorationPlanner(const PlannerConfig& config, std::unique_ptr<Strategy> strategy);
 
-  // plan_path = false: rank only (suggest-only use, no OMPL). `filter`: the particles and the
-  // sensor, for the information-gain strategies (the frontier strategies ignore it).
+  // plan_path = false: rank only (no OMPL path; the loop's check between decisions), and the
+  // information-gain strategies skip their gains and rank by path length. `filter`: the
+  // particles and the sensor, for the information-gain strategies (the frontier strategies
+  // ignore it).
   Decision Decide(const mapper::OccupancyGrid& map, const Pose2& robot, bool plan_path = true,
                   const FilterState* filter = nullptr);
 

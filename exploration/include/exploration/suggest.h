@@ -3,8 +3,9 @@
 // percent occupied, a resolution and an origin) and the robot's pose in the map frame, and
 // returns the ranked goals with their terms, or the reason there is none. It plans no path and
 // keeps no state: a robot's own planner sends the goal it likes and asks again when the map
-// changes. The information-gain strategies need this project's filter (the particles' maps);
-// with a map alone, use `frontier` or `explore-lite`.
+// changes. The information-gain strategies need this project's filter (the particles' maps):
+// with a map alone, use `frontier` or `explore-lite`; with raw scans and odometry, use
+// StreamingExplorer (exploration/streaming.h).
 //
 // Example (a ROS 1 callback; any map of the same layout works):
 //
@@ -64,5 +65,10 @@ struct Suggestion {
 // what is wrong with the map (size, resolution, a value outside -1..100) or the strategy.
 Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
                    const SuggestOptions& options = {});
+
+// A decision as a suggestion: its usable goals (at most `max_goals`), moved into the map frame
+// by `map_T_grid`, its status and the reason when there is no goal.
+Suggestion SuggestionOf(const Decision& decision, const mapper::Pose2& map_T_grid,
+                        size_t max_goals);
 
 }  // namespace rbpf::exploration

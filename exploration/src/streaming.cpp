@@ -1,0 +1,48 @@
+// The streaming call: scans into the RBPF, decisions on its particles (the loop's way of asking,
+// without its simulator and navigation).
+#include "exploration/streaming.h"
+
+#include <algorithm>
+
+#include "exploration/entropy.h"
+
+namespace rbpf::exploration {
+
+StreamingExplorer::StreamingExplorer(const mapper::MapperOptions& mapper,
+                                     const ExplorerOptions& explorer)
+    : options_(explorer),
+      slam_(std::make_unique<mapper::RbpfSlam>(mapper)),
+      planner_(std::make_unique<ExplorationPlanner>(explorer.planner, MakeStrategy(explorer))) {}
+
+StreamingExplorer::~StreamingExplorer() = default;
+
+bool StreamingExplorer::AddScan(const mapper::LaserScan& scan) {
+  if (sensor_.angles_rad.empty()) {
+    // The laser as the information-gain strategies simulate it, from its first scan (as the
+    // loop does).
+    for (float a : scan.angles_rad) sensor_.angles_rad.push_back(a);
+    sensor_.max_range_m = scan.max_range_m > 0.0
+                              ? std::min(scan.max_range_m, slam_->options().max_usable_range_m)
+                              : slam_->options().max_usable_range_m;
+  }
+  const bool updated = slam_->AddScan(scan);
+  updated_ = updated_ || updated;
+  return updated;
+}
+
+Suggestion StreamingExplorer::WhereNext(size_t max_goals) {
+  if (!updated_) {
+    Suggestion s;
+    s.status = "no-map";
+    s.reason = "the filter has not integrated a scan yet";
+    return s;
+  }
+  const FilterState filter{ViewOf(*slam_), sensor_, &slam_->options()};
+  // With the path planned, as the loop decides: without it the planner only ranks (the loop's
+  // check between decisions), and the information-gain strategies skip their gains.
+  const Decision d =
+      planner_->Decide(slam_->best().map, slam_->best().pose, /*plan_path=*/true, &filter);
+  return SuggestionOf(d, mapper::Pose2{}, max_goals);
+}
+
+}  // namespace rbpf::exploration
