@@ -93,8 +93,16 @@ scontrol ping 2>/dev/null | grep -q UP &&
   fail "another slurmctld answers on port 16817 (a fixture not stopped: kill it first)"
 /usr/sbin/slurmctld -c || fail "slurmctld does not start: $(tail -3 "$dir/log/slurmctld.log")"
 /usr/sbin/slurmd -c || fail "slurmd does not start: $(tail -3 "$dir/log/slurmd.log")"
+# Each daemon writes its pid file after it has forked: wait for it (5 s at most), then check
+# that the process lives.
 for f in slurmctld slurmd; do
-  kill -0 "$(cat "$dir/$f.pid" 2>/dev/null)" 2>/dev/null ||
+  pid=""
+  for _ in $(seq 50); do
+    pid=$(cat "$dir/$f.pid" 2>/dev/null)
+    [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null && break
+    sleep 0.1
+  done
+  { [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; } ||
     fail "$f exited after it started: $(tail -3 "$dir/log/$f.log")"
 done
 for _ in $(seq 150); do
