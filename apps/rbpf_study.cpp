@@ -191,6 +191,15 @@ void WriteScript(const std::string& path, const std::string& text) {
                                std::filesystem::perm_options::add);
 }
 
+// Sends DIR/report.sh as the latest submission's report job, after array `after` ended well (at
+// once when "") and the arrays `also_after` ended at all, and records it.
+void SubmitReport(study::SubmitRecord* record, const std::string& dir, const std::string& after,
+                  const std::vector<std::string>& also_after = {}) {
+  record->submissions.back().report_job =
+      Sbatch(study::ReportArgs(*record, dir, after, also_after), dir + "/report.sh", "report job");
+  study::WriteSubmitRecord(dir, *record);
+}
+
 // Sends the array of the given shards (and the report job after it, and after the arrays
 // `also_after`) and records them.
 void SubmitShards(study::SubmitRecord* record, const std::string& dir,
@@ -218,11 +227,7 @@ void SubmitShards(study::SubmitRecord* record, const std::string& dir,
   sub.array_job = Sbatch(study::ArrayArgs(*record, dir, shards), job, "job array");
   record->submissions.push_back(sub);
   study::WriteSubmitRecord(dir, *record);  // the array is recorded even if the report fails
-  if (record->slurm.report) {
-    record->submissions.back().report_job =
-        Sbatch(study::ReportArgs(*record, dir, sub.array_job, also_after), report, "report job");
-    study::WriteSubmitRecord(dir, *record);
-  }
+  if (record->slurm.report) SubmitReport(record, dir, sub.array_job, also_after);
 }
 
 void PrintWatch(const study::SubmitRecord& r, const std::string& dir) {
@@ -276,9 +281,7 @@ int Submit(const Command& c) {
         // as it ended, say): the report alone.
         if (c.dry_run) return 0;
         WriteScript(dir + "/report.sh", study::ReportScript(r, dir));
-        r.submissions.back().report_job =
-            Sbatch(study::ReportArgs(r, dir, ""), dir + "/report.sh", "report job");
-        study::WriteSubmitRecord(dir, r);
+        SubmitReport(&r, dir, "");
         std::printf(
             "every shard is finished; sent the report job alone: Slurm job %s (%s/report/)\n",
             r.submissions.back().report_job.c_str(), dir.c_str());

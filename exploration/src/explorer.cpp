@@ -186,13 +186,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     collided = out.collided;
     supervisor.Sensed(sim_->odometry(), out.scan ? &out.scan->scan : nullptr);
     if (out.scan) {
-      if (sensor.angles_rad.empty()) {
-        for (float a : out.scan->scan.angles_rad) sensor.angles_rad.push_back(a);
-        sensor.max_range_m =
-            out.scan->scan.max_range_m > 0.0
-                ? std::min(out.scan->scan.max_range_m, slam_->options().max_usable_range_m)
-                : slam_->options().max_usable_range_m;
-      }
+      if (sensor.angles_rad.empty())
+        sensor = SensorOf(out.scan->scan, slam_->options().max_usable_range_m);
       true_path_.push_back(out.scan->truth);
       if (slam_->AddScan(out.scan->scan)) {
         est_at_update = slam_->best().pose;

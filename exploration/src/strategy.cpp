@@ -1,8 +1,17 @@
 #include "exploration/strategy.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rbpf::exploration {
+
+SensorModel SensorOf(const mapper::LaserScan& scan, double max_usable_range_m) {
+  SensorModel sensor;
+  for (float a : scan.angles_rad) sensor.angles_rad.push_back(a);
+  sensor.max_range_m =
+      scan.max_range_m > 0.0 ? std::min(scan.max_range_m, max_usable_range_m) : max_usable_range_m;
+  return sensor;
+}
 
 const char* ToString(CandidateType t) {
   static constexpr const char* kNames[] = {"frontier", "loop-closing", "revisit"};

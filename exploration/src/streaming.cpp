@@ -2,8 +2,6 @@
 // without its simulator and navigation).
 #include "exploration/streaming.h"
 
-#include <algorithm>
-
 #include "exploration/entropy.h"
 
 namespace rbpf::exploration {
@@ -17,14 +15,9 @@ StreamingExplorer::StreamingExplorer(const mapper::MapperOptions& mapper,
 StreamingExplorer::~StreamingExplorer() = default;
 
 bool StreamingExplorer::AddScan(const mapper::LaserScan& scan) {
-  if (sensor_.angles_rad.empty()) {
-    // The laser as the information-gain strategies simulate it, from its first scan (as the
-    // loop does).
-    for (float a : scan.angles_rad) sensor_.angles_rad.push_back(a);
-    sensor_.max_range_m = scan.max_range_m > 0.0
-                              ? std::min(scan.max_range_m, slam_->options().max_usable_range_m)
-                              : slam_->options().max_usable_range_m;
-  }
+  // The laser as the information-gain strategies simulate it, from its first scan (as the loop
+  // does).
+  if (sensor_.angles_rad.empty()) sensor_ = SensorOf(scan, slam_->options().max_usable_range_m);
   const bool updated = slam_->AddScan(scan);
   updated_ = updated_ || updated;
   return updated;

@@ -4,9 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 
 #include "exploration/options.h"
-#include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/occupancy_grid.h"
 
@@ -25,13 +26,14 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   if (map.data.size() != cells)
     throw InputError("map: " + std::to_string(map.data.size()) + " cells for " +
                      std::to_string(map.width) + " x " + std::to_string(map.height));
-  const StrategyInfo* info = FindStrategy(options.strategy);
-  if (!info)
-    throw InputError("unknown strategy '" + options.strategy + "' (" + StrategyNameList() + ")");
   if (options.strategy == "ig" || options.strategy == "ig-map")
     throw InputError("strategy '" + options.strategy +
                      "' needs the filter's particles; Suggest takes a map alone: use frontier "
                      "or explore-lite, or StreamingExplorer with the scans");
+  ExplorerOptions explorer;
+  explorer.strategy = options.strategy;
+  explorer.planner = options.planner;
+  std::unique_ptr<Strategy> strategy = MakeStrategy(explorer);  // InputError for an unknown one
 
   std::vector<float> p(cells);
   for (size_t k = 0; k < cells; ++k) {
@@ -46,9 +48,7 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   mapper::OccupancyGrid grid(params);
   grid.SetProbabilities({0, 0}, map.width, map.height, p);
 
-  ExplorerOptions explorer;
-  explorer.planner = options.planner;
-  ExplorationPlanner planner(options.planner, info->make(explorer));
+  ExplorationPlanner planner(options.planner, std::move(strategy));
   // The planner works in the grid's frame: its origin at the lower-left corner of cell (0, 0).
   const mapper::Pose2 map_T_grid = map.origin;
   const Decision d = planner.Decide(grid, map_T_grid.inverse() * robot, /*plan_path=*/false);

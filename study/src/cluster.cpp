@@ -275,10 +275,7 @@ std::vector<std::string> ReportArgs(const SubmitRecord& r, const std::string& di
 
 FolderProgress ReadProgress(const Study& study, int shards, const std::string& dir) {
   FolderProgress p;
-  // Wall times of the finished runs by world.label and by world, for the estimate.
-  std::map<std::string, std::pair<double, int>> wall_by;
-  double wall_sum = 0.0;
-  int wall_n = 0;
+  RunWallTimes walls;  // of the finished runs, for the estimate
   std::vector<const StudyRun*> left;
   for (int k = 1; k <= shards; ++k) {
     ShardProgress sp;
@@ -302,14 +299,7 @@ FolderProgress ReadProgress(const Study& study, int shards, const std::string& d
           if (j.value("fingerprint", std::string()) == RunFingerprint(run)) {
             done = true;
             const double w = j.value("wall_s", std::numeric_limits<double>::quiet_NaN());
-            if (std::isfinite(w)) {
-              for (const std::string& key : {run.world + "." + run.label, run.world}) {
-                wall_by[key].first += w;
-                ++wall_by[key].second;
-              }
-              wall_sum += w;
-              ++wall_n;
-            }
+            if (std::isfinite(w)) walls.Add(run, w);
           }
         }
       } catch (const InputError&) {
@@ -331,21 +321,11 @@ FolderProgress ReadProgress(const Study& study, int shards, const std::string& d
     }
     p.shards.push_back(sp);
   }
-  if (wall_n == 0) {
+  if (walls.empty()) {
     p.remaining_s = left.empty() ? 0.0 : std::numeric_limits<double>::quiet_NaN();
     return p;
   }
-  for (const StudyRun* r : left) {
-    double est = wall_sum / wall_n;
-    for (const std::string& key : {r->world + "." + r->label, r->world}) {
-      const auto it = wall_by.find(key);
-      if (it != wall_by.end()) {
-        est = it->second.first / it->second.second;
-        break;
-      }
-    }
-    p.remaining_s += est;
-  }
+  for (const StudyRun* r : left) p.remaining_s += walls.Estimate(*r);
   return p;
 }
 

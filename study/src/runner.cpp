@@ -186,6 +186,23 @@ pid_t Spawn(const std::string& explorer, const std::vector<std::string>& args,
 
 }  // namespace
 
+void RunWallTimes::Add(const StudyRun& run, double wall_s) {
+  for (const std::string& key : {run.world + "." + run.label, run.world}) {
+    by_[key].first += wall_s;
+    ++by_[key].second;
+  }
+  sum_ += wall_s;
+  ++count_;
+}
+
+double RunWallTimes::Estimate(const StudyRun& run) const {
+  for (const std::string& key : {run.world + "." + run.label, run.world}) {
+    const auto it = by_.find(key);
+    if (it != by_.end()) return it->second.first / it->second.second;
+  }
+  return count_ > 0 ? sum_ / static_cast<double>(count_) : kNaN;
+}
+
 std::string RunFingerprint(const StudyRun& r) {
   std::string f = r.world + "|" + r.label + "|" + r.strategy + "|" + std::to_string(r.seed) + "|" +
                   Num(r.max_distance_m) + "|" + Num(r.max_time_s);
@@ -278,17 +295,9 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
   }
   std::reverse(pending.begin(), pending.end());  // pop_back takes them in study order
   const auto t0 = Clock::now();
-  // Wall times of finished runs, per world x label and per world: the ETA estimates each
-  // pending or running run by the most specific mean it has (worlds differ by 100x).
-  double finished_wall = 0.0;
-  std::map<std::string, std::pair<double, int>> wall_by;
-  auto estimate = [&](const StudyRun& r) {
-    for (const std::string& key : {r.world + "." + r.label, r.world}) {
-      const auto it = wall_by.find(key);
-      if (it != wall_by.end()) return it->second.first / it->second.second;
-    }
-    return finished_wall / static_cast<double>(st.done + st.failed);
-  };
+  // The ETA estimates each pending or running run from the finished ones.
+  RunWallTimes walls;
+  auto estimate = [&](const StudyRun& r) { return walls.Estimate(r); };
   std::map<pid_t, Child> children;
   auto status = [&] {
     st.running = children.size();
@@ -372,11 +381,7 @@ RunnerStatus RunStudy(const Study& study, const std::vector<StudyRun>& runs,
       fs::remove_all(c.tmp, ec);
       ++st.failed;
     }
-    finished_wall += o.wall_s;
-    for (const std::string& key : {c.run.world + "." + c.run.label, c.run.world}) {
-      wall_by[key].first += o.wall_s;
-      ++wall_by[key].second;
-    }
+    walls.Add(c.run, o.wall_s);
     status();
     if (on_finish) on_finish(c.run, o);
   }

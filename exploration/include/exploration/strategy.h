@@ -9,6 +9,7 @@
 
 #include "exploration/entropy.h"
 #include "exploration/frontier.h"
+#include "mapper/laser_scan.h"
 #include "mapper/options.h"
 
 namespace rbpf::exploration {
@@ -42,6 +43,9 @@ struct SensorModel {
   std::vector<double> angles_rad;  // beam directions in the robot frame
   double max_range_m = 8.0;
 };
+// The laser of `scan` as the strategies simulate it: its beam directions, and its range capped
+// at the filter's usable range (that range alone when the scan states none).
+SensorModel SensorOf(const mapper::LaserScan& scan, double max_usable_range_m);
 
 // The filter as the information-gain strategies see it: every particle (map, weight, pose, path)
 // and the sensor. The frontier strategies need only the best map.

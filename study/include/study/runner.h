@@ -1,7 +1,9 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mapper/text.h"
@@ -16,6 +18,22 @@ struct RunnerOptions {
                     // not depend on it
   std::string explorer;  // the rbpf-explore executable
   std::string version;   // recorded in each run.json
+};
+
+// Wall times of finished runs, by world x label and by world: a run's expected wall time is the
+// mean of the most specific group it has (worlds differ by 100x), else the mean of all. The
+// runner's ETA and `status` of a submitted study use it.
+class RunWallTimes {
+ public:
+  void Add(const StudyRun& run, double wall_s);
+  bool empty() const { return count_ == 0; }
+  // NaN when empty.
+  double Estimate(const StudyRun& run) const;
+
+ private:
+  std::map<std::string, std::pair<double, int>> by_;
+  double sum_ = 0.0;
+  int count_ = 0;
 };
 
 // What the runner is doing (for a progress display).
