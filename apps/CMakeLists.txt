@@ -16,7 +16,7 @@ add_executable(rbpf-make-worlds rbpf_make_worlds.cpp)
 target_link_libraries(rbpf-make-worlds PRIVATE rbpf_cli rbpf::sim rbpf_warnings)
 
 add_executable(rbpf-explore rbpf_explore.cpp)
-target_link_libraries(rbpf-explore PRIVATE rbpf_cli rbpf::exploration rbpf_warnings)
+target_link_libraries(rbpf-explore PRIVATE rbpf_cli rbpf::loop rbpf_warnings)
 
 add_executable(rbpf-study rbpf_study.cpp)
 target_link_libraries(rbpf-study PRIVATE rbpf_cli rbpf::study rbpf::mapper yaml-cpp::yaml-cpp rbpf_warnings)

@@ -5,8 +5,9 @@
 #include <iostream>
 
 #include "cli.h"
-#include "exploration/explorer.h"
+#include "exploration/options.h"
 #include "exploration/strategy_registry.h"
+#include "loop/exploration_run.h"
 #include "mapper/error.h"
 #include "mapper/options.h"
 #include "mapper/output_dir.h"
@@ -97,7 +98,7 @@ int Run(int argc, char** argv) {
                                       "truth.tum", "frames", "log.clf", "truth.txt"});
   const std::string out = out_dir.staging();
 
-  exploration::ExplorationRun run(world, mapper, options, seed);
+  loop::ExplorationRun run(world, mapper, options, seed);
   if (frames) {
     apps::MakeDirs(out + "/frames");
     run.SetFramesDir(out + "/frames");
@@ -110,7 +111,7 @@ int Run(int argc, char** argv) {
   // The bar is the budget used, which a run that completes does not use up: the time left it
   // gives is an upper bound.
   apps::Progress progress("rbpf-explore", "budget left at most");
-  const exploration::ExplorationResult r = run.Run([&](const exploration::ProgressInfo& p) {
+  const loop::ExplorationResult r = run.Run([&](const loop::ProgressInfo& p) {
     char b[160];
     std::snprintf(b, sizeof b, "coverage %3.0f%%, %.1f m, simulated %.0f s, goal (%.1f, %.1f)",
                   100.0 * p.coverage, p.distance_m, p.time_s, p.goal.x, p.goal.y);

@@ -4,12 +4,12 @@
 # against an installed tree.
 include(CMakePackageConfigHelpers)
 set(RBPF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rbpf_explore)
-install(TARGETS rbpf_stats rbpf_mapper rbpf_sim rbpf_exploration rbpf_study
+install(TARGETS rbpf_stats rbpf_mapper rbpf_sim rbpf_exploration rbpf_loop rbpf_study
   EXPORT rbpf_exploreTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(module stats mapper sim exploration study)
+foreach(module stats mapper sim exploration loop study)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 if(NOT RBPF_FUZZ)

@@ -16,3 +16,13 @@ function(rbpf_embed_text out_var file ns name)
     VERBATIM)
   set(${out_var} "${out}" PARENT_SCOPE)
 endfunction()
+
+# One of the project's libraries: rbpf_NAME from the sources given, with the alias rbpf::NAME, the
+# exported name rbpf_explore::NAME and the folder's include/ as its public headers.
+function(rbpf_library name)
+  add_library(rbpf_${name} ${ARGN})
+  add_library(rbpf::${name} ALIAS rbpf_${name})
+  set_target_properties(rbpf_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(rbpf_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()

@@ -1,6 +1,6 @@
 rbpf_embed_text(default_yaml_cpp config/default.yaml rbpf::mapper kDefaultMapperYaml)
 
-add_library(rbpf_mapper
+rbpf_library(mapper
   src/carmen_log.cpp
   src/distance_transform.cpp
   src/gnuplot.cpp
@@ -24,10 +24,6 @@ add_library(rbpf_mapper
   src/worker_pool.cpp
   src/yaml_config.cpp
   ${default_yaml_cpp})
-add_library(rbpf::mapper ALIAS rbpf_mapper)
-set_target_properties(rbpf_mapper PROPERTIES EXPORT_NAME mapper)
-target_include_directories(rbpf_mapper PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbpf_mapper
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:rbpf_warnings> PNG::PNG Threads::Threads fmt::fmt)

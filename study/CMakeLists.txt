@@ -2,7 +2,7 @@ rbpf_embed_text(study_default_yaml_cpp config/default.yaml rbpf::study kDefaultS
 rbpf_embed_text(curves_gp_cpp plots/curves.gp rbpf::study kCurvesPlotGp)
 rbpf_embed_text(distance_gp_cpp plots/distance_to_95.gp rbpf::study kDistanceTo95PlotGp)
 
-add_library(rbpf_study
+rbpf_library(study
   src/report.cpp
   src/cluster.cpp
   src/runner.cpp
@@ -10,10 +10,6 @@ add_library(rbpf_study
   ${study_default_yaml_cpp}
   ${curves_gp_cpp}
   ${distance_gp_cpp})
-add_library(rbpf::study ALIAS rbpf_study)
-set_target_properties(rbpf_study PROPERTIES EXPORT_NAME study)
-target_include_directories(rbpf_study PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbpf_study
   PUBLIC yaml-cpp::yaml-cpp
   PRIVATE rbpf::exploration rbpf::mapper rbpf::sim rbpf::stats $<BUILD_INTERFACE:rbpf_warnings>)

@@ -40,15 +40,25 @@ target_compile_definitions(sim_tests PRIVATE
 target_link_libraries(sim_tests PRIVATE rbpf::sim rbpf::mapper rbpf_warnings GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
+# The decision library's tests; the simulator builds some of their fixtures (worlds, scans).
 add_executable(exploration_tests exploration/frontier_test.cpp exploration/path_planner_test.cpp
-  exploration/planner_test.cpp exploration/explorer_test.cpp exploration/navigation_test.cpp
+  exploration/planner_test.cpp exploration/navigation_test.cpp
   exploration/entropy_test.cpp exploration/information_gain_test.cpp
-  exploration/strategy_kit_test.cpp exploration/goal_supervisor_test.cpp
+  exploration/goal_supervisor_test.cpp
   exploration/suggest_test.cpp exploration/streaming_test.cpp)
 target_include_directories(exploration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(exploration_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf_warnings GTest::gtest_main)
+target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf::sim rbpf_warnings
+  GTest::gtest_main)
 gtest_discover_tests(exploration_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+# The simulated loop: the run, its record, the simulator's navigation, the strategy kit.
+add_executable(loop_tests loop/exploration_run_test.cpp loop/sim_navigation_test.cpp
+  loop/strategy_kit_test.cpp)
+target_include_directories(loop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(loop_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(loop_tests PRIVATE rbpf::loop rbpf_warnings GTest::gtest_main)
+gtest_discover_tests(loop_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 # The command-line tools: bad input is one clear line and exit code 2.
 function(rbpf_app_test name code pattern)
@@ -124,7 +134,7 @@ if(RBPF_BUILD_BENCHMARKS)
   target_link_libraries(sim_bench PRIVATE rbpf::sim benchmark::benchmark_main)
   add_executable(exploration_bench bench/exploration_bench.cpp)
   target_compile_definitions(exploration_bench PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(exploration_bench PRIVATE rbpf::exploration benchmark::benchmark_main)
+  target_link_libraries(exploration_bench PRIVATE rbpf::loop benchmark::benchmark_main)
 endif()
 
 add_executable(stats_tests stats/statistics_test.cpp)

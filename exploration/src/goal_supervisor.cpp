@@ -10,10 +10,6 @@ namespace rbpf::exploration {
 
 namespace {
 
-// Free for the follower at the start of a goal, on the way out of the tight spot it was sent
-// from: the path's first kExemptStart_m, or its first leg (to where the wavefront started, up
-// to 1 m away) and kExemptBeyondLeg_m more.
-constexpr double kExemptStart_m = 0.6, kExemptBeyondLeg_m = 0.2;
 // Goals within this distance of each other are the same goal (for a second contact).
 constexpr double kSameGoal_m = 0.3;
 // A goal that ends stuck having brought the robot less than this far starts an escape.
@@ -37,109 +33,61 @@ Termination TerminationOf(DecisionStatus s) {
   return s == DecisionStatus::kComplete ? Termination::kComplete : Termination::kNoReachableGoal;
 }
 
-GoalSupervisor::GoalSupervisor(ExplorationPlanner& planner, SimNavigation& navigation,
+GoalSupervisor::GoalSupervisor(ExplorationPlanner& planner, Navigation& navigation,
                                const SupervisorOptions& options, Events events)
     : planner_(planner),
       nav_(navigation),
       options_(options),
       events_(std::move(events)),
-      exempt_m_(kExemptStart_m),
-      recovery_(options.robot_radius_m, options.max_turn_rate),
-      retry_rounds_(options.retry_rounds) {
-  // Free for the follower: a passable cell of the current costmap (clear of walls by the radius,
-  // half the safety margin and half a cell, as the paths are), or on the way out of the spot the
-  // goal was sent from.
-  free_ = [this](double x, double y) {
-    if ((Eigen::Vector2d(x, y) - goal_start_).norm() < exempt_m_) return true;
-    const long i = CellAt(x, y);
-    return i < 0 || planner_.costmap().level[static_cast<size_t>(i)] != 0;  // passable
-  };
-  // The arc a command would drive must not touch a mapped wall (clearance >= radius), on the way
-  // out of a tight spot too.
-  arc_free_ = [this](double x, double y) {
-    const long i = CellAt(x, y);
-    return i < 0 ||
-           planner_.costmap().clearance_m[static_cast<size_t>(i)] >= options_.robot_radius_m;
-  };
-  // A map point goes to the odometry frame through the current estimate (the estimate's error
-  // cancels: the robot, the arc and the hits are all where odometry says relative to one
-  // another).
-  scans_.clearance = [this](double x, double y) {
-    return obstacles_.Clearance(odom_T_map_ * Eigen::Vector2d(x, y));
-  };
-}
+      retry_rounds_(options.retry_rounds) {}
 
-long GoalSupervisor::CellAt(double x, double y) const {
-  const Costmap& cm = planner_.costmap();
-  if (!cm.map || cm.map->width == 0) return -1;
-  const Eigen::Vector2i c = cm.map->CellOf({x, y});
-  return cm.map->Inside(c.x(), c.y()) ? static_cast<long>(cm.map->Index(c.x(), c.y())) : -1;
-}
-
-sim::Twist GoalSupervisor::Control(const RobotState& robot, std::optional<Termination>* end) {
-  // A contact before the current goal was sent is not this goal's failure.
-  const bool collided = robot.collided && !contact_cleared_;
-  contact_cleared_ = false;
-  sim::Twist cmd;
-  if (recovery_.active()) {
-    cmd = recovery_.Step(robot.odom, fresh_scan_, collided);
-    if (!recovery_.active()) {
-      ++escapes_;
-      failed_escapes_ = recovery_.succeeded() ? 0 : failed_escapes_ + 1;
-      if (failed_escapes_ >= kMaxFailedEscapes) {
-        *end = Termination::kStuck;
-        return cmd;
-      }
-      need_decision_ = true;
-    }
-  } else if (has_goal_) {
-    odom_T_map_ = robot.odom * robot.estimate.inverse();
-    scans_.velocity = robot.velocity;
-    cmd = nav_.Step(robot.estimate, robot.now_s, free_, collided, arc_free_, &scans_);
+std::optional<Termination> GoalSupervisor::Update(const RobotState& robot) {
+  if (escaping_) {
+    if (nav_.escaping()) return std::nullopt;
+    escaping_ = false;
+    ++escapes_;
+    failed_escapes_ = nav_.escape_succeeded() ? 0 : failed_escapes_ + 1;
+    if (failed_escapes_ >= kMaxFailedEscapes) return Termination::kStuck;
+    need_decision_ = true;
   }
-  if (has_goal_ && nav_.status() != NavStatus::kActive) {
-    end_reason_ = ToString(nav_.status());
-    // A contact ends the goal and starts an escape planned on the scan. It is not the goal's
-    // failure the first time (the pose estimate is off near walls); a second contact on the
-    // way to the same goal sets it aside. Closer to what the scans see than the follower
-    // allows, in every direction it could drive, is handled the same way, without the bump.
-    bool set_aside = nav_.status() != NavStatus::kPreemptedByUs;
-    if ((collided || nav_.too_close()) && nav_.status() == NavStatus::kAbortedUnreachable) {
-      end_reason_ = collided ? "contact" : "too-close";
-      const bool again =
-          contact_goal_ && (current_.goal.translation() - *contact_goal_).norm() < kSameGoal_m;
-      if (again)
-        contact_goal_.reset();
-      else
-        contact_goal_ = current_.goal.translation();
-      set_aside = again;
-      if (last_scan_) recovery_.Start(*last_scan_, robot.odom);
-    }
-    // Stuck without having got anywhere (the path leads into what the scans see, the follower
-    // turns away and back): the escape gets the robot out of the spot first, or the next goal
-    // would start there again.
-    if (nav_.status() == NavStatus::kAbortedStuck && last_scan_ &&
-        (robot.odom.translation() - odom_at_send_.translation()).norm() < kNoProgress_m)
-      recovery_.Start(*last_scan_, robot.odom);
-    // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
-    // cannot resolve from there is not chosen again until the map around it changes.
-    if (set_aside) planner_.SetAside(current_.goal.translation(), end_reason_);
-    has_goal_ = false;
-    need_decision_ = !recovery_.active();
+  if (!has_goal_ || nav_.status() == NavStatus::kActive) return std::nullopt;
+  const NavStatus status = nav_.status();
+  end_reason_ = ToString(status);
+  // A contact ends the goal and starts an escape. It is not the goal's failure the first time
+  // (the pose estimate is off near walls); a second contact on the way to the same goal sets
+  // it aside. Closer to what the scans see than the navigation allows, in every direction it
+  // could drive, is handled the same way, without the bump.
+  bool set_aside = status != NavStatus::kPreemptedByUs;
+  if (status == NavStatus::kAbortedContact || status == NavStatus::kAbortedTooClose) {
+    const bool again =
+        contact_goal_ && (current_.goal.translation() - *contact_goal_).norm() < kSameGoal_m;
+    if (again)
+      contact_goal_.reset();
+    else
+      contact_goal_ = current_.goal.translation();
+    set_aside = again;
+    escaping_ = nav_.StartEscape(std::numeric_limits<double>::quiet_NaN());
   }
-  return cmd;
+  // Stuck without having got anywhere (the path leads into what the scans see, the follower
+  // turns away and back): the escape gets the robot out of the spot first, or the next goal
+  // would start there again.
+  if (status == NavStatus::kAbortedStuck &&
+      (robot.odom.translation() - odom_at_send_.translation()).norm() < kNoProgress_m)
+    escaping_ = nav_.StartEscape(std::numeric_limits<double>::quiet_NaN());
+  // A failed goal is set aside; so is a reached one, so that a goal whose frontier the robot
+  // cannot resolve from there is not chosen again until the map around it changes.
+  if (set_aside) planner_.SetAside(current_.goal.translation(), end_reason_);
+  has_goal_ = false;
+  need_decision_ = !escaping_;
+  return std::nullopt;
 }
 
 void GoalSupervisor::Sensed(const Pose2& odom, const mapper::LaserScan* scan) {
   trail_.Add(odom.translation());
-  fresh_scan_ = nullptr;
-  if (!scan) return;
-  last_scan_ = *scan;
-  obstacles_.Add(*scan);
-  fresh_scan_ = &*last_scan_;
+  if (scan) obstacles_.Add(*scan);
 }
 
-bool GoalSupervisor::Due() const { return !recovery_.active() && (need_decision_ || need_check_); }
+bool GoalSupervisor::Due() const { return !escaping_ && (need_decision_ || need_check_); }
 
 std::optional<Termination> GoalSupervisor::Decide(const mapper::OccupancyGrid& map,
                                                   const RobotState& robot,
@@ -171,12 +119,7 @@ void GoalSupervisor::Send(const Decision& d, const RobotState& robot) {
   current_ = *d.best();
   nav_.SendGoal(current_.goal, d.path);
   has_goal_ = true;
-  contact_cleared_ = true;
-  goal_start_ = robot.estimate.translation();
   odom_at_send_ = robot.odom;
-  exempt_m_ = d.path.size() > 1
-                  ? std::max(kExemptStart_m, (d.path[1] - d.path[0]).norm() + kExemptBeyondLeg_m)
-                  : kExemptStart_m;
 }
 
 std::optional<Termination> GoalSupervisor::NewGoal(const mapper::OccupancyGrid& map,
@@ -191,20 +134,18 @@ std::optional<Termination> GoalSupervisor::NewGoal(const mapper::OccupancyGrid& 
     tried_all_seen_ = false;
     return std::nullopt;
   }
+  // Nothing reachable from here (the robot may stand where the map has no room for it, or
+  // every goal failed from this spot): escape, then ask again. Not placed (boxed in, cut off,
+  // no room on the map): back the way it came, along its track.
   if (d.status == DecisionStatus::kNoReachableGoal && no_goal_escapes_ < kMaxNoGoalEscapes &&
-      last_scan_) {
+      nav_.StartEscape(d.placed ? std::numeric_limits<double>::quiet_NaN()
+                                : trail_.HeadingBack(robot.odom.translation(), 1.0))) {
+    escaping_ = true;
     tried_all_seen_ = tried_all_seen_ || d.placed;
-    // Nothing reachable from here (the robot may stand where the map has no room for it, or
-    // every goal failed from this spot): move on the scan, then ask again. Not placed (boxed
-    // in, cut off, no room on the map): back the way it came, along its track.
     Log(d, robot);
     ++decisions_;
     ++no_goal_escapes_;
-    recovery_.Start(*last_scan_, robot.odom,
-                    d.placed ? std::numeric_limits<double>::quiet_NaN()
-                             : trail_.HeadingBack(robot.odom.translation(), 1.0));
     end_reason_ = "no-reachable-goal";
-    if (!recovery_.active()) return TerminationOf(d.status);
     return std::nullopt;
   }
   Log(d, robot);

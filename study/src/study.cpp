@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "exploration/explorer.h"
+#include "exploration/options.h"
 #include "exploration/strategy_registry.h"
 #include "mapper/error.h"
 #include "mapper/yaml_config.h"

@@ -9,15 +9,17 @@
 #include <memory>
 #include <string>
 
-#include "exploration/explorer.h"
 #include "exploration/information_gain.h"
+#include "exploration/options.h"
 #include "exploration/planner.h"
+#include "loop/exploration_run.h"
 #include "sim/world.h"
 
 namespace {
 
 using namespace rbpf;
 using namespace rbpf::exploration;
+using rbpf::loop::ExplorationRun;
 
 const std::string kWorlds = std::string(RBPF_SOURCE_DIR) + "/worlds";
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "exploration/explorer.h"
+#include "exploration/options.h"
 
 namespace rbpf::exploration {
 namespace {

@@ -3,7 +3,7 @@
 // is a YAML file, a line "--set--", then one KEY=VALUE override a line.
 #include <sstream>
 
-#include "exploration/explorer.h"
+#include "exploration/options.h"
 #include "fuzz_util.h"
 #include "mapper/error.h"
 #include "mapper/options.h"

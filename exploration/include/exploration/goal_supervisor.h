@@ -1,8 +1,10 @@
 // The goal lifecycle of an exploration, as a state machine between the planner and a robot's
-// navigation: ask the planner for a goal, send it, watch it end (reached, failed, preempted),
-// set ended goals aside, keep or replace the current goal when the map changes (hysteresis),
-// give failed goals another round when nothing else is left, escape from contacts and from
-// spots no plan starts from, and say when and why exploration ends.
+// navigation (any Navigation: the simulator's, or a robot's stack): ask the planner for a goal,
+// send it, watch it end (reached, failed, preempted), set ended goals aside, keep or replace the
+// current goal when the map changes (hysteresis), give failed goals another round when nothing
+// else is left, ask the navigation to escape from contacts and from spots no plan starts from
+// where it can, and say when and why exploration ends. It sends no velocities: the navigation
+// drives.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,17 +38,13 @@ struct SupervisorOptions {
   // When every remaining frontier was tried, the goals set aside after failures get this many
   // more rounds (from wherever the robot is then) before exploration ends `complete`.
   int retry_rounds = 1;
-  double robot_radius_m = 0.18;
-  double max_turn_rate = 1.0;  // rad/s, for the escapes
 };
 
-// What the robot's side reports at a control step.
+// Where the robot is.
 struct RobotState {
   double now_s = 0.0;
-  Pose2 odom;             // odometry pose
-  Pose2 estimate;         // estimated pose (map frame)
-  sim::Twist velocity;    // the base's measured velocity
-  bool collided = false;  // the last motion was stopped by an obstacle
+  Pose2 odom;      // odometry pose
+  Pose2 estimate;  // estimated pose (map frame)
 };
 
 class GoalSupervisor {
@@ -62,16 +60,16 @@ class GoalSupervisor {
     std::function<void()> goal_closed;
   };
 
-  GoalSupervisor(ExplorationPlanner& planner, SimNavigation& navigation,
+  GoalSupervisor(ExplorationPlanner& planner, Navigation& navigation,
                  const SupervisorOptions& options, Events events);
   GoalSupervisor(const GoalSupervisor&) = delete;
   GoalSupervisor& operator=(const GoalSupervisor&) = delete;
 
-  // The command for this step: the escape's while one runs, else the navigation's while a goal
-  // is pursued, else none. When navigation ended the goal, the goal is set aside (unless
-  // preempted by us) and a contact or a stuck goal starts an escape. Returns kStuck when five
-  // escapes in a row failed.
-  sim::Twist Control(const RobotState& robot, std::optional<Termination>* end);
+  // Watches the navigation (call it after every control step of the navigation, or whenever
+  // its status may have changed). When it ended the goal, the goal is set aside (unless
+  // preempted by us), and a contact or a goal stuck where it started asks for an escape.
+  // Returns kStuck when five escapes in a row failed.
+  std::optional<Termination> Update(const RobotState& robot);
   // What the robot sensed after the step: its odometry pose, and the scan taken if any.
   void Sensed(const Pose2& odom, const mapper::LaserScan* scan);
   // The map changed: the current goal is checked at the next Decide.
@@ -99,30 +97,20 @@ class GoalSupervisor {
                                      const FilterState* filter);
   void CheckGoal(const mapper::OccupancyGrid& map, const RobotState& robot,
                  const FilterState* filter);
-  // The costmap cell under (x, y), or -1 where there is no map to say (then anything goes).
-  long CellAt(double x, double y) const;
 
   ExplorationPlanner& planner_;
-  SimNavigation& nav_;
+  Navigation& nav_;
   SupervisorOptions options_;
   Events events_;
 
   bool has_goal_ = false, need_decision_ = true, need_check_ = false;
-  bool contact_cleared_ = false;  // a goal was sent since the last Control
+  bool escaping_ = false;  // an escape asked for has not ended yet
   Candidate current_;
   std::string end_reason_ = "start";  // how the previous goal ended
   long decisions_ = 0, escapes_ = 0;
-  // Free for the follower near the start of a goal: see Send.
-  Eigen::Vector2d goal_start_{0.0, 0.0};
   Pose2 odom_at_send_;  // where the current goal was sent from (odometry frame)
-  double exempt_m_ = 0.0;
-  // What the recent scans saw, for the follower's arcs and the costmap's obstacle layer.
+  // What the recent scans saw, for the costmap's obstacle layer.
   ScanObstacles obstacles_;
-  Pose2 odom_T_map_;
-  sim::ScanCheck scans_;
-  ContactRecovery recovery_;
-  std::optional<mapper::LaserScan> last_scan_;
-  const mapper::LaserScan* fresh_scan_ = nullptr;  // the scan of the last step, if any
   OdometryTrail trail_;
   // The goal of the last contact, if it was not yet the second contact on the way to it.
   std::optional<Eigen::Vector2d> contact_goal_;
@@ -131,7 +119,6 @@ class GoalSupervisor {
   // Every remaining frontier was tried while the robot stood where plans start, in this run of
   // no-goal decisions (the escapes that follow may leave it in a pocket: that does not undo it).
   bool tried_all_seen_ = false;
-  std::function<bool(double, double)> free_, arc_free_;
   std::vector<double> decision_seconds_;
 };
 

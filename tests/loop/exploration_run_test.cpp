@@ -1,5 +1,6 @@
-// The exploration loop (explorer.cpp): the recorded log replays, bad options are input errors.
-#include "exploration/explorer.h"
+// The exploration loop (exploration_run.cpp): the recorded log replays, bad options are input
+// errors.
+#include "loop/exploration_run.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -19,6 +20,9 @@
 
 namespace rbpf::exploration {
 namespace {
+
+using loop::ExplorationResult;
+using loop::ExplorationRun;
 
 // --log records what the mapper was given: replaying log.clf in a fresh filter with the run's
 // options and seed gives the run's filter again (the ranges are written to 1 mm, the poses to

@@ -7,13 +7,19 @@
 
 #include <string>
 
-#include "exploration/explorer.h"
+#include "exploration/information_gain.h"
+#include "exploration/options.h"
 #include "exploration/strategy_registry.h"
+#include "loop/exploration_run.h"
 #include "mapper/error.h"
+#include "mapper/rbpf.h"
 #include "sim/world.h"
 
 namespace rbpf::exploration {
 namespace {
+
+using loop::ExplorationResult;
+using loop::ExplorationRun;
 
 // The toy: the reachable frontier with the most cells first, whatever the path.
 class LargestFrontierStrategy : public Strategy {
@@ -102,6 +108,46 @@ TEST(StrategyRegistry, NamesTheBuiltInsFirstAndRefusesUnknownNames) {
               std::string::npos)
         << e.what();
   }
+}
+
+// Without a budget the decision evaluates the full scans (path and goal) of every action at once;
+// under a budget (here one that never runs out) it evaluates the goal scans of all actions first,
+// then the full scans. Both must give the same candidates, term for term, bit for bit.
+TEST(InformationGainStrategy, NoBudgetGivesTheTermsOfABudgetThatNeverRunsOut) {
+  const sim::World world =
+      sim::LoadWorld(std::string(RBPF_SOURCE_DIR) + "/worlds/unreachable/world.yaml", {});
+  ExplorationRun run(world, LoadExplorationMapperOptions("", {"particles=6"}),
+                     LoadExplorerOptions("", {"maxTime=40", "strategy=frontier"}), 1);
+  run.Run();
+  const auto& laser = world.options().laser;
+  SensorModel sensor;
+  for (int b = 0; b < laser.beams; ++b)
+    sensor.angles_rad.push_back(-0.5 * laser.fov_rad + b * laser.fov_rad / (laser.beams - 1));
+  sensor.max_range_m = laser.max_range_m;
+  const mapper::RbpfSlam& slam = run.slam();
+  const FilterState filter{ViewOf(slam), sensor, &slam.options()};
+  std::vector<std::vector<Candidate>> out;
+  for (const double budget : {0.0, 1e9}) {
+    ExplorerOptions eo = LoadExplorerOptions("", {"strategy=ig"});
+    eo.ig.budget_s = budget;
+    eo.planner.robot_radius_m = world.options().robot.radius_m;
+    ExplorationPlanner planner(eo.planner, MakeStrategy(eo));
+    const Decision d = planner.Decide(slam.best().map, slam.best().pose, true, &filter);
+    out.emplace_back();
+    for (const auto& r : d.ranked) out.back().push_back(r.candidate);
+  }
+  ASSERT_EQ(out[0].size(), out[1].size());
+  ASSERT_GE(out[0].size(), 2u);
+  for (size_t k = 0; k < out[0].size(); ++k) {
+    EXPECT_EQ(out[0][k].type, out[1][k].type);
+    EXPECT_EQ(out[0][k].score, out[1][k].score) << k;
+    EXPECT_EQ(out[0][k].terms, out[1][k].terms) << k;
+  }
+  double gain = 0.0;  // the comparison is not vacuous: some action expects to learn
+  for (const auto& c : out[0])
+    for (const auto& t : c.terms)
+      if (t.first == "map_gain_bits") gain = std::max(gain, t.second);
+  EXPECT_GT(gain, 10.0);
 }
 
 }  // namespace

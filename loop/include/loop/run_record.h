@@ -13,7 +13,9 @@
 #include "exploration/planner.h"
 #include "mapper/pose2.h"
 
-namespace rbpf::exploration {
+namespace rbpf::loop {
+
+using mapper::Pose2;
 
 struct ExplorationResult;
 
@@ -27,8 +29,8 @@ class RunRecord {
                 const Pose2& robot, long number, double time_s);
   // A mapper update: its time, the distance driven, the filter's uncertainty, the coverage and
   // the ATE of the best particle's path so far.
-  void Update(double time_s, double distance_m, const FilterUncertainty& u, double coverage,
-              double ate_m);
+  void Update(double time_s, double distance_m, const exploration::FilterUncertainty& u,
+              double coverage, double ate_m);
   // A goal sent with its predicted map gain, when the weighted map entropy was `map_bits`;
   // and the goal pursued since ended, the entropy being `map_bits` then.
   void GoalSent(double predicted_map_gain_bits, double map_bits);
@@ -51,4 +53,4 @@ std::string SummaryJson(const ExplorationResult& r);
 std::string TumText(const std::string& header, const std::vector<double>& times_s,
                     const std::vector<Pose2>& poses);
 
-}  // namespace rbpf::exploration
+}  // namespace rbpf::loop

@@ -10,10 +10,9 @@
 #include "exploration/entropy.h"
 #include "exploration/goal_supervisor.h"
 #include "exploration/information_gain.h"
-#include "exploration/navigation.h"
 #include "exploration/options.h"
 #include "exploration/planner.h"
-#include "exploration/run_record.h"
+#include "loop/run_record.h"
 #include "mapper/options.h"
 #include "mapper/rbpf.h"
 #include "mapper/settings.h"
@@ -22,7 +21,13 @@
 #include "sim/simulator.h"
 #include "sim/world.h"
 
-namespace rbpf::exploration {
+// The simulated exploration loop: the decision library (exploration/) driving the simulator
+// (sim/) through SimNavigation, and the run's record.
+namespace rbpf::loop {
+
+using exploration::Decision;
+using exploration::ExplorerOptions;
+using exploration::Termination;
 
 struct CoverageMilestone {
   double coverage = 0.0;
@@ -36,7 +41,7 @@ struct ExplorationResult {
   std::size_t frontiers_left = 0, frontiers_tried = 0;
   double coverage = 0.0, distance_m = 0.0, time_s = 0.0;
   long decisions = 0, collisions = 0;
-  long escapes = 0;  // contact recoveries (ContactRecovery) run
+  long escapes = 0;  // escapes (SimNavigation's ContactRecovery) run
   // Spearman rank correlation of the executed goals' predicted map gain with the drop of the
   // weighted map entropy while each was pursued (NaN when fewer than 3 goals had a prediction).
   double gain_rank_correlation = 0.0;
@@ -115,18 +120,18 @@ class ExplorationRun {
   std::uint64_t seed_;
   std::unique_ptr<sim::Simulator> sim_;
   std::unique_ptr<mapper::RbpfSlam> slam_;
-  std::unique_ptr<ExplorationPlanner> planner_;
+  std::unique_ptr<exploration::ExplorationPlanner> planner_;
   sim::ReachableArea reachable_;
   mapper::CellBox region_;
   RunRecord record_;
   std::vector<Pose2> truth_at_update_, true_path_;
   // Simulated time of each mapper update [s], one per entry of truth_at_update_.
   std::vector<double> update_times_;
-  FilterUncertainty last_uncertainty_;
+  exploration::FilterUncertainty last_uncertainty_;
   std::string frames_dir_;
   const std::atomic<bool>* stop_ = nullptr;
   std::unique_ptr<sim::CarmenLogWriter> log_;
   double last_coverage_ = 0.0;
 };
 
-}  // namespace rbpf::exploration
+}  // namespace rbpf::loop

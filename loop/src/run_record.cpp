@@ -1,14 +1,17 @@
-#include "exploration/run_record.h"
+#include "loop/run_record.h"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "exploration/explorer.h"
+#include "loop/exploration_run.h"
 #include "mapper/json.h"
 #include "mapper/text.h"
 
-namespace rbpf::exploration {
+namespace rbpf::loop {
+
+using exploration::Candidate;
+using exploration::RankedCandidate;
 
 namespace {
 
@@ -56,7 +59,7 @@ void RunRecord::Decision(const exploration::Decision& d, const std::string& prev
   decisions_ += mapper::WriteJson(j) + "\n";
 }
 
-void RunRecord::Update(double time_s, double distance_m, const FilterUncertainty& u,
+void RunRecord::Update(double time_s, double distance_m, const exploration::FilterUncertainty& u,
                        double coverage, double ate_m) {
   entropy_ += Num(time_s) + "," + Num(distance_m) + "," + Num(u.map_bits) + "," + Num(coverage) +
               "," + Num(ate_m) + "," + Num(u.trajectory_bits) + "," + Num(u.joint_bits) + "\n";
@@ -120,4 +123,4 @@ std::string TumText(const std::string& header, const std::vector<double>& times_
   return text;
 }
 
-}  // namespace rbpf::exploration
+}  // namespace rbpf::loop

@@ -1,4 +1,4 @@
-#include "exploration/explorer.h"
+#include "loop/exploration_run.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +10,7 @@
 
 #include "exploration/entropy.h"
 #include "exploration/strategy_registry.h"
+#include "loop/sim_navigation.h"
 #include "mapper/error.h"
 #include "mapper/gnuplot.h"
 #include "mapper/map_io.h"
@@ -18,12 +19,28 @@
 #include "mapper/yaml_config.h"
 #include "stats/statistics.h"
 
-namespace rbpf::exploration {
-
-using mapper::InputError;
+namespace rbpf::loop {
 
 extern const char* const kEntropyPlotGp;  // generated from plots/entropy.gp
 extern const char* const kFinalPlotGp;    // generated from plots/final.gp
+
+using exploration::Candidate;
+using exploration::CellState;
+using exploration::ExplorationPlanner;
+using exploration::FilterState;
+using exploration::FilterUncertainty;
+using exploration::GoalSupervisor;
+using exploration::kMinTurnTolerance_rad;
+using exploration::MakeStrategy;
+using exploration::MapEntropyBitsPerM2;
+using exploration::MapSnapshot;
+using exploration::PoseEntropyFloor;
+using exploration::RobotState;
+using exploration::SensorModel;
+using exploration::SensorOf;
+using exploration::SupervisorOptions;
+using exploration::UncertaintyOf;
+using exploration::ViewOf;
 
 namespace {
 
@@ -138,7 +155,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   const auto wall0 = std::chrono::steady_clock::now();
   const sim::WorldOptions& wo = world_.options();
   SimNavigation nav(wo.follower, wo.robot, 0.5 * world_.resolution(),
-                    planner_->strategy().progress_timeout_s(), options_.ig.turn_tolerance_rad);
+                    planner_->strategy().progress_timeout_s(), options_.ig.turn_tolerance_rad,
+                    &planner_->costmap());
   ExplorationResult result;
   result.seed = seed_;
   result.strategy = options_.strategy;
@@ -154,16 +172,12 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   so.hysteresis = options_.hysteresis;
   so.ratio = options_.ratio;
   so.retry_rounds = options_.retry_rounds;
-  so.robot_radius_m = wo.robot.radius_m;
-  so.max_turn_rate = wo.robot.max_turn_rate;
   GoalSupervisor supervisor(*planner_, nav, so, std::move(events));
 
   Pose2 est_at_update, odom_at_update, est_now;
   bool have_update = false, collided = false;
   SensorModel sensor;  // the laser, from its first scan
-  const auto robot_state = [&]() {
-    return RobotState{sim_->time(), sim_->odometry(), est_now, sim_->robot().velocity(), collided};
-  };
+  const auto robot_state = [&]() { return RobotState{sim_->time(), sim_->odometry(), est_now}; };
   while (true) {
     if (stop_ && stop_->load(std::memory_order_relaxed)) {
       result.termination = Termination::kInterrupted;
@@ -174,9 +188,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       result.termination = Termination::kBudget;
       break;
     }
-    std::optional<Termination> end;
-    const sim::Twist cmd = supervisor.Control(robot_state(), &end);
-    if (end) {
+    const sim::Twist cmd =
+        nav.Step({sim_->time(), sim_->odometry(), est_now, sim_->robot().velocity(), collided});
+    if (const auto end = supervisor.Update(robot_state())) {
       result.termination = *end;
       break;
     }
@@ -184,7 +198,9 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
     if (log_ && out.odometry) log_->Odometry(*out.odometry);
     if (log_ && out.scan) log_->Scan(*out.scan);
     collided = out.collided;
-    supervisor.Sensed(sim_->odometry(), out.scan ? &out.scan->scan : nullptr);
+    const mapper::LaserScan* sensed = out.scan ? &out.scan->scan : nullptr;
+    nav.Sensed(sim_->odometry(), sensed);
+    supervisor.Sensed(sim_->odometry(), sensed);
     if (out.scan) {
       if (sensor.angles_rad.empty())
         sensor = SensorOf(out.scan->scan, slam_->options().max_usable_range_m);
@@ -341,4 +357,4 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   return gnuplot && PlotEntropy(dir, title);
 }
 
-}  // namespace rbpf::exploration
+}  // namespace rbpf::loop
