@@ -60,7 +60,9 @@ long SimNavigation::CellAt(double x, double y) const {
 }
 
 void SimNavigation::SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2d>& path) {
-  follower_.SetPath(path, now_s_);
+  // The follower starts on the goal's first step, at that step's time (its progress timer
+  // counts from then, not from the last step of the goal before).
+  pending_path_ = path;
   status_ = NavStatus::kActive;
   turning_ = false;
   goal_heading_ = goal.theta;
@@ -73,6 +75,7 @@ void SimNavigation::SendGoal(const Pose2& goal, const std::vector<Eigen::Vector2
 
 void SimNavigation::Cancel() {
   if (status_ == NavStatus::kActive) status_ = NavStatus::kPreemptedByUs;
+  start_pending_ = false;
   follower_.Cancel();
 }
 
@@ -97,8 +100,8 @@ sim::Twist SimNavigation::Step(const SimRobotState& robot) {
   contact_cleared_ = false;
   if (recovery_.active()) return recovery_.Step(robot.odom, fresh_scan_, collided);
   if (status_ != NavStatus::kActive) return {};
-  now_s_ = robot.now_s;
   if (start_pending_) {
+    follower_.SetPath(std::move(pending_path_), robot.now_s);
     goal_start_ = robot.estimate.translation();
     start_pending_ = false;
   }

@@ -213,6 +213,36 @@ TEST(SimNavigation, TurnsAtTheGoalOnlyUntilItsHeadingIsWithinTheTolerance) {
   }
 }
 
+// A goal's progress timer starts when the goal is sent, not when the navigation last drove
+// (a goal sent after a long escape or idle spell gets its full timeout). The robot is held
+// still, so the goal makes no progress and must end stuck one timeout after it was sent.
+TEST(SimNavigation, AGoalSentAfterAnIdleSpellGetsItsWholeProgressTimeout) {
+  sim::FollowerOptions follower;
+  sim::RobotOptions robot;
+  const double timeout = 15.0;
+  SimNavigation nav(follower, robot, 0.025, timeout);
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {3.0, 0.0}};
+  SimRobotState still;  // at the origin, facing the path
+  nav.SendGoal(Pose2{3.0, 0.0, 0.0}, path);
+  still.now_s = 0.0;
+  nav.Step(still);
+  nav.Cancel();
+  ASSERT_EQ(nav.status(), NavStatus::kPreemptedByUs);
+  for (double t = 0.1; t < 30.0; t += 0.1) {  // idle
+    still.now_s = t;
+    nav.Step(still);
+  }
+  nav.SendGoal(Pose2{3.0, 0.0, 0.0}, path);
+  double ended_at = -1.0;
+  for (double t = 30.0; t < 60.0 && ended_at < 0.0; t += 0.1) {
+    still.now_s = t;
+    nav.Step(still);
+    if (nav.status() != NavStatus::kActive) ended_at = t;
+  }
+  EXPECT_EQ(nav.status(), NavStatus::kAbortedStuck);
+  EXPECT_NEAR(ended_at, 30.0 + timeout, 0.25);
+}
+
 // Through a 0.7 m door on a pose estimate 0.25 m off to one side (the path, planned on that
 // estimate, runs 0.1 m from the true door frame): pure pursuit alone touches the frame; with
 // the scans the follower keeps clear of it and still reaches the end of the path.

@@ -113,11 +113,12 @@ class SimNavigation : public exploration::Navigation {
   NavStatus status_ = NavStatus::kIdle;
   bool turning_ = false;
   double goal_heading_ = 0.0, turn_start_s_ = 0.0;
-  double now_s_ = 0.0;
   bool contact_cleared_ = false;  // a goal was sent since the last Step
+  // A goal sent and not stepped yet: its path, for the follower at the first step.
+  bool start_pending_ = false;
+  std::vector<Eigen::Vector2d> pending_path_;
   // Free for the follower near the start of a goal, on the way out of the spot it was sent from:
   // within exempt_m_ of goal_start_ (the estimate at the goal's first step).
-  bool start_pending_ = false;
   Eigen::Vector2d goal_start_{0.0, 0.0};
   double exempt_m_;
   std::function<bool(double, double)> free_, arc_free_;
