@@ -5,12 +5,20 @@ target_link_libraries(rbpf_cli PUBLIC rbpf::mapper CLI11::CLI11 PRIVATE rbpf_war
 
 add_executable(rbpf-slam rbpf_slam.cpp)
 target_link_libraries(rbpf-slam PRIVATE rbpf_cli rbpf::mapper rbpf_warnings Threads::Threads)
+if(RBPF_HAVE_ROSBAG)
+  target_link_libraries(rbpf-slam PRIVATE rbpf::ros_io)
+  target_compile_definitions(rbpf-slam PRIVATE RBPF_HAVE_ROSBAG)
+endif()
 
 add_executable(rbpf-eval rbpf_eval.cpp)
 target_link_libraries(rbpf-eval PRIVATE rbpf_cli rbpf::mapper rbpf::sim rbpf_warnings)
 
 add_executable(rbpf-sim rbpf_sim.cpp)
 target_link_libraries(rbpf-sim PRIVATE rbpf_cli rbpf::sim rbpf_warnings)
+if(RBPF_HAVE_ROSBAG)
+  target_link_libraries(rbpf-sim PRIVATE rbpf::ros_io)
+  target_compile_definitions(rbpf-sim PRIVATE RBPF_HAVE_ROSBAG)
+endif()
 
 add_executable(rbpf-make-worlds rbpf_make_worlds.cpp)
 target_link_libraries(rbpf-make-worlds PRIVATE rbpf_cli rbpf::sim rbpf_warnings)

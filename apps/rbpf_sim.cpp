@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "cli.h"
 #include "mapper/error.h"
@@ -14,6 +15,9 @@
 #include "sim/metrics.h"
 #include "sim/render.h"
 #include "sim/simulator.h"
+#ifdef RBPF_HAVE_ROSBAG
+#include "ros_io/bag.h"
+#endif
 
 namespace {
 
@@ -37,7 +41,7 @@ int Run(int argc, char** argv) {
       "Drives the simulated robot along the route's waypoints (pure pursuit on the true pose) and "
       "writes into DIR: log.clf (CARMEN: ODOM, FLASER or ROBOTLASER1, TRUEPOS), truth.txt and "
       "odometry.txt (timestamp x y theta per scan), world.png (true path blue, odometry red), "
-      "summary.json, manifest.txt.",
+      "summary.json, manifest.txt; with --bag also log.bag (ROS 1: /scan, /odom, /tf, /tf_static).",
       "World keys: sim/config/world_default.yaml, then the world file, then --set. Exit codes: 0 "
       "route reached, 3 blocked, stuck or out of time, 2 bad input.");
   std::string world_path, route_path, out_arg, seed_text;
@@ -50,6 +54,10 @@ int Run(int argc, char** argv) {
   app->add_option("--set", sets, "KEY=VALUE over the world (repeatable; e.g. laser.noise=0.02)")
       ->expected(1)
       ->take_all();
+  bool write_bag = false;
+  app->add_flag("--bag", write_bag,
+                "also write log.bag, the same scans and odometry as a ROS 1 bag (/scan, /odom, "
+                "/tf, /tf_static)");
   app->add_flag("--print-config", print_config, "print the merged world settings and exit");
   if (!apps::ParseCommandLine(*app, argc, argv)) return 0;
   if (print_config) {
@@ -65,9 +73,21 @@ int Run(int argc, char** argv) {
   const sim::Route route = sim::LoadRoute(route_path, world);
   std::uint64_t seed = world.options().seed;
   if (!seed_text.empty()) seed = apps::ParseSeed(seed_text);
-  mapper::OutputDir out_dir(out_arg,
-                            {"log.clf", "truth.txt", "odometry.txt", "world.png", "summary.json"});
+  std::vector<std::string> outputs = {"log.clf", "truth.txt", "odometry.txt", "world.png",
+                                      "summary.json"};
+  if (write_bag) outputs.push_back("log.bag");
+#ifndef RBPF_HAVE_ROSBAG
+  if (write_bag)
+    throw mapper::InputError(
+        "--bag: this build has no ROS bag support (install librosbag-dev, libsensor-msgs-dev, "
+        "libnav-msgs-dev and libtf2-msgs-dev, and build again)");
+#endif
+  mapper::OutputDir out_dir(out_arg, outputs);
   const std::string out = out_dir.staging();
+#ifdef RBPF_HAVE_ROSBAG
+  std::unique_ptr<ros_io::BagWriter> bag;
+  if (write_bag) bag = std::make_unique<ros_io::BagWriter>(out + "/log.bag");
+#endif
 
   double route_len = (route.waypoints.front() - world.options().start.translation()).norm();
   for (size_t i = 1; i < route.waypoints.size(); ++i)
@@ -86,6 +106,14 @@ int Run(int argc, char** argv) {
       simulator, route, [&](const sim::OdometrySample& o) { log.Odometry(o); },
       [&](const sim::SimScan& s) {
         log.Scan(s);
+#ifdef RBPF_HAVE_ROSBAG
+        if (bag) {
+          // The log's beam angles, so that both recordings read as the same scans.
+          mapper::LaserScan as_logged = s.scan;
+          as_logged.angles_rad = log.logged_angles();
+          bag->Write(as_logged, world.options().laser.max_range_m);
+        }
+#endif
         stamps.push_back(s.scan.timestamp_text);
         truth.push_back(s.truth);
         odom.push_back(s.scan.odom);
@@ -98,6 +126,9 @@ int Run(int argc, char** argv) {
 
   const sim::TrajectoryError odo = sim::EvaluateTrajectory(truth, odom);
   mapper::WriteFileAtomic(out + "/log.clf", log.text());
+#ifdef RBPF_HAVE_ROSBAG
+  if (bag) bag->Close();
+#endif
   mapper::WriteFileAtomic(out + "/truth.txt", log.truth_text());
   mapper::WriteFileAtomic(out + "/odometry.txt", PosesText(stamps, odom));
   sim::WriteWorldPng(world, {{odom, {220, 40, 40}}, {truth, {30, 90, 230}}}, out + "/world.png");

@@ -20,6 +20,9 @@
 #include "mapper/output_dir.h"
 #include "mapper/rbpf.h"
 #include "mapper/text.h"
+#ifdef RBPF_HAVE_ROSBAG
+#include "ros_io/bag.h"
+#endif
 
 namespace {
 
@@ -37,15 +40,27 @@ int Run(int argc, char** argv) {
   const auto app = apps::NewApp(
       "rbpf-slam",
       "Runs the RBPF grid mapper (Grisetti et al. 2007) over a CARMEN log (FLASER / ROBOTLASER1 "
-      "+ ODOM). Writes into DIR: map.pgm + map.yaml (ROS map_server), map.png (map and "
+      "+ ODOM) or a ROS 1 bag (sensor_msgs/LaserScan + nav_msgs/Odometry or tf). Writes into DIR: "
+      "map.pgm + map.yaml (ROS map_server), map.png (map and "
       "trajectory), map.bt (OctoMap), trajectory.txt (timestamp x y theta, one line per scan), "
       "stats.json, manifest.txt.",
       "Settings: every key and its default in mapper/config/default.yaml; --config and each "
       "--set override them in that order. Exit codes: 0 done, 2 bad input.");
-  std::string log, config, out_arg, particles, seed, threads;
+  std::string log, bag, config, out_arg, particles, seed, threads;
+  std::string scan_topic = "/scan", odom_topic = "/odom", odom_frame = "odom",
+              base_frame = "base_link";
   std::vector<std::string> sets;
   bool strict = false, print_config = false;
-  app->add_option("--log", log, "CARMEN log to map")->required();
+  CLI::Option* log_opt = app->add_option("--log", log, "CARMEN log to map");
+  CLI::Option* bag_opt = app->add_option("--bag", bag, "ROS 1 bag to map (instead of --log)");
+  log_opt->excludes(bag_opt);
+  app->add_option("--scan-topic", scan_topic,
+                  "the bag's sensor_msgs/LaserScan topic (default /scan)");
+  app->add_option("--odom-topic", odom_topic,
+                  "the bag's nav_msgs/Odometry topic, or tf: the transform --odom-frame -> "
+                  "--base-frame on /tf (default /odom)");
+  app->add_option("--odom-frame", odom_frame, "odometry frame (default odom)");
+  app->add_option("--base-frame", base_frame, "robot frame (default base_link)");
   app->add_option("--out", out_arg, "output folder (its outputs replaced all at once)");
   app->add_option("--config", config, "YAML file over the defaults");
   app->add_option("--set", sets, "KEY=VALUE over the config (repeatable; e.g. maxRange=49.9)")
@@ -68,8 +83,32 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (out_arg.empty()) throw mapper::InputError("usage: --out is required (see --help)");
-  mapper::CarmenReader reader(
-      log, {options.beam_angles, options.laser_offset_m, strict, options.max_odometry_step_m});
+  if (log.empty() == bag.empty())
+    throw mapper::InputError("usage: one of --log and --bag is required (see --help)");
+  const std::string input = log.empty() ? bag : log;
+  std::unique_ptr<mapper::ScanSource> source;
+  if (!log.empty()) {
+    source = std::make_unique<mapper::CarmenReader>(
+        log, mapper::CarmenReaderOptions{options.beam_angles, options.laser_offset_m, strict,
+                                         options.max_odometry_step_m});
+  } else {
+#ifdef RBPF_HAVE_ROSBAG
+    ros_io::BagReaderOptions bo;
+    bo.topics.scan = scan_topic;
+    bo.topics.odom = odom_topic;
+    bo.topics.odom_frame = odom_frame;
+    bo.topics.base_frame = base_frame;
+    bo.strict = strict;
+    bo.max_odometry_step_m = options.max_odometry_step_m;
+    source = std::make_unique<ros_io::BagReader>(bag, bo);
+#else
+    throw mapper::InputError(bag +
+                             ": this build has no ROS bag support (install librosbag-dev, "
+                             "libsensor-msgs-dev, libnav-msgs-dev and libtf2-msgs-dev, and build "
+                             "again)");
+#endif
+  }
+  mapper::ScanSource& reader = *source;
   // The output folder is checked (and its staging folder made) before the filter runs; every
   // output goes there and moves into --out together at the end.
   mapper::OutputDir out_dir(
@@ -122,7 +161,7 @@ int Run(int argc, char** argv) {
   reader_thread.join();
   progress.Finish();
   if (reader_error) std::rethrow_exception(reader_error);
-  if (records.empty()) throw mapper::InputError(log + ": no laser scans in the log");
+  if (records.empty()) throw mapper::InputError(input + ": no laser scans in the input");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double filter_rss = apps::PeakRssMb();
   const double cpu = apps::CpuSeconds();  // before the exports below allocate their own

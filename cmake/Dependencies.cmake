@@ -17,4 +17,52 @@ if(RBPF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED CONFIG)
 endif()
 
+# ROS 1 bags (rbpf-slam --bag, rbpf-sim --bag, ros_io/): AUTO builds them where Debian's
+# librosbag-dev and the message packages are installed (scripts/common.sh installs them), ON
+# requires them, OFF leaves them out. Plain paths, not the packages' catkin/ament configs (those
+# run Python modules that only Debian's own python3 has).
+set(RBPF_ROSBAG AUTO CACHE STRING "ROS 1 bag support: AUTO, ON or OFF")
+set(RBPF_HAVE_ROSBAG OFF)
+if(NOT RBPF_ROSBAG STREQUAL "OFF" AND NOT RBPF_FUZZ)
+  set(rbpf_rosbag_vars)
+  foreach(spec rosbag/bag.h:. pluginlib/class_loader.hpp:pluginlib
+      class_loader/class_loader.hpp:class_loader rcutils/allocator.h:rcutils
+      rcpputils/shared_library.hpp:rcpputils ament_index_cpp/get_resource.hpp:ament_index_cpp
+      sensor_msgs/LaserScan.h:. nav_msgs/Odometry.h:. tf2_msgs/TFMessage.h:.)
+    string(REPLACE ":" ";" parts ${spec})
+    list(GET parts 0 header)
+    list(GET parts 1 suffix)
+    string(MAKE_C_IDENTIFIER "RBPF_INC_${header}" var)
+    find_path(${var} ${header} PATH_SUFFIXES ${suffix})
+    list(APPEND rbpf_rosbag_vars ${var})
+  endforeach()
+  foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+    find_library(RBPF_LIB_${lib} ${lib})
+    list(APPEND rbpf_rosbag_vars RBPF_LIB_${lib})
+  endforeach()
+  set(RBPF_ROSBAG_INCLUDE_DIRS)
+  set(RBPF_ROSBAG_LIBRARIES)
+  set(rbpf_rosbag_missing)
+  foreach(var ${rbpf_rosbag_vars})
+    if(NOT ${var})
+      list(APPEND rbpf_rosbag_missing ${var})
+    elseif(var MATCHES "^RBPF_LIB_")
+      list(APPEND RBPF_ROSBAG_LIBRARIES ${${var}})
+    else()
+      list(APPEND RBPF_ROSBAG_INCLUDE_DIRS ${${var}})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES RBPF_ROSBAG_INCLUDE_DIRS)
+  if(rbpf_rosbag_missing)
+    if(RBPF_ROSBAG STREQUAL "ON")
+      message(FATAL_ERROR "RBPF_ROSBAG=ON, but not found: ${rbpf_rosbag_missing} "
+                          "(apt-get install librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev)")
+    endif()
+    message(STATUS "ROS bag support off (not found: ${rbpf_rosbag_missing})")
+  else()
+    set(RBPF_HAVE_ROSBAG ON)
+    message(STATUS "ROS bag support on")
+  endif()
+endif()
+
 include(${CMAKE_CURRENT_LIST_DIR}/DependencyTargets.cmake)

@@ -2,6 +2,7 @@ rbpf_embed_text(default_yaml_cpp config/default.yaml rbpf::mapper kDefaultMapper
 
 rbpf_library(mapper
   src/carmen_log.cpp
+  src/scan_source.cpp
   src/distance_transform.cpp
   src/gnuplot.cpp
   src/json.cpp

@@ -10,7 +10,8 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libompl-dev liboctomap-dev libyaml-cpp-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev libfmt-dev libcli11-dev gnuplot-nox)
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev libfmt-dev libcli11-dev gnuplot-nox
+  librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev)
 
 # What the tests need beyond the build: a live single-node Slurm (the cluster tests start one)
 # and GNU parallel. Debian's slurmd and slurmctld services start only with /etc/slurm/slurm.conf,

@@ -52,6 +52,16 @@ target_link_libraries(exploration_tests PRIVATE rbpf::exploration rbpf::sim rbpf
   GTest::gtest_main)
 gtest_discover_tests(exploration_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
+if(RBPF_HAVE_ROSBAG)
+  add_executable(ros_io_tests ros_io/bag_test.cpp)
+  target_include_directories(ros_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(ros_io_tests SYSTEM PRIVATE ${RBPF_ROSBAG_INCLUDE_DIRS})
+  target_compile_definitions(ros_io_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(ros_io_tests PRIVATE rbpf::ros_io rbpf::sim ${RBPF_ROSBAG_LIBRARIES}
+    rbpf_warnings GTest::gtest_main)
+  gtest_discover_tests(ros_io_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+endif()
+
 # The simulated loop: the run, its record, the simulator's navigation, the strategy kit.
 add_executable(loop_tests loop/exploration_run_test.cpp loop/sim_navigation_test.cpp
   loop/strategy_kit_test.cpp)
@@ -97,6 +107,18 @@ rbpf_app_test(apps.eval_truth 0 "ATE [0-9.]+ m RMSE"
   $<TARGET_FILE:rbpf-eval> --truth ${bin}/sim_tiny/truth.txt --trajectory ${bin}/slam_tiny/trajectory.txt)
 set_tests_properties(apps.slam_on_sim PROPERTIES DEPENDS apps.sim_tiny)
 set_tests_properties(apps.eval_truth PROPERTIES DEPENDS apps.slam_on_sim)
+if(RBPF_HAVE_ROSBAG)
+  # One simulated run as a CARMEN log and as a bag: the same trajectory.txt from each.
+  add_test(NAME apps.slam_bag_equals_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_io/bag_vs_log_test.sh
+    $<TARGET_FILE_DIR:rbpf-slam> ${PROJECT_SOURCE_DIR}/worlds/tiny/world.yaml
+    ${PROJECT_SOURCE_DIR}/worlds/tiny/route.yaml ${CMAKE_CURRENT_BINARY_DIR}/app_tests/bag_vs_log)
+  rbpf_app_test(apps.slam_bag_not_a_bag 2 "tiny.clf: cannot read as a ROS bag"
+    $<TARGET_FILE:rbpf-slam> --bag ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --out ${CMAKE_CURRENT_BINARY_DIR}/app_tests/notbag)
+endif()
+rbpf_app_test(apps.slam_log_and_bag 2 "excludes"
+  $<TARGET_FILE:rbpf-slam> --log ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --bag x.bag --out ${CMAKE_CURRENT_BINARY_DIR}/app_tests/both)
+rbpf_app_test(apps.slam_no_input 2 "one of --log and --bag is required"
+  $<TARGET_FILE:rbpf-slam> --out ${CMAKE_CURRENT_BINARY_DIR}/app_tests/none)
 rbpf_app_test(apps.eval_truth_missing 2 "nope.txt: cannot open file"
   $<TARGET_FILE:rbpf-eval> --truth ${bin}/nope.txt --trajectory ${bin}/nope2.txt)
 

@@ -117,7 +117,7 @@ std::vector<float> DefaultBeamAngles(size_t n, BeamAngles convention) {
 }
 
 CarmenReader::CarmenReader(const std::string& path, const CarmenReaderOptions& options)
-    : path_(path), options_(options), in_(path) {
+    : path_(path), options_(options), in_(path), jumps_(options.max_odometry_step_m) {
   if (!in_) throw InputError(path + ": cannot open log file");
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
@@ -185,30 +185,8 @@ std::optional<LaserScan> CarmenReader::ParseLine(const std::string& line) {
     return std::nullopt;  // other messages (RLASER, TRUEPOS, SYNC, RAWLASER...) are not used
   }
   scan.timestamp_s = Number(scan.timestamp_text, "ipc_timestamp");
-  CheckOdometryStep(&scan);
+  jumps_.Check(&scan);
   return scan;
-}
-
-void CarmenReader::CheckOdometryStep(LaserScan* scan) {
-  // A jump of the odometry by more than maxOdometryStep between two laser lines (a glitch, a
-  // reset) makes the line malformed. The odometry after it is re-based so that the jump counts
-  // as no motion: a reset costs one line, a single wild line two (it and the one jumping back).
-  const Pose2 raw = scan->odom;
-  const double step = previous_raw_ ? Between(*previous_raw_, raw).translation().norm() : 0.0;
-  const bool jump = step > options_.max_odometry_step_m;
-  if (jump) {
-    rebase_ = rebase_ * *previous_raw_ * raw.inverse();
-    rebased_ = true;
-  }
-  previous_raw_ = raw;
-  if (jump) {
-    char b[160];
-    std::snprintf(b, sizeof b,
-                  "odometry jumps %.6g m from the previous laser line (maxOdometryStep %.6g m)",
-                  step, options_.max_odometry_step_m);
-    throw std::invalid_argument(b);
-  }
-  if (rebased_) scan->odom = rebase_ * raw;
 }
 
 std::optional<LaserScan> CarmenReader::Next() {

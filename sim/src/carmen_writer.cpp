@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "mapper/carmen_log.h"
 
@@ -44,6 +45,17 @@ CarmenLogWriter::CarmenLogWriter(const LaserOptions& laser, const std::vector<st
   flaser_ = carmen.size() == angles.size();
   for (size_t i = 0; flaser_ && i < angles.size(); ++i)
     flaser_ = std::abs(carmen[i] - angles[i]) < 1e-5f;
+  if (flaser_) {
+    logged_angles_ = carmen;
+  } else {
+    // As the reader computes them from the printed start angle and resolution.
+    std::string start, step;
+    Append(start, "%.9f", laser.StartAngle());
+    Append(step, "%.9f", laser.Step());
+    const double a0 = std::strtod(start.c_str(), nullptr), d = std::strtod(step.c_str(), nullptr);
+    for (size_t i = 0; i < angles.size(); ++i)
+      logged_angles_.push_back(static_cast<float>(a0 + static_cast<double>(i) * d));
+  }
   text_ =
       "# CARMEN Logfile\n"
       "# file format is one message per line\n"

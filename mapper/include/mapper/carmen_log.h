@@ -7,6 +7,7 @@
 
 #include "mapper/laser_scan.h"
 #include "mapper/options.h"
+#include "mapper/scan_source.h"
 
 namespace rbpf::mapper {
 
@@ -30,29 +31,27 @@ inline constexpr double kMaxPlausibleRange = 1e5;
 // time order). A malformed line (wrong token count, count that disagrees with the tokens,
 // non-numbers, NaN/inf/negative or implausible values, an odometry jump) is skipped and counted;
 // in strict mode it throws InputError. A line longer than kMaxLineBytes is an InputError.
-class CarmenReader {
+class CarmenReader : public ScanSource {
  public:
   // Throws InputError when the file cannot be opened.
   CarmenReader(const std::string& path, const CarmenReaderOptions& options);
 
   // The next scan in file order; nullopt at end of file.
-  std::optional<LaserScan> Next();
+  std::optional<LaserScan> Next() override;
 
-  std::size_t scans_read() const { return scans_read_; }
+  std::size_t scans_read() const override { return scans_read_; }
   // Fraction of the file consumed so far, for progress display.
-  double Fraction();
+  double Fraction() override;
   std::size_t odom_read() const { return odom_read_; }
-  std::size_t malformed() const { return malformed_; }
+  std::size_t malformed() const override { return malformed_; }
   // "file:line: reason" of the first malformed line, empty if none.
-  const std::string& first_malformed() const { return first_malformed_; }
+  const std::string& first_malformed() const override { return first_malformed_; }
 
   // Parses one line (no trailing newline). Returns a scan for laser lines; nullopt for other
   // lines. Throws std::invalid_argument with the reason for a malformed line. Exposed for tests.
   std::optional<LaserScan> ParseLine(const std::string& line);
 
  private:
-  void CheckOdometryStep(LaserScan* scan);
-
   std::string path_;
   CarmenReaderOptions options_;
   std::ifstream in_;
@@ -62,9 +61,7 @@ class CarmenReader {
   double param_laser_max_m_ = 0.0;  // PARAM robot_front_laser_max, 0 if absent
   std::size_t scans_read_ = 0, odom_read_ = 0, malformed_ = 0;
   std::string first_malformed_;
-  std::optional<Pose2> previous_raw_;  // odometry of the previous laser line, as read
-  Pose2 rebase_;                       // applied to the odometry after a jump
-  bool rebased_ = false;
+  OdometryJumps jumps_;
 };
 
 // Beam angles for an n-beam scan without geometry (FLASER), per `convention` (docs/formats.md

@@ -22,10 +22,15 @@ class CarmenLogWriter {
   const std::string& text() const { return text_; }
   // truth.txt: "timestamp x y theta" per scan, timestamps as in the log.
   const std::string& truth_text() const { return truth_; }
+  // The beam angles a reader of the log gets (FLASER's convention, or ROBOTLASER1's start and
+  // resolution as printed): what another recording of the same run (a ROS bag) must carry to
+  // be read as the same scans.
+  const std::vector<float>& logged_angles() const { return logged_angles_; }
 
  private:
   LaserOptions laser_;
   bool flaser_;
+  std::vector<float> logged_angles_;
   std::string text_, truth_;
 };
 
