@@ -2,18 +2,56 @@
 // the grid's origin), one decision without path planning, the goals back in the map frame.
 #include "exploration/suggest.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <utility>
 
 #include "exploration/options.h"
 #include "mapper/error.h"
 #include "mapper/occupancy_grid.h"
+#include "mapper/trajectory_tree.h"
 
 namespace rbpf::exploration {
 
 using mapper::InputError;
+
+namespace {
+
+void CheckCovariance(const Eigen::Matrix3d& c) {
+  if (!c.allFinite() || (c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + c.norm()))
+    throw InputError("covariance: must be finite and symmetric");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
+  if (eig.eigenvalues().minCoeff() < -1e-12 * (1.0 + c.norm()))
+    throw InputError("covariance: must be positive semi-definite (an eigenvalue is " +
+                     std::to_string(eig.eigenvalues().minCoeff()) + ")");
+}
+
+// `robot` itself (the pose the actions are planned from: the strategies simulate them in each
+// particle's frame relative to the first), then options.particles - 1 samples of
+// N(robot, covariance): robot + V sqrt(L) z, z standard normal (V L V' the covariance's
+// eigendecomposition, so a singular covariance samples too).
+std::vector<mapper::Pose2> SamplePoses(const mapper::Pose2& robot, const Eigen::Matrix3d& c,
+                                       const SuggestOptions& options) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
+  const Eigen::Matrix3d a =
+      eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<mapper::Pose2> poses = {robot};
+  for (int k = 1; k < options.particles; ++k) {
+    Eigen::Vector3d z;
+    for (int i = 0; i < 3; ++i) z[i] = normal(rng);
+    const Eigen::Vector3d d = a * z;
+    poses.push_back(
+        {robot.x + d.x(), robot.y + d.y(), mapper::NormalizeAngle(robot.theta + d.z())});
+  }
+  return poses;
+}
+
+}  // namespace
 
 Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
                    const SuggestOptions& options) {
@@ -26,13 +64,18 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   if (map.data.size() != cells)
     throw InputError("map: " + std::to_string(map.data.size()) + " cells for " +
                      std::to_string(map.width) + " x " + std::to_string(map.height));
-  if (options.strategy == "ig" || options.strategy == "ig-map")
-    throw InputError("strategy '" + options.strategy +
-                     "' needs the filter's particles; Suggest takes a map alone: use frontier "
-                     "or explore-lite, or StreamingExplorer with the scans");
+  const bool ig = options.strategy == "ig" || options.strategy == "ig-map";
+  if (ig && (options.sensor.angles_rad.empty() || !(options.sensor.max_range_m > 0.0)))
+    throw InputError(
+        "strategy '" + options.strategy +
+        "' needs the laser: SuggestOptions::sensor (beam angles and a positive range)");
+  if (options.covariance) CheckCovariance(*options.covariance);
+  if (options.covariance && (options.particles < 1 || options.particles > 10000))
+    throw InputError("particles must be 1..10000, got " + std::to_string(options.particles));
   ExplorerOptions explorer;
   explorer.strategy = options.strategy;
   explorer.planner = options.planner;
+  explorer.ig = options.ig;
   std::unique_ptr<Strategy> strategy = MakeStrategy(explorer);  // InputError for an unknown one
 
   std::vector<float> p(cells);
@@ -51,7 +94,27 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   ExplorationPlanner planner(options.planner, std::move(strategy));
   // The planner works in the grid's frame: its origin at the lower-left corner of cell (0, 0).
   const mapper::Pose2 map_T_grid = map.origin;
-  const Decision d = planner.Decide(grid, map_T_grid.inverse() * robot, /*plan_path=*/false);
+  const mapper::Pose2 robot_in_grid = map_T_grid.inverse() * robot;
+  if (!ig) {
+    const Decision d = planner.Decide(grid, robot_in_grid, /*plan_path=*/false);
+    return SuggestionOf(d, map_T_grid, options.max_goals);
+  }
+  // The information-gain strategies weigh a cloud of poses on the map: the pose alone, or samples
+  // of its Gaussian, each a one-node trajectory with the map as its own.
+  std::vector<mapper::Pose2> poses = {robot};
+  if (options.covariance) poses = SamplePoses(robot, *options.covariance, options);
+  std::vector<std::shared_ptr<const mapper::TrajectoryNode>> nodes;
+  FilterState filter;
+  filter.sensor = options.sensor;
+  const mapper::MapperOptions likelihood = LoadExplorationMapperOptions("", {});
+  filter.mapper = &likelihood;
+  for (const mapper::Pose2& pose : poses) {
+    const mapper::Pose2 in_grid = map_T_grid.inverse() * pose;
+    nodes.push_back(std::make_shared<const mapper::TrajectoryNode>(in_grid, 0, nullptr));
+    filter.particles.push_back(
+        {&grid, 1.0 / static_cast<double>(poses.size()), in_grid, nodes.back().get()});
+  }
+  const Decision d = planner.Decide(grid, robot_in_grid, /*plan_path=*/true, &filter);
   return SuggestionOf(d, map_T_grid, options.max_goals);
 }
 

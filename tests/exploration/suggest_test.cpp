@@ -101,9 +101,8 @@ TEST(Suggest, RanksTheSameFrontierGoalsAsThePlannerOnTheFiltersGrid) {
   }
 }
 
-// A map_server map (house), known within 3 m of the start: goals on the edge of what is known.
-TEST(Suggest, GoalsOnAMapServerMapAreKnownFreeCellsInTheMapFrame) {
-  const sim::World world = sim::LoadWorld(kHouse, {});
+// The world's map_server map, known within `radius_m` of the start, unknown beyond.
+MapMessage KnownNearStart(const sim::World& world, double radius_m) {
   const sim::TruthMap truth = sim::LoadMapServer(world.options().map_yaml);
   const mapper::Pose2 start = world.options().start;
   MapMessage m;
@@ -115,9 +114,18 @@ TEST(Suggest, GoalsOnAMapServerMapAreKnownFreeCellsInTheMapFrame) {
     for (int col = 0; col < truth.width; ++col) {
       const double x = truth.origin.x + (col + 0.5) * truth.resolution,
                    y = truth.origin.y + (row + 0.5) * truth.resolution;
-      const bool near = std::hypot(x - start.x, y - start.y) < 3.0;
-      m.data.push_back(near ? truth.At(col, row) : std::int8_t{-1});
+      m.data.push_back(std::hypot(x - start.x, y - start.y) < radius_m ? truth.At(col, row)
+                                                                       : std::int8_t{-1});
     }
+  return m;
+}
+
+// A map_server map (house), known within 3 m of the start: goals on the edge of what is known.
+TEST(Suggest, GoalsOnAMapServerMapAreKnownFreeCellsInTheMapFrame) {
+  const sim::World world = sim::LoadWorld(kHouse, {});
+  const sim::TruthMap truth = sim::LoadMapServer(world.options().map_yaml);
+  const mapper::Pose2 start = world.options().start;
+  const MapMessage m = KnownNearStart(world, 3.0);
   const Suggestion s = Suggest(m, start);
   ASSERT_EQ(s.status, "goal");
   ASSERT_FALSE(s.goals.empty());
@@ -171,7 +179,64 @@ TEST(Suggest, BadMapsAndStrategiesAreInputErrors) {
   o.strategy = "magic";
   EXPECT_NE(error(m, o).find("unknown strategy 'magic'"), std::string::npos);
   o.strategy = "ig";
-  EXPECT_NE(error(m, o).find("needs the filter"), std::string::npos);
+  EXPECT_NE(error(m, o).find("needs the laser"), std::string::npos);
+  o.sensor.angles_rad = {-0.5, 0.0, 0.5};
+  o.covariance = Eigen::Matrix3d(Eigen::Vector3d(0.1, -0.01, 0.1).asDiagonal());
+  EXPECT_NE(error(m, o).find("covariance: must be positive semi-definite"), std::string::npos);
+  o.covariance = Eigen::Matrix3d::Identity();
+  (*o.covariance)(0, 1) = 0.5;
+  EXPECT_NE(error(m, o).find("covariance: must be finite and symmetric"), std::string::npos);
+  o.covariance = Eigen::Matrix3d::Identity();
+  o.particles = 0;
+  EXPECT_NE(error(m, o).find("particles must be 1..10000"), std::string::npos);
+}
+
+SensorModel LaserOf(const sim::World& world) {
+  SensorModel sensor;
+  for (const float a : world.options().laser.Angles()) sensor.angles_rad.push_back(a);
+  sensor.max_range_m = world.options().laser.max_range_m;
+  return sensor;
+}
+
+double MaxTerm(const Suggestion& s, const std::string& name) {
+  double m = -1.0;
+  for (const auto& g : s.goals)
+    for (const auto& t : g.terms)
+      if (t.first == name) m = std::max(m, t.second);
+  return m;
+}
+
+// ig-map and ig on a map from elsewhere: goals with expected map gains; ig's trajectory term is 0
+// for a pose without a covariance and positive with one (the observations would narrow the pose
+// cloud); the same call gives the same answer.
+TEST(Suggest, TheInformationGainStrategiesWeighTheMapAndThePoseCovariance) {
+  const sim::World world = sim::LoadWorld(kHouse, {});
+  const MapMessage m = KnownNearStart(world, 3.0);
+  const mapper::Pose2 start = world.options().start;
+  SuggestOptions o;
+  o.sensor = LaserOf(world);
+  o.planner.robot_radius_m = world.options().robot.radius_m;
+  o.strategy = "ig-map";
+  const Suggestion map_only = Suggest(m, start, o);
+  ASSERT_EQ(map_only.status, "goal");
+  EXPECT_GT(MaxTerm(map_only, "map_gain_bits"), 100.0);
+
+  o.strategy = "ig";
+  const Suggestion no_cov = Suggest(m, start, o);
+  ASSERT_EQ(no_cov.status, "goal");
+  EXPECT_EQ(MaxTerm(no_cov, "trajectory_gain_bits"), 0.0);
+
+  o.covariance = Eigen::Matrix3d(Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.2 * 0.2).asDiagonal());
+  const Suggestion with_cov = Suggest(m, start, o);
+  ASSERT_EQ(with_cov.status, "goal");
+  EXPECT_GT(MaxTerm(with_cov, "trajectory_gain_bits"), 0.1);
+  EXPECT_GT(MaxTerm(with_cov, "map_gain_bits"), 100.0);
+  const Suggestion again = Suggest(m, start, o);
+  ASSERT_EQ(again.goals.size(), with_cov.goals.size());
+  for (size_t k = 0; k < again.goals.size(); ++k) {
+    EXPECT_EQ(again.goals[k].goal.x, with_cov.goals[k].goal.x);
+    EXPECT_EQ(again.goals[k].score, with_cov.goals[k].score);
+  }
 }
 
 }  // namespace

@@ -3,9 +3,12 @@
 // percent occupied, a resolution and an origin) and the robot's pose in the map frame, and
 // returns the ranked goals with their terms, or the reason there is none. It plans no path and
 // keeps no state: a robot's own planner sends the goal it likes and asks again when the map
-// changes. The information-gain strategies need this project's filter (the particles' maps):
-// with a map alone, use `frontier` or `explore-lite`; with raw scans and odometry, use
-// StreamingExplorer (exploration/streaming.h).
+// changes. The information-gain strategies work on the map and the laser's model too: `ig-map`
+// weighs what each action would observe of the map; `ig` also weighs how it would narrow the
+// pose's uncertainty, given as a covariance (from AMCL's /amcl_pose, a SLAM system's pose
+// covariance): the pose cloud it weighs is `particles` samples of N(pose, covariance) on the map.
+// With raw scans and odometry, StreamingExplorer (exploration/streaming.h) runs this project's
+// filter, whose particles carry maps of their own.
 //
 // Example (a ROS 1 callback; any map of the same layout works):
 //
@@ -19,14 +22,27 @@
 //   const rbpf::exploration::Suggestion s = rbpf::exploration::Suggest(map, robot_in_map);
 //   if (!s.goals.empty()) SendToMoveBase(s.goals.front().goal);
 //   else ROS_INFO("no goal: %s (%s)", s.status.c_str(), s.reason.c_str());
+//
+// With the pose's uncertainty (ig):
+//
+//   rbpf::exploration::SuggestOptions o;
+//   o.strategy = "ig";
+//   for (int i = 0; i < 360; ++i) o.sensor.angles_rad.push_back(-M_PI + i * M_PI / 180.0);
+//   o.sensor.max_range_m = 8.0;
+//   o.covariance = Eigen::Matrix3d(Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal());
+//   const rbpf::exploration::Suggestion s = rbpf::exploration::Suggest(map, robot_in_map, o);
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "exploration/information_gain.h"
 #include "exploration/planner.h"
+#include "exploration/strategy.h"
 #include "mapper/pose2.h"
 
 namespace rbpf::exploration {
@@ -41,9 +57,20 @@ struct MapMessage {
 };
 
 struct SuggestOptions {
-  std::string strategy = "frontier";  // frontier | explore-lite (see the header comment)
+  std::string strategy = "frontier";  // frontier | explore-lite | ig-map | ig
   PlannerConfig planner;              // robot size, margins, frontier options
   size_t max_goals = 10;              // the best this many usable goals
+  // ig-map and ig: the laser the robot scans with (beam directions in the robot frame, range),
+  // and the information-gain options (alpha, simulated beams, ...; exploration/config/default.yaml
+  // `ig.*`). Their paths are planned (OMPL), as the loop's decisions are.
+  SensorModel sensor;
+  InformationGainOptions ig;
+  // ig: the covariance of `robot` (x [m], y [m], heading [rad]; map frame), symmetric positive
+  // semi-definite; none: one pose, so the trajectory term is 0. Sampled with `particles` poses
+  // from `seed` (the same call gives the same answer).
+  std::optional<Eigen::Matrix3d> covariance;
+  int particles = 30;
+  std::uint64_t seed = 1;
 };
 
 struct SuggestedGoal {
@@ -62,7 +89,8 @@ struct Suggestion {
 };
 
 // The ranked goals on `map` for a robot at `robot` (map frame). Throws mapper::InputError naming
-// what is wrong with the map (size, resolution, a value outside -1..100) or the strategy.
+// what is wrong with the map (size, resolution, a value outside -1..100), the strategy, the
+// sensor (ig-map, ig) or the covariance.
 Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
                    const SuggestOptions& options = {});
 
