@@ -17,52 +17,69 @@ if(RBPF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED CONFIG)
 endif()
 
-# ROS 1 bags (rbpf-slam --bag, rbpf-sim --bag, ros_io/): AUTO builds them where Debian's
-# librosbag-dev and the message packages are installed (scripts/common.sh installs them), ON
-# requires them, OFF leaves them out. Plain paths, not the packages' catkin/ament configs (those
-# run Python modules that only Debian's own python3 has).
-set(RBPF_ROSBAG AUTO CACHE STRING "ROS 1 bag support: AUTO, ON or OFF")
-set(RBPF_HAVE_ROSBAG OFF)
-if(NOT RBPF_ROSBAG STREQUAL "OFF" AND NOT RBPF_FUZZ)
-  set(rbpf_rosbag_vars)
-  foreach(spec rosbag/bag.h:. pluginlib/class_loader.hpp:pluginlib
-      class_loader/class_loader.hpp:class_loader rcutils/allocator.h:rcutils
-      rcpputils/shared_library.hpp:rcpputils ament_index_cpp/get_resource.hpp:ament_index_cpp
-      sensor_msgs/LaserScan.h:. nav_msgs/Odometry.h:. tf2_msgs/TFMessage.h:.)
+# ROS 1 parts, found by plain paths, not the packages' catkin/ament configs (those run Python
+# modules that only Debian's own python3 has). rbpf_find_ros(PREFIX OPTION HEADERS h:suffix...
+# LIBS l...) sets PREFIX_INCLUDE_DIRS, PREFIX_LIBRARIES and RBPF_HAVE_<OPTION> (ON when all were
+# found); OPTION=AUTO builds where the packages are, ON requires them, OFF leaves them out.
+function(rbpf_find_ros prefix option)
+  cmake_parse_arguments(ARG "" "PACKAGES" "HEADERS;LIBS" ${ARGN})
+  set(RBPF_HAVE_${option} OFF PARENT_SCOPE)
+  if(RBPF_${option} STREQUAL "OFF" OR RBPF_FUZZ)
+    return()
+  endif()
+  set(includes)
+  set(libraries)
+  set(missing)
+  foreach(spec ${ARG_HEADERS})
     string(REPLACE ":" ";" parts ${spec})
     list(GET parts 0 header)
     list(GET parts 1 suffix)
     string(MAKE_C_IDENTIFIER "RBPF_INC_${header}" var)
     find_path(${var} ${header} PATH_SUFFIXES ${suffix})
-    list(APPEND rbpf_rosbag_vars ${var})
-  endforeach()
-  foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
-    find_library(RBPF_LIB_${lib} ${lib})
-    list(APPEND rbpf_rosbag_vars RBPF_LIB_${lib})
-  endforeach()
-  set(RBPF_ROSBAG_INCLUDE_DIRS)
-  set(RBPF_ROSBAG_LIBRARIES)
-  set(rbpf_rosbag_missing)
-  foreach(var ${rbpf_rosbag_vars})
-    if(NOT ${var})
-      list(APPEND rbpf_rosbag_missing ${var})
-    elseif(var MATCHES "^RBPF_LIB_")
-      list(APPEND RBPF_ROSBAG_LIBRARIES ${${var}})
+    if(${var})
+      list(APPEND includes ${${var}})
     else()
-      list(APPEND RBPF_ROSBAG_INCLUDE_DIRS ${${var}})
+      list(APPEND missing ${header})
     endif()
   endforeach()
-  list(REMOVE_DUPLICATES RBPF_ROSBAG_INCLUDE_DIRS)
-  if(rbpf_rosbag_missing)
-    if(RBPF_ROSBAG STREQUAL "ON")
-      message(FATAL_ERROR "RBPF_ROSBAG=ON, but not found: ${rbpf_rosbag_missing} "
-                          "(apt-get install librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev)")
+  foreach(lib ${ARG_LIBS})
+    find_library(RBPF_LIB_${lib} ${lib})
+    if(RBPF_LIB_${lib})
+      list(APPEND libraries ${RBPF_LIB_${lib}})
+    else()
+      list(APPEND missing lib${lib})
     endif()
-    message(STATUS "ROS bag support off (not found: ${rbpf_rosbag_missing})")
-  else()
-    set(RBPF_HAVE_ROSBAG ON)
-    message(STATUS "ROS bag support on")
+  endforeach()
+  if(missing)
+    if(RBPF_${option} STREQUAL "ON")
+      message(FATAL_ERROR "RBPF_${option}=ON, but not found: ${missing} (apt-get install ${ARG_PACKAGES})")
+    endif()
+    message(STATUS "RBPF_${option} off (not found: ${missing})")
+    return()
   endif()
-endif()
+  list(REMOVE_DUPLICATES includes)
+  set(${prefix}_INCLUDE_DIRS ${includes} PARENT_SCOPE)
+  set(${prefix}_LIBRARIES ${libraries} PARENT_SCOPE)
+  set(RBPF_HAVE_${option} ON PARENT_SCOPE)
+  message(STATUS "RBPF_${option} on")
+endfunction()
+
+set(rbpf_ros_headers rosbag/bag.h:. pluginlib/class_loader.hpp:pluginlib
+  class_loader/class_loader.hpp:class_loader rcutils/allocator.h:rcutils
+  rcpputils/shared_library.hpp:rcpputils ament_index_cpp/get_resource.hpp:ament_index_cpp
+  sensor_msgs/LaserScan.h:. nav_msgs/Odometry.h:. tf2_msgs/TFMessage.h:.)
+# ROS 1 bags (rbpf-slam --bag, rbpf-sim --bag, ros_io/).
+set(RBPF_ROSBAG AUTO CACHE STRING "ROS 1 bag support: AUTO, ON or OFF")
+rbpf_find_ros(RBPF_ROSBAG ROSBAG HEADERS ${rbpf_ros_headers}
+  LIBS rosbag_storage roscpp_serialization rostime cpp_common console_bridge
+  PACKAGES librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev)
+# The ROS 1 nodes (ros_node/): rbpf_explore_node and rbpf_sim_node.
+set(RBPF_ROS AUTO CACHE STRING "ROS 1 nodes: AUTO, ON or OFF")
+rbpf_find_ros(RBPF_ROS ROS HEADERS ${rbpf_ros_headers} ros/ros.h:. actionlib/client/simple_action_client.h:.
+  move_base_msgs/MoveBaseAction.h:. tf2_ros/transform_listener.h:. visualization_msgs/MarkerArray.h:.
+  rosgraph_msgs/Clock.h:. geometry_msgs/PoseArray.h:. std_msgs/Float64MultiArray.h:.
+  LIBS roscpp rosconsole roscpp_serialization rostime cpp_common xmlrpcpp tf2_ros tf2 actionlib
+  console_bridge boost_system boost_thread
+  PACKAGES "libroscpp-dev libactionlib-dev libmove-base-msgs-dev libtf2-ros-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev ros-core")
 
 include(${CMAKE_CURRENT_LIST_DIR}/DependencyTargets.cmake)

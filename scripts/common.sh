@@ -11,12 +11,14 @@ PACKAGES=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libompl-dev liboctomap-dev libyaml-cpp-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev libfmt-dev libcli11-dev gnuplot-nox
-  librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev)
+  librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
+  libroscpp-dev libactionlib-dev libmove-base-msgs-dev libtf2-ros-dev libvisualization-msgs-dev
+  libros-rosgraph-msgs-dev)
 
-# What the tests need beyond the build: a live single-node Slurm (the cluster tests start one)
-# and GNU parallel. Debian's slurmd and slurmctld services start only with /etc/slurm/slurm.conf,
+# What the tests need beyond the build: a live single-node Slurm (the cluster tests start one),
+# GNU parallel, and a ROS master (ros-core) for the closed-loop test through ROS. Debian's slurmd and slurmctld services start only with /etc/slurm/slurm.conf,
 # so installing them starts nothing on a machine without one.
-TEST_PACKAGES=(slurm-wlm munge parallel)
+TEST_PACKAGES=(slurm-wlm munge parallel ros-core)
 
 # ensure_deps [PACKAGE...]: installs those missing of the given packages (default: PACKAGES).
 ensure_deps() {

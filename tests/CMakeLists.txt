@@ -115,6 +115,14 @@ if(RBPF_HAVE_ROSBAG)
   rbpf_app_test(apps.slam_bag_not_a_bag 2 "tiny.clf: cannot read as a ROS bag"
     $<TARGET_FILE:rbpf-slam> --bag ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --out ${CMAKE_CURRENT_BINARY_DIR}/app_tests/notbag)
 endif()
+if(RBPF_HAVE_ROS AND RBPF_HAVE_ROSBAG)
+  # Exploration through ROS alone: a master, the simulator node with its minimal move_base, the
+  # explorer node with its own SLAM, on simulated time (tests/ros/closed_loop_test.sh).
+  add_test(NAME ros.closed_loop_tiny COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/closed_loop_test.sh
+    ${PROJECT_BINARY_DIR}/ros_node ${PROJECT_SOURCE_DIR}/worlds/tiny/world.yaml
+    ${CMAKE_CURRENT_BINARY_DIR}/app_tests/ros_tiny slam 0.99)
+  set_tests_properties(ros.closed_loop_tiny PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
 rbpf_app_test(apps.slam_log_and_bag 2 "excludes"
   $<TARGET_FILE:rbpf-slam> --log ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --bag x.bag --out ${CMAKE_CURRENT_BINARY_DIR}/app_tests/both)
 rbpf_app_test(apps.slam_no_input 2 "one of --log and --bag is required"

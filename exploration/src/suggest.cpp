@@ -53,8 +53,7 @@ std::vector<mapper::Pose2> SamplePoses(const mapper::Pose2& robot, const Eigen::
 
 }  // namespace
 
-Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
-                   const SuggestOptions& options) {
+mapper::OccupancyGrid GridOf(const MapMessage& map, const Eigen::Vector2i& cell_offset) {
   if (map.width <= 0 || map.height <= 0 || map.width > 100000 || map.height > 100000)
     throw InputError("map: width and height must be 1..100000, got " + std::to_string(map.width) +
                      " x " + std::to_string(map.height));
@@ -64,6 +63,24 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   if (map.data.size() != cells)
     throw InputError("map: " + std::to_string(map.data.size()) + " cells for " +
                      std::to_string(map.width) + " x " + std::to_string(map.height));
+  std::vector<float> p(cells);
+  for (size_t k = 0; k < cells; ++k) {
+    const int v = map.data[k];
+    if (v < -1 || v > 100)
+      throw InputError("map: cell " + std::to_string(k) + " is " + std::to_string(v) +
+                       ", not -1 (unknown) or 0..100");
+    p[k] = v < 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(v) / 100.0f;
+  }
+  mapper::GridParams params;
+  params.resolution_m = map.resolution;
+  mapper::OccupancyGrid grid(params);
+  grid.SetProbabilities(cell_offset.array(), map.width, map.height, p);
+  return grid;
+}
+
+Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
+                   const SuggestOptions& options) {
+  mapper::OccupancyGrid grid = GridOf(map);
   const bool ig = options.strategy == "ig" || options.strategy == "ig-map";
   if (ig && (options.sensor.angles_rad.empty() || !(options.sensor.max_range_m > 0.0)))
     throw InputError(
@@ -77,19 +94,6 @@ Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
   explorer.planner = options.planner;
   explorer.ig = options.ig;
   std::unique_ptr<Strategy> strategy = MakeStrategy(explorer);  // InputError for an unknown one
-
-  std::vector<float> p(cells);
-  for (size_t k = 0; k < cells; ++k) {
-    const int v = map.data[k];
-    if (v < -1 || v > 100)
-      throw InputError("map: cell " + std::to_string(k) + " is " + std::to_string(v) +
-                       ", not -1 (unknown) or 0..100");
-    p[k] = v < 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(v) / 100.0f;
-  }
-  mapper::GridParams params;
-  params.resolution_m = map.resolution;
-  mapper::OccupancyGrid grid(params);
-  grid.SetProbabilities({0, 0}, map.width, map.height, p);
 
   ExplorationPlanner planner(options.planner, std::move(strategy));
   // The planner works in the grid's frame: its origin at the lower-left corner of cell (0, 0).

@@ -24,6 +24,7 @@
 
 #include "mapper/carmen_log.h"
 #include "mapper/error.h"
+#include "ros_io/messages.h"
 
 namespace rbpf::ros_io {
 
@@ -34,21 +35,6 @@ namespace {
 
 // ROS frame names may carry a leading '/' (tf1 style).
 std::string Frame(const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; }
-
-double Yaw(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
-
-geometry_msgs::Quaternion QuaternionOfYaw(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
-Pose2 PoseOf(const geometry_msgs::Transform& t) {
-  return {t.translation.x, t.translation.y, Yaw(t.rotation)};
-}
 
 // Finite, and inside `box` [m] (as the CARMEN reader bounds its coordinates: no robot's odometry
 // leaves a 1000 km box, no laser sits 10 m from the robot's centre).
@@ -139,8 +125,7 @@ struct DirectReader {
     for (const rosbag::MessageInstance& m : view) {
       const auto msg = m.instantiate<nav_msgs::Odometry>();
       if (!msg) continue;
-      const geometry_msgs::Pose& p = msg->pose.pose;
-      const Pose2 pose{p.position.x, p.position.y, Yaw(p.orientation)};
+      const Pose2 pose = PoseOf(msg->pose.pose);
       if (!Plausible(pose)) continue;
       odom.emplace_back(msg->header.stamp.toSec(), pose);
       ++odom_read;
@@ -232,10 +217,10 @@ std::optional<mapper::LaserScan> DirectReader::Next() {
         m.Skip(why);
         continue;
       }
-      mapper::LaserScan scan;
-      scan.odom = *pose;
+      mapper::LaserScan jumped;
+      jumped.odom = *pose;
       try {
-        m.jumps->Check(&scan);
+        m.jumps->Check(&jumped);
       } catch (const std::invalid_argument& e) {
         m.Skip(at + ": " + e.what());
         continue;
@@ -249,20 +234,7 @@ std::optional<mapper::LaserScan> DirectReader::Next() {
                            frame + " (the laser's mounting) on /tf_static or /tf");
         robot_T_laser = it->second;
       }
-      scan.timestamp_s = t;
-      scan.timestamp_text = Stamp(t);
-      scan.robot_T_laser = robot_T_laser;
-      scan.max_range_m = msg->range_max;
-      scan.angles_rad.resize(n);
-      scan.ranges_m.resize(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        scan.angles_rad[i] = static_cast<float>(double{msg->angle_min} +
-                                                static_cast<double>(i) * msg->angle_increment);
-        const float r = msg->ranges[i];
-        scan.ranges_m[i] = std::isnan(r) || r < msg->range_min ? 0.0f
-                           : r > msg->range_max                ? msg->range_max
-                                                               : r;
-      }
+      mapper::LaserScan scan = ScanOf(*msg, jumped.odom, robot_T_laser);
       ++m.read;
       return scan;
     }
@@ -535,7 +507,7 @@ void BagWriter::Write(const mapper::LaserScan& scan, double range_max_m) {
     t.child_frame_id = child;
     t.transform.translation.x = p.x;
     t.transform.translation.y = p.y;
-    t.transform.rotation = QuaternionOfYaw(p.theta);
+    t.transform.rotation = QuaternionOf(p.theta);
     return t;
   };
   if (!m.mounted) {
@@ -550,27 +522,13 @@ void BagWriter::Write(const mapper::LaserScan& scan, double range_max_m) {
   odom.child_frame_id = tp.base_frame;
   odom.pose.pose.position.x = scan.odom.x;
   odom.pose.pose.position.y = scan.odom.y;
-  odom.pose.pose.orientation = QuaternionOfYaw(scan.odom.theta);
+  odom.pose.pose.orientation = QuaternionOf(scan.odom.theta);
   m.bag.write(tp.odom == "tf" ? "/odom" : tp.odom, when, odom);
   tf2_msgs::TFMessage tf;
   tf.transforms.push_back(transform(tp.odom_frame, tp.base_frame, scan.odom));
   m.bag.write("/tf", when, tf);
 
-  sensor_msgs::LaserScan s;
-  s.header.stamp = stamp;
-  s.header.frame_id = tp.laser_frame;
-  // sensor_msgs/LaserScan's geometry is float angle_min + i * angle_increment: beam angles come
-  // back within a float ulp or so of `scan`'s (a float increment cannot hold the step exactly).
-  const std::size_t n = scan.angles_rad.size();
-  s.angle_min = n ? scan.angles_rad.front() : 0.0f;
-  s.angle_max = n ? scan.angles_rad.back() : 0.0f;
-  s.angle_increment =
-      n > 1 ? static_cast<float>((double{scan.angles_rad.back()} - scan.angles_rad.front()) /
-                                 static_cast<double>(n - 1))
-            : 0.0f;
-  s.range_min = 0.0f;
-  s.range_max = static_cast<float>(range_max_m);
-  s.ranges = scan.ranges_m;
+  const sensor_msgs::LaserScan s = LaserScanMsgOf(scan, range_max_m, tp.laser_frame);
   m.bag.write(tp.scan, when, s);
 }
 

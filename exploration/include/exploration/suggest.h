@@ -43,6 +43,7 @@
 #include "exploration/information_gain.h"
 #include "exploration/planner.h"
 #include "exploration/strategy.h"
+#include "mapper/occupancy_grid.h"
 #include "mapper/pose2.h"
 
 namespace rbpf::exploration {
@@ -93,6 +94,11 @@ struct Suggestion {
 // sensor (ig-map, ig) or the covariance.
 Suggestion Suggest(const MapMessage& map, const mapper::Pose2& robot,
                    const SuggestOptions& options = {});
+
+// The planner's grid of `map`, in the frame of its origin (its cell (0, 0) at (0, 0), or at
+// `cell_offset` for a map whose origin moved by whole cells from a first map's): a map frame pose
+// p is map.origin.inverse() * p there. Throws mapper::InputError as Suggest does.
+mapper::OccupancyGrid GridOf(const MapMessage& map, const Eigen::Vector2i& cell_offset = {0, 0});
 
 // A decision as a suggestion: its usable goals (at most `max_goals`), moved into the map frame
 // by `map_T_grid`, its status and the reason when there is no goal.
