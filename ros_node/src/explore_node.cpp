@@ -286,7 +286,8 @@ class ExploreNode {
   }
 
   void PublishMapToOdom(const ros::Time& now) {
-    if (!slam_ || !have_update_) return;
+    if (!slam_ || !have_update_ || now == last_map_to_odom_) return;  // once per stamp
+    last_map_to_odom_ = now;
     geometry_msgs::TransformStamped t;
     t.header.stamp = now;
     t.header.frame_id = p_.map_frame;
@@ -349,6 +350,7 @@ class ExploreNode {
   std::optional<mapper::OccupancyGrid> grid_;
   mapper::Pose2 map_T_grid_;
   double map_res_ = 0.0;
+  ros::Time last_map_to_odom_{0, 0};
 };
 
 }  // namespace

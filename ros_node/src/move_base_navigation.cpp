@@ -2,6 +2,8 @@
 
 #include <nav_msgs/Path.h>
 
+#include <cmath>
+
 #include "ros_types.h"
 
 namespace rbpf::ros_node {
@@ -44,9 +46,38 @@ void MoveBaseNavigation::Cancel() {
   status_ = NavStatus::kPreemptedByUs;
 }
 
+bool MoveBaseNavigation::StartEscape(double /*toward*/) {
+  for (auto it = track_.rbegin(); it != track_.rend(); ++it) {
+    if ((*it - robot_).norm() < 1.0) continue;
+    const double heading = std::atan2(it->y() - robot_.y(), it->x() - robot_.x());
+    move_base_msgs::MoveBaseGoal g;
+    g.target_pose.header.stamp = ros::Time::now();
+    g.target_pose.header.frame_id = map_frame_;
+    g.target_pose.pose = PoseMsg({it->x(), it->y(), heading});
+    client_.sendGoal(g);
+    escaping_ = true;
+    escape_ok_ = false;
+    ROS_INFO("rbpf_explore: no plan starts here; back to (%.2f, %.2f) along the track", it->x(),
+             it->y());
+    return true;
+  }
+  return false;
+}
+
 void MoveBaseNavigation::Tick(const mapper::Pose2& robot, const ros::Time& now) {
-  if (status_ != NavStatus::kActive) return;
+  robot_ = robot.translation();
+  if (track_.empty() || (track_.back() - robot_).norm() >= 0.1) track_.push_back(robot_);
+  if (track_.size() > 1000) track_.erase(track_.begin(), track_.begin() + 200);
   using State = actionlib::SimpleClientGoalState;
+  if (escaping_) {
+    const State e = client_.getState();
+    if (e.isDone()) {
+      escaping_ = false;
+      escape_ok_ = e == State::SUCCEEDED;
+    }
+    return;
+  }
+  if (status_ != NavStatus::kActive) return;
   const State s = client_.getState();
   if (s == State::SUCCEEDED) {
     status_ = NavStatus::kSucceeded;

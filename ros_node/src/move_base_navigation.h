@@ -1,9 +1,10 @@
 // exploration::Navigation over move_base's action (move_base_msgs/MoveBaseAction, actionlib), as
 // explore_lite sends its goals. The goal and the planner's path go out in the map frame (the
-// path on ~plan for a stack that wants it); actionlib's states come back as NavStatus. move_base
-// runs its own recoveries, so this navigation offers no escapes. A goal that brings the robot
-// no closer by 0.1 m within progress_timeout is cancelled and ends kAbortedStuck (explore_lite's
-// progress_timeout).
+// path on ~plan for a stack that wants it); actionlib's states come back as NavStatus. A goal
+// that brings the robot no closer by 0.1 m within progress_timeout is cancelled and ends
+// kAbortedStuck (explore_lite's progress_timeout). Its escape is a goal back the way the robot
+// came: the newest point of its own track at least 1 m away (a place it has been, so one
+// move_base can reach), for a robot standing where no plan of ours starts.
 #pragma once
 
 #include <actionlib/client/simple_action_client.h>
@@ -28,6 +29,9 @@ class MoveBaseNavigation : public exploration::Navigation {
   void SendGoal(const mapper::Pose2& goal, const std::vector<Eigen::Vector2d>& path) override;
   void Cancel() override;
   exploration::NavStatus status() const override { return status_; }
+  bool StartEscape(double toward) override;
+  bool escaping() const override { return escaping_; }
+  bool escape_succeeded() const override { return escape_ok_; }
 
   // Polls the action and the progress; `robot` in the map frame.
   void Tick(const mapper::Pose2& robot, const ros::Time& now);
@@ -43,6 +47,9 @@ class MoveBaseNavigation : public exploration::Navigation {
   mapper::Pose2 goal_map_;
   double best_distance_ = 0.0;
   ros::Time progress_time_;
+  std::vector<Eigen::Vector2d> track_;  // the robot's positions (map frame), 0.1 m apart
+  Eigen::Vector2d robot_{0.0, 0.0};
+  bool escaping_ = false, escape_ok_ = false;
 };
 
 }  // namespace rbpf::ros_node
