@@ -10,7 +10,8 @@
 // shut down when exploration ends, writing ~summary (JSON) if given. Parameters: explore_lite's
 // where they apply (planner_frequency, progress_timeout, potential_scale, gain_scale,
 // min_frontier_size, robot_base_frame, costmap_topic, visualize), plus strategy, alpha, mode,
-// particles, seed, odom_frame, map_frame, scan_topic, robot_radius, summary.
+// particles, seed, odom_frame, map_frame, scan_topic, robot_radius, summary, and explore (false
+// with mode slam: the SLAM alone, for another explorer or for mode map).
 #include <geometry_msgs/PoseArray.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -53,6 +54,7 @@ struct Params {
   std::string robot_base_frame = "base_link", odom_frame = "odom", map_frame = "map";
   std::string costmap_topic = "map", scan_topic = "scan", move_base = "move_base", summary;
   bool visualize = false;
+  bool explore = true;  // false (mode slam): map only, as a SLAM node for another explorer
   int particles = 30, seed = 1;
 };
 
@@ -75,11 +77,13 @@ Params ReadParams(ros::NodeHandle& p) {
   p.param("move_base", o.move_base, o.move_base);
   p.param("summary", o.summary, o.summary);
   p.param("visualize", o.visualize, o.visualize);
+  p.param("explore", o.explore, o.explore);
   p.param("particles", o.particles, o.particles);
   p.param("seed", o.seed, o.seed);
   if (o.mode != "slam" && o.mode != "map")
     throw InputError("~mode: must be slam or map, got '" + o.mode + "'");
   if (!(o.planner_frequency > 0.0)) throw InputError("~planner_frequency: must be > 0");
+  if (!o.explore && o.mode != "slam") throw InputError("~explore false needs ~mode slam");
   return o;
 }
 
@@ -123,6 +127,16 @@ class ExploreNode {
 
   // Runs until exploration ends or ROS shuts down; returns how it ended.
   std::optional<Termination> Run() {
+    if (!p_.explore) {  // the SLAM alone: the scans in the callbacks, map -> odom here
+      ROS_INFO("rbpf_explore: mapping only");
+      ros::Rate rate(20.0);
+      while (ros::ok()) {
+        ros::spinOnce();
+        PublishMapToOdom(ros::Time::now());
+        rate.sleep();
+      }
+      return std::nullopt;
+    }
     ROS_INFO("rbpf_explore: waiting for %s", p_.move_base.c_str());
     while (ros::ok() && !nav_.WaitForServer(1.0)) ros::spinOnce();
     ROS_INFO("rbpf_explore: %s mode, strategy %s", p_.mode.c_str(), p_.strategy.c_str());

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # closed_loop_test.sh BIN_DIR WORLD OUT [MODE] [MIN_COVERAGE]: exploration through ROS alone. Starts
 # a ROS master on a free local port with use_sim_time, the simulator as a node (rbpf_sim_node:
-# /clock, /scan, /odom, tf, a minimal move_base) and the explorer (rbpf_explore_node, MODE slam
-# or map), waits for the explorer to end, stops the simulator and checks the outcome: `complete`,
-# coverage >= MIN_COVERAGE (0.99) of the world, no collision. Exit 77 (skipped) without roscore.
+# /clock, /scan, /odom, tf, a minimal move_base) and the explorer (rbpf_explore_node, MODE slam,
+# or map: on the /map and map -> odom of a second rbpf_explore_node that only maps, standing in
+# for another SLAM system), waits for the explorer to end, stops the others and checks the
+# outcome: `complete`, coverage >= MIN_COVERAGE (0.99) of the world, no collision. Exit 77
+# (skipped) without roscore.
 set -uo pipefail
 bin=$1 world=$2 out=$3 mode=${4:-slam} min_coverage=${5:-0.99}
 command -v roscore > /dev/null || { echo "roscore not installed: skipped"; exit 77; }
@@ -27,6 +29,10 @@ rosparam get /use_sim_time > /dev/null 2>&1 || { echo "the ROS master did not st
   > "$out/sim.log" 2>&1 &
 sim=$!
 pids+=($sim)
+if [ "$mode" = map ]; then
+  "$bin/rbpf_explore_node" __name:=rbpf_slam _mode:=slam _explore:=false > "$out/slam.log" 2>&1 &
+  pids+=($!)
+fi
 start=$(date +%s)
 timeout 900 "$bin/rbpf_explore_node" _mode:="$mode" _summary:="$out/explore.json" \
   > "$out/explore.log" 2>&1
