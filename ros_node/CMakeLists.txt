@@ -13,3 +13,9 @@ target_link_libraries(rbpf_explore_node PRIVATE rbpf_ros_node_common rbpf::stats
 add_executable(rbpf_sim_node src/sim_node.cpp)
 target_link_libraries(rbpf_sim_node PRIVATE rbpf_ros_node_common rbpf::loop rbpf::sim rbpf_warnings)
 install(TARGETS rbpf_explore_node rbpf_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# PREFIX/share/rbpf_explore as a ROS package (package.xml, launch/, and the nodes where roslaunch
+# looks for them: under the package's folder).
+install(TARGETS rbpf_explore_node rbpf_sim_node
+  RUNTIME DESTINATION ${CMAKE_INSTALL_DATADIR}/rbpf_explore/bin)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/rbpf_explore)
+install(FILES launch/explore.launch DESTINATION ${CMAKE_INSTALL_DATADIR}/rbpf_explore/launch)

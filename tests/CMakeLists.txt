@@ -125,8 +125,11 @@ if(RBPF_HAVE_ROS AND RBPF_HAVE_ROSBAG)
   add_test(NAME ros.closed_loop_tiny_on_a_map COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/closed_loop_test.sh
     ${PROJECT_BINARY_DIR}/ros_node ${PROJECT_SOURCE_DIR}/worlds/tiny/world.yaml
     ${CMAKE_CURRENT_BINARY_DIR}/app_tests/ros_tiny_map map 0.99)
-  set_tests_properties(ros.closed_loop_tiny ros.closed_loop_tiny_on_a_map PROPERTIES LABELS ros
-    SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK ros)
+  # The installed package: roslaunch finds explore.launch and the node under PREFIX/share.
+  add_test(NAME ros.launch_installed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/launch_test.sh
+    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/app_tests/ros_launch)
+  set_tests_properties(ros.closed_loop_tiny ros.closed_loop_tiny_on_a_map ros.launch_installed
+    PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK ros)
 endif()
 rbpf_app_test(apps.slam_log_and_bag 2 "excludes"
   $<TARGET_FILE:rbpf-slam> --log ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.clf --bag x.bag --out ${CMAKE_CURRENT_BINARY_DIR}/app_tests/both)
