@@ -42,12 +42,6 @@ bool Plausible(const Pose2& p, double box = mapper::kMaxPlausibleCoordinate) {
   return std::isfinite(p.theta) && std::abs(p.x) <= box && std::abs(p.y) <= box;
 }
 
-std::string Stamp(double t) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6f", t);
-  return b;
-}
-
 // The bag's time of a message stamped `t` (a bag holds no time before ros::TIME_MIN).
 ros::Time BagTime(const ros::Time& t) { return std::max(t, ros::TIME_MIN); }
 
@@ -139,13 +133,13 @@ struct DirectReader {
                          [](const std::pair<double, Pose2>& o, double v) { return o.first < v; });
     if (after != odom.end() && after->first == t) return after->second;
     if (after == odom.begin() || after == odom.end()) {
-      *why = "no odometry around the scan at " + Stamp(t) + " s";
+      *why = "no odometry around the scan at " + StampText(t) + " s";
       return std::nullopt;
     }
     const auto before = after - 1;
     if (after->first - before->first > options.max_odometry_gap_s) {
-      *why = "the odometry around the scan at " + Stamp(t) + " s is " +
-             Stamp(after->first - before->first) + " s apart";
+      *why = "the odometry around the scan at " + StampText(t) + " s is " +
+             StampText(after->first - before->first) + " s apart";
       return std::nullopt;
     }
     return Interpolate(before->second, before->first, after->second, after->first, t);
@@ -201,7 +195,7 @@ std::optional<mapper::LaserScan> DirectReader::Next() {
       ++m.seen;
       if (!msg) continue;
       const double t = msg->header.stamp.toSec();
-      const std::string at = "scan at " + Stamp(t) + " s";
+      const std::string at = "scan at " + StampText(t) + " s";
       const std::size_t n = msg->ranges.size();
       if (n == 0 || !std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) ||
           !(msg->range_max > 0.0f) || msg->range_max > mapper::kMaxPlausibleRange ||
@@ -500,32 +494,17 @@ void BagWriter::Write(const mapper::LaserScan& scan, double range_max_m) {
   const BagTopics& tp = m.topics;
   const ros::Time stamp = ros::Time().fromSec(std::max(0.0, scan.timestamp_s));
   const ros::Time when = BagTime(stamp);
-  const auto transform = [&](const std::string& parent, const std::string& child, const Pose2& p) {
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = stamp;
-    t.header.frame_id = parent;
-    t.child_frame_id = child;
-    t.transform.translation.x = p.x;
-    t.transform.translation.y = p.y;
-    t.transform.rotation = QuaternionOf(p.theta);
-    return t;
-  };
   if (!m.mounted) {
     tf2_msgs::TFMessage mount;
-    mount.transforms.push_back(transform(tp.base_frame, tp.laser_frame, scan.robot_T_laser));
+    mount.transforms.push_back(
+        TransformStampedOf(stamp, tp.base_frame, tp.laser_frame, scan.robot_T_laser));
     m.bag.write("/tf_static", when, mount);
     m.mounted = true;
   }
-  nav_msgs::Odometry odom;
-  odom.header.stamp = stamp;
-  odom.header.frame_id = tp.odom_frame;
-  odom.child_frame_id = tp.base_frame;
-  odom.pose.pose.position.x = scan.odom.x;
-  odom.pose.pose.position.y = scan.odom.y;
-  odom.pose.pose.orientation = QuaternionOf(scan.odom.theta);
-  m.bag.write(tp.odom == "tf" ? "/odom" : tp.odom, when, odom);
+  m.bag.write(tp.odom == "tf" ? "/odom" : tp.odom, when,
+              OdometryMsgOf(stamp, tp.odom_frame, tp.base_frame, scan.odom));
   tf2_msgs::TFMessage tf;
-  tf.transforms.push_back(transform(tp.odom_frame, tp.base_frame, scan.odom));
+  tf.transforms.push_back(TransformStampedOf(stamp, tp.odom_frame, tp.base_frame, scan.odom));
   m.bag.write("/tf", when, tf);
 
   const sensor_msgs::LaserScan s = LaserScanMsgOf(scan, range_max_m, tp.laser_frame);

@@ -42,13 +42,38 @@ geometry_msgs::Transform TransformMsg(const Pose2& p) {
   return t;
 }
 
+geometry_msgs::TransformStamped TransformStampedOf(const ros::Time& stamp,
+                                                   const std::string& parent,
+                                                   const std::string& child, const Pose2& p) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform = TransformMsg(p);
+  return t;
+}
+
+nav_msgs::Odometry OdometryMsgOf(const ros::Time& stamp, const std::string& odom_frame,
+                                 const std::string& base_frame, const Pose2& pose) {
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = odom_frame;
+  o.child_frame_id = base_frame;
+  o.pose.pose = PoseMsg(pose);
+  return o;
+}
+
+std::string StampText(double t_s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6f", t_s);
+  return b;
+}
+
 mapper::LaserScan ScanOf(const sensor_msgs::LaserScan& msg, const Pose2& odom,
                          const Pose2& robot_T_laser) {
   mapper::LaserScan s;
   s.timestamp_s = msg.header.stamp.toSec();
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6f", s.timestamp_s);
-  s.timestamp_text = b;
+  s.timestamp_text = StampText(s.timestamp_s);
   s.odom = odom;
   s.robot_T_laser = robot_T_laser;
   s.max_range_m = msg.range_max;

@@ -193,7 +193,7 @@ class ExploreNode {
     return ev;
   }
 
-  bool HaveMap() const { return slam_ ? have_update_ : map_msg_ != nullptr; }
+  bool HaveMap() const { return slam_ ? have_update_ : grid_.has_value(); }
 
   // The odometry pose (tf odom -> base, latest) and the estimate in the planner's grid frame.
   std::optional<exploration::RobotState> RobotNow(const ros::Time& now) {
@@ -275,7 +275,7 @@ class ExploreNode {
     // at that offset; any other change starts a new frame.
     const double res = m.resolution;
     Eigen::Vector2i offset(0, 0);
-    bool same = map_msg_ && std::abs(res - map_res_) < 1e-9 &&
+    bool same = grid_ && std::abs(res - map_res_) < 1e-9 &&
                 std::abs(mapper::NormalizeAngle(m.origin.theta - map_T_grid_.theta)) < 1e-9;
     if (same) {
       const Eigen::Vector2d d = (map_T_grid_.inverse() * m.origin).translation() / res;
@@ -283,7 +283,7 @@ class ExploreNode {
       same = (d - offset.cast<double>()).norm() < 1e-3;
     }
     if (!same) {
-      if (map_msg_) ROS_WARN("rbpf_explore: the map's frame changed; goals set aside are reset");
+      if (grid_) ROS_WARN("rbpf_explore: the map's frame changed; goals set aside are reset");
       map_T_grid_ = m.origin;
       map_res_ = res;
       offset = {0, 0};
@@ -295,19 +295,14 @@ class ExploreNode {
       ROS_ERROR_THROTTLE(5.0, "rbpf_explore: %s: %s", p_.costmap_topic.c_str(), e.what());
       return;
     }
-    map_msg_ = msg;
     supervisor_.MapUpdated();
   }
 
   void PublishMapToOdom(const ros::Time& now) {
     if (!slam_ || !have_update_ || now == last_map_to_odom_) return;  // once per stamp
     last_map_to_odom_ = now;
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = now;
-    t.header.frame_id = p_.map_frame;
-    t.child_frame_id = p_.odom_frame;
-    t.transform = TransformMsg(est_at_update_ * odom_at_update_.inverse());
-    broadcaster_.sendTransform(t);
+    broadcaster_.sendTransform(TransformStampedOf(now, p_.map_frame, p_.odom_frame,
+                                                  est_at_update_ * odom_at_update_.inverse()));
   }
 
   void PublishMarkers(const exploration::Decision& d) {
@@ -360,7 +355,6 @@ class ExploreNode {
   exploration::SensorModel sensor_;
   bool have_update_ = false;
   mapper::Pose2 est_at_update_, odom_at_update_;
-  nav_msgs::OccupancyGrid::ConstPtr map_msg_;
   std::optional<mapper::OccupancyGrid> grid_;
   mapper::Pose2 map_T_grid_;
   double map_res_ = 0.0;

@@ -20,11 +20,13 @@ namespace rbpf::ros_node {
 using mapper::Pose2;
 
 using ros_io::LaserScanMsgOf;
+using ros_io::OdometryMsgOf;
 using ros_io::PoseMsg;
 using ros_io::PoseOf;
 using ros_io::QuaternionOf;
 using ros_io::ScanOf;
 using ros_io::TransformMsg;
+using ros_io::TransformStampedOf;
 
 // A ROS occupancy grid as the decision library's MapMessage (the same layout).
 exploration::MapMessage MapMessageOf(const nav_msgs::OccupancyGrid& m);

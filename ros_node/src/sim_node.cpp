@@ -170,12 +170,9 @@ class SimNode {
   }
 
   void PublishMount() {
-    geometry_msgs::TransformStamped m;
-    m.header.stamp = ros::Time().fromSec(0.0);
-    m.header.frame_id = "base_link";
-    m.child_frame_id = "laser";
-    m.transform = TransformMsg({world_.options().laser.offset_x_m, 0.0, 0.0});
-    static_broadcaster_.sendTransform(m);
+    static_broadcaster_.sendTransform(
+        TransformStampedOf(ros::Time().fromSec(0.0), "base_link", "laser",
+                           {world_.options().laser.offset_x_m, 0.0, 0.0}));
   }
 
   // Once per stamp (an odometry sample and a scan may share one).
@@ -183,16 +180,8 @@ class SimNode {
     const ros::Time stamp = ros::Time().fromSec(t);
     if (stamp == last_odom_stamp_) return;
     last_odom_stamp_ = stamp;
-    geometry_msgs::TransformStamped tf;
-    tf.header.stamp = stamp;
-    tf.header.frame_id = "odom";
-    tf.child_frame_id = "base_link";
-    tf.transform = TransformMsg(odom);
-    broadcaster_.sendTransform(tf);
-    nav_msgs::Odometry o;
-    o.header = tf.header;
-    o.child_frame_id = "base_link";
-    o.pose.pose = PoseMsg(odom);
+    broadcaster_.sendTransform(TransformStampedOf(stamp, "odom", "base_link", odom));
+    nav_msgs::Odometry o = OdometryMsgOf(stamp, "odom", "base_link", odom);
     o.twist.twist.linear.x = v.v;
     o.twist.twist.angular.z = v.w;
     odom_pub_.publish(o);

@@ -11,9 +11,8 @@ bin=$1 world=$2 out=$3 mode=${4:-slam} min_coverage=${5:-0.99}
 command -v roscore > /dev/null || { echo "roscore not installed: skipped"; exit 77; }
 rm -rf "$out"
 mkdir -p "$out/ros/log"
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$out/ros ROS_LOG_DIR=$out/ros/log
-unset ROS_HOSTNAME
+. "$(dirname "$0")/ros_env.sh"
+ros_local_master "$out"
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill -INT "$p" 2> /dev/null; done

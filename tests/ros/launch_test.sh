@@ -9,10 +9,9 @@ command -v roslaunch > /dev/null || { echo "roslaunch not installed: skipped"; e
 rm -rf "$out"
 mkdir -p "$out"
 cmake --install "$build" --prefix "$out/prefix" > "$out/install.log" 2>&1 || { cat "$out/install.log"; exit 1; }
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_PACKAGE_PATH=$out/prefix/share ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1
-export ROS_HOME=$out/ros
-unset ROS_HOSTNAME
+. "$(dirname "$0")/ros_env.sh"
+ros_local_master "$out"
+export ROS_PACKAGE_PATH=$out/prefix/share
 timeout -s INT 20 roslaunch -p "$port" rbpf_explore explore.launch mode:=map > "$out/launch.log" 2>&1
 pkill -KILL -f "rosmaster --core -p $port" 2> /dev/null
 grep -q "rbpf_explore: waiting for move_base" "$out/launch.log" || { cat "$out/launch.log"; exit 1; }

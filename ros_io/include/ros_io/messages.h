@@ -6,6 +6,9 @@
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
 
 #include <string>
@@ -21,6 +24,16 @@ mapper::Pose2 PoseOf(const geometry_msgs::Pose& p);
 mapper::Pose2 PoseOf(const geometry_msgs::Transform& t);
 geometry_msgs::Pose PoseMsg(const mapper::Pose2& p);
 geometry_msgs::Transform TransformMsg(const mapper::Pose2& p);
+// The transform parent -> child at `stamp`: `p` is the child's pose in the parent's frame.
+geometry_msgs::TransformStamped TransformStampedOf(const ros::Time& stamp,
+                                                   const std::string& parent,
+                                                   const std::string& child,
+                                                   const mapper::Pose2& p);
+// Odometry: the pose of `base_frame` in `odom_frame` at `stamp` (no covariance, no twist).
+nav_msgs::Odometry OdometryMsgOf(const ros::Time& stamp, const std::string& odom_frame,
+                                 const std::string& base_frame, const mapper::Pose2& pose);
+// A time as the project's logs write it ("%.6f" seconds).
+std::string StampText(double t_s);
 
 // A LaserScan message as the mapper's scan (stamp, beams at angle_min + i * angle_increment, the
 // readings) with its odometry pose and the laser's mounting: NaN or below range_min -> 0 (no
