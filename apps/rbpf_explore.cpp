@@ -29,7 +29,8 @@ int Run(int argc, char** argv) {
       "Explores a simulated world from an empty map, mapping with the RBPF, until no reachable "
       "frontier is left, the budget is spent or the robot cannot move; Ctrl-C stops it with the "
       "outputs so far. Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, "
-      "final.png, entropy.png, trajectory.tum and truth.tum into DIR (docs/formats.md).",
+      "final.png, entropy.png, consistency.csv, nees.png, trajectory.tum and truth.tum into DIR "
+      "(docs/formats.md).",
       "Strategies:\n" + exploration::StrategyUsage() +
           "Settings: --set explore.KEY=V sets a loop key (exploration/config/default.yaml), "
           "--set mapper.KEY=V a mapper key (mapper/config/default.yaml, under the profile "
@@ -93,9 +94,10 @@ int Run(int argc, char** argv) {
   const std::uint64_t seed = seed_text.empty() ? world.options().seed : apps::ParseSeed(seed_text);
   // Checked before the run; the outputs move into --out together at the end, and those of an
   // earlier run into the same folder that this one does not write (frames/, log.clf) go.
-  mapper::OutputDir out_dir(out_arg, {"summary.json", "entropy.csv", "decisions.jsonl", "map.pgm",
-                                      "map.yaml", "final.png", "entropy.png", "trajectory.tum",
-                                      "truth.tum", "frames", "log.clf", "truth.txt"});
+  mapper::OutputDir out_dir(
+      out_arg, {"summary.json", "entropy.csv", "decisions.jsonl", "map.pgm", "map.yaml",
+                "final.png", "entropy.png", "trajectory.tum", "truth.tum", "frames", "log.clf",
+                "truth.txt", "consistency.csv", "nees.png"});
   const std::string out = out_dir.staging();
 
   loop::ExplorationRun run(world, mapper, options, seed);
@@ -129,13 +131,20 @@ int Run(int argc, char** argv) {
       "wall %.1f s\n",
       r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
       1e3 * r.decision_time_p95_s, r.wall_s);
+  const mapper::ConsistencyReport& c = r.consistency;
   std::printf(
-      "wrote %s/{summary.json,entropy.csv,decisions.jsonl,map.pgm,map.yaml,final.png,"
-      "trajectory.tum,truth.tum%s%s}\n",
-      out_dir.dir().c_str(), plotted ? ",entropy.png" : "", log ? ",log.clf,truth.txt" : "");
+      "pose NEES (3 DOF, consistent: 3) median %.3g, p95 %.3g; truth in the 95 %% region %.1f %% "
+      "of %zu updates\n",
+      c.nees_median, c.nees_p95, 100.0 * c.truth_in_95, c.updates);
+  std::printf(
+      "wrote %s/{summary.json,entropy.csv,consistency.csv,decisions.jsonl,map.pgm,map.yaml,"
+      "final.png,trajectory.tum,truth.tum%s%s}\n",
+      out_dir.dir().c_str(), plotted ? ",entropy.png,nees.png" : "",
+      log ? ",log.clf,truth.txt" : "");
   if (!plotted)
     std::printf(
-        "(no entropy.png: gnuplot is not installed; scripts/install-deps.sh installs it)\n");
+        "(no entropy.png or nees.png: gnuplot is not installed; scripts/install-deps.sh installs "
+        "it)\n");
   if (r.termination == exploration::Termination::kInterrupted) {
     std::printf("interrupted: the outputs so far are in %s\n", out_dir.dir().c_str());
     return 130;

@@ -12,6 +12,7 @@
 
 #include "cli.h"
 #include "mapper/carmen_log.h"
+#include "mapper/consistency.h"
 #include "mapper/error.h"
 #include "mapper/json.h"
 #include "mapper/laser_odometry.h"
@@ -19,6 +20,7 @@
 #include "mapper/options.h"
 #include "mapper/output_dir.h"
 #include "mapper/rbpf.h"
+#include "mapper/relations.h"
 #include "mapper/text.h"
 #ifdef RBPF_HAVE_ROSBAG
 #include "ros_io/bag.h"
@@ -35,6 +37,33 @@ struct ScanRecord {
   int step;  // filter update that processed it, -1 if not processed
 };
 
+// The filter's pose estimate at an update, for --truth.
+struct UpdateEstimate {
+  double timestamp_s;
+  std::string timestamp_text;
+  std::size_t line;  // in the log (0 for a bag)
+  mapper::PoseGaussian estimate;
+};
+
+// The estimates against the truth file: every processed scan must have its true pose there.
+mapper::ConsistencyTrack ScoreAgainstTruth(const std::vector<UpdateEstimate>& estimates,
+                                           const std::vector<mapper::TimedPose>& truth,
+                                           const std::string& truth_path,
+                                           const std::string& input) {
+  const mapper::TrajectoryIndex index(truth);
+  mapper::ConsistencyTrack track;
+  for (const UpdateEstimate& u : estimates) {
+    const mapper::TimedPose* t = index.Find(u.timestamp_s);
+    if (!t)
+      throw mapper::InputError(
+          truth_path + ": no pose at timestamp " + u.timestamp_text + " (the scan at " + input +
+          (u.line ? ":" + std::to_string(u.line) : std::string()) +
+          "); the truth file must have a pose for every scan, as rbpf-sim's truth.txt has");
+    track.Add(u.timestamp_s, u.estimate, t->pose);
+  }
+  return track;
+}
+
 int Run(int argc, char** argv) {
   const mapper::MapperOptions defaults = mapper::LoadMapperOptions("", {});
   const auto app = apps::NewApp(
@@ -43,10 +72,10 @@ int Run(int argc, char** argv) {
       "+ ODOM) or a ROS 1 bag (sensor_msgs/LaserScan + nav_msgs/Odometry or tf). Writes into DIR: "
       "map.pgm + map.yaml (ROS map_server), map.png (map and "
       "trajectory), map.bt (OctoMap), trajectory.txt (timestamp x y theta, one line per scan), "
-      "stats.json, manifest.txt.",
+      "stats.json, manifest.txt; with --truth also consistency.csv and nees.png.",
       "Settings: every key and its default in mapper/config/default.yaml; --config and each "
       "--set override them in that order. Exit codes: 0 done, 2 bad input.");
-  std::string log, bag, config, out_arg, particles, seed, threads;
+  std::string log, bag, config, out_arg, particles, seed, threads, truth_path;
   std::string scan_topic = "/scan", odom_topic = "/odom", odom_frame = "odom",
               base_frame = "base_link";
   std::vector<std::string> sets;
@@ -61,6 +90,10 @@ int Run(int argc, char** argv) {
                   "--base-frame on /tf (default /odom)");
   app->add_option("--odom-frame", odom_frame, "odometry frame (default odom)");
   app->add_option("--base-frame", base_frame, "robot frame (default base_link)");
+  app->add_option(
+      "--truth", truth_path,
+      "true poses (timestamp x y theta per scan: rbpf-sim's truth.txt): stats.json then "
+      "scores the filter's stated uncertainty against its real error (NEES)");
   app->add_option("--out", out_arg, "output folder (its outputs replaced all at once)");
   app->add_option("--config", config, "YAML file over the defaults");
   app->add_option("--set", sets, "KEY=VALUE over the config (repeatable; e.g. maxRange=49.9)")
@@ -86,6 +119,9 @@ int Run(int argc, char** argv) {
   if (log.empty() == bag.empty())
     throw mapper::InputError("usage: one of --log and --bag is required (see --help)");
   const std::string input = log.empty() ? bag : log;
+  // The truth is read before the filter runs: a bad file fails at once.
+  const std::vector<mapper::TimedPose> truth =
+      truth_path.empty() ? std::vector<mapper::TimedPose>{} : mapper::ReadTrajectory(truth_path);
   std::unique_ptr<mapper::ScanSource> source;
   if (!log.empty()) {
     source = std::make_unique<mapper::CarmenReader>(
@@ -111,14 +147,15 @@ int Run(int argc, char** argv) {
   mapper::ScanSource& reader = *source;
   // The output folder is checked (and its staging folder made) before the filter runs; every
   // output goes there and moves into --out together at the end.
-  mapper::OutputDir out_dir(
-      out_arg, {"map.pgm", "map.yaml", "map.png", "map.bt", "trajectory.txt", "stats.json"});
+  mapper::OutputDir out_dir(out_arg, {"map.pgm", "map.yaml", "map.png", "map.bt", "trajectory.txt",
+                                      "stats.json", "consistency.csv", "nees.png"});
   const std::string out = out_dir.staging();
 
   const auto t0 = std::chrono::steady_clock::now();
   auto slam_ptr = std::make_unique<mapper::RbpfSlam>(options);
   mapper::RbpfSlam& slam = *slam_ptr;
   std::vector<ScanRecord> records;
+  std::vector<UpdateEstimate> estimates;
   double t_min = 0.0, t_max = 0.0;
   apps::Progress progress("rbpf-slam");
 
@@ -154,6 +191,8 @@ int Run(int argc, char** argv) {
     const int step = static_cast<int>(slam.stats().updates);
     const bool processed = slam.AddScan(scan, item->laser_odometry);
     records.push_back({scan.timestamp_text, scan.odom, processed ? step : -1});
+    if (processed && !truth_path.empty())
+      estimates.push_back({scan.timestamp_s, scan.timestamp_text, scan.line, slam.PoseEstimate()});
     if (records.size() % 32 == 0)
       progress.Update(fraction, std::to_string(records.size()) + " scans, " +
                                     std::to_string(slam.stats().updates) + " updates");
@@ -174,6 +213,9 @@ int Run(int argc, char** argv) {
   const std::size_t distinct_tiles = slam.DistinctTiles();
   const mapper::Particle best = slam.best();
   slam_ptr.reset();
+  const mapper::ConsistencyTrack consistency =
+      truth_path.empty() ? mapper::ConsistencyTrack{}
+                         : ScoreAgainstTruth(estimates, truth, truth_path, input);
   // Hand the particles' freed tiles back to the system: they were allocated by every filter
   // thread, so the arenas of the other threads would keep them while the exports below, on this
   // thread, allocate anew (Intel seeds 1-3: the run's peak is the filter's, 31-37 MB, instead
@@ -233,6 +275,28 @@ int Run(int argc, char** argv) {
   js["realtime_factor"] = (t_max - t_min) / std::max(wall, 1e-9);
   js["peak_rss_mb_filter"] = filter_rss;
   js["peak_rss_mb"] = rss;
+  std::string nees_note;
+  if (!truth_path.empty()) {
+    const mapper::ConsistencyReport c = consistency.Report();
+    js["nees_updates"] = c.updates;
+    js["nees_mean"] = c.nees_mean;
+    js["nees_median"] = c.nees_median;
+    js["nees_p95"] = c.nees_p95;
+    js["truth_in_95"] = c.truth_in_95;
+    js["nees_xy_median"] = c.nees_xy_median;
+    js["truth_in_95_xy"] = c.truth_in_95_xy;
+    mapper::WriteFileAtomic(out + "/consistency.csv", consistency.Csv());
+    const std::string why = mapper::PlotNees(out + "/consistency.csv", out + "/nees.png",
+                                             "rbpf-slam " + input + ": pose error against truth");
+    char text[200];
+    std::snprintf(
+        text, sizeof text,
+        "NEES (3 DOF, consistent: 3) median %.3g, mean %.3g, p95 %.3g; truth in the 95 %% "
+        "region %.1f %% of %zu updates (x-y: median %.3g, %.1f %%)%s\n",
+        c.nees_median, c.nees_mean, c.nees_p95, 100.0 * c.truth_in_95, c.updates, c.nees_xy_median,
+        100.0 * c.truth_in_95_xy, why.empty() ? "" : ("; no nees.png: " + why).c_str());
+    nees_note = text;
+  }
   mapper::WriteFileAtomic(out + "/stats.json", mapper::WriteJson(js, {/*indent=*/2}) + "\n");
   out_dir.Commit();
 
@@ -244,8 +308,10 @@ int Run(int argc, char** argv) {
   std::printf("cpu %.2f s, ", cpu);
   std::printf("wall %.2f s, realtime factor %.1f, peak RSS %.1f MB (%.1f MB before writing maps)\n",
               wall, (t_max - t_min) / std::max(wall, 1e-9), rss, filter_rss);
-  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json,%s}\n",
-              out_dir.dir().c_str(), mapper::kManifestName);
+  std::fputs(nees_note.c_str(), stdout);
+  std::printf("wrote %s/{map.pgm,map.yaml,map.png,map.bt,trajectory.txt,stats.json,%s%s}\n",
+              out_dir.dir().c_str(), truth_path.empty() ? "" : "consistency.csv,nees.png,",
+              mapper::kManifestName);
   return 0;
 }
 

@@ -1,7 +1,9 @@
 rbpf_embed_text(default_yaml_cpp config/default.yaml rbpf::mapper kDefaultMapperYaml)
+rbpf_embed_text(nees_gp_cpp plots/nees.gp rbpf::mapper kNeesPlotGp)
 
 rbpf_library(mapper
   src/carmen_log.cpp
+  src/consistency.cpp
   src/scan_source.cpp
   src/distance_transform.cpp
   src/gnuplot.cpp
@@ -24,7 +26,8 @@ rbpf_library(mapper
   src/trajectory_tree.cpp
   src/worker_pool.cpp
   src/yaml_config.cpp
-  ${default_yaml_cpp})
+  ${default_yaml_cpp}
+  ${nees_gp_cpp})
 target_link_libraries(rbpf_mapper
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE $<BUILD_INTERFACE:rbpf_warnings> PNG::PNG Threads::Threads fmt::fmt)
+  PRIVATE $<BUILD_INTERFACE:rbpf_warnings> rbpf::stats PNG::PNG Threads::Threads fmt::fmt)

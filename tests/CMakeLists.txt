@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(mapper_tests
   mapper/carmen_log_test.cpp
+  mapper/consistency_test.cpp
   mapper/grid_ray_test.cpp
   mapper/json_test.cpp
   mapper/laser_odometry_test.cpp
@@ -105,6 +106,20 @@ rbpf_app_test(apps.slam_on_sim 0 "scans read [0-9]+"
   $<TARGET_FILE:rbpf-slam> --log ${bin}/sim_tiny/log.clf --particles 5 --out ${bin}/slam_tiny)
 rbpf_app_test(apps.eval_truth 0 "ATE [0-9.]+ m RMSE"
   $<TARGET_FILE:rbpf-eval> --truth ${bin}/sim_tiny/truth.txt --trajectory ${bin}/slam_tiny/trajectory.txt)
+# The filter's stated uncertainty against the simulator's truth (NEES, stats.json).
+rbpf_app_test(apps.slam_truth 0 "NEES \\(3 DOF, consistent: 3\\) median [0-9.e+]+.*truth in the 95 % region"
+  $<TARGET_FILE:rbpf-slam> --log ${bin}/sim_tiny/log.clf --truth ${bin}/sim_tiny/truth.txt
+  --particles 5 --out ${bin}/slam_tiny_truth)
+# Bad truth files: one message naming the file (and line), exit 2.
+rbpf_app_test(apps.slam_truth_nan 2 "truth_nan.txt:3: not a number"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${data}/truth_nan.txt --out ${bin}/truth_nan)
+rbpf_app_test(apps.slam_truth_columns 2 "truth_columns.txt:1: expected 4 numbers \\(timestamp x y theta\\), found 3"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${data}/truth_columns.txt --out ${bin}/truth_columns)
+rbpf_app_test(apps.slam_truth_missing 2 "truth_missing.txt: no pose at timestamp 103.000000 \\(the scan at .*tiny.clf:7\\)"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${data}/truth_missing.txt --out ${bin}/truth_missing)
+rbpf_app_test(apps.slam_truth_absent 2 "no_truth.txt: cannot open file"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${bin}/no_truth.txt --out ${bin}/truth_absent)
+set_tests_properties(apps.slam_truth PROPERTIES DEPENDS apps.sim_tiny)
 set_tests_properties(apps.slam_on_sim PROPERTIES DEPENDS apps.sim_tiny)
 set_tests_properties(apps.eval_truth PROPERTIES DEPENDS apps.slam_on_sim)
 if(RBPF_HAVE_ROSBAG)

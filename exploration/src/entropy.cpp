@@ -94,7 +94,7 @@ PoseCloud::PoseCloud(std::vector<mapper::Pose2> cloud) : poses(std::move(cloud))
 
 Eigen::Matrix3d PoseCovariance(const std::vector<mapper::Pose2>& poses,
                                const std::vector<double>& weights, const PoseEntropyFloor& floor) {
-  return PoseCovariance(PoseCloud(poses), weights, floor);
+  return mapper::FitPoseGaussian(poses, weights, floor).cov;
 }
 
 Eigen::Matrix3d PoseCovariance(const PoseCloud& cloud, const std::vector<double>& weights,

@@ -143,6 +143,7 @@ ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
   update_times_.push_back(sim_->time());
+  consistency_.Add(sim_->time(), slam_->PoseEstimate(), scan.truth);
   const mapper::Particle& best = slam_->best();
   last_uncertainty_ = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
   const PathFit fit = BestPathFit();
@@ -256,6 +257,7 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
       MapEntropyBitsPerM2(u.map_bits, region_, slam_->options().delta_m);
   result.trajectory_entropy_bits = u.trajectory_bits;
   result.joint_entropy_bits = u.joint_bits;
+  result.consistency = consistency_.Report();
   result.gain_pairs = record_.gains().size();
   result.gain_rank_correlation = stats::SpearmanCorrelation(record_.gains());
   result.decision_time_p50_s = Percentile(supervisor.decision_seconds(), 0.5);
@@ -309,6 +311,7 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   mapper::WriteFileAtomic(dir + "/summary.json", SummaryJson(r));
   mapper::WriteFileAtomic(dir + "/entropy.csv", record_.entropy_csv());
   mapper::WriteFileAtomic(dir + "/decisions.jsonl", record_.decisions_jsonl());
+  mapper::WriteFileAtomic(dir + "/consistency.csv", consistency_.Csv());
   // trajectory.tum: the best particle's path, one pose per mapper update, in the frame of its
   // map (map.yaml's); truth.tum: the true poses at the same updates, in the world's frame
   // (TUM: timestamp tx ty tz qx qy qz qw, docs/formats.md §2.2). `evo_ape tum truth.tum
@@ -354,7 +357,12 @@ bool ExplorationRun::Write(const std::string& dir, const ExplorationResult& r) c
   if (!gnuplot || !PlotFinal(dir, drawn, image, title))
     std::rename(drawn.c_str(), (dir + "/final.png").c_str());
   std::remove(drawn.c_str());
-  return gnuplot && PlotEntropy(dir, title);
+  if (!gnuplot) return false;
+  const std::string run = world + ", " + r.strategy + ", seed " + std::to_string(r.seed);
+  const bool nees = mapper::PlotNees(dir + "/consistency.csv", dir + "/nees.png",
+                                     run + ": pose error against truth")
+                        .empty();
+  return PlotEntropy(dir, title) && nees;
 }
 
 }  // namespace rbpf::loop

@@ -204,6 +204,18 @@ std::size_t RbpfSlam::BestParticleIndex() const {
   return best;
 }
 
+std::vector<double> RbpfSlam::Weights() const {
+  std::vector<double> lw;
+  for (const Particle& p : particles_) lw.push_back(p.log_weight);
+  return NormalizeLogWeights(lw);
+}
+
+PoseGaussian RbpfSlam::PoseEstimate(const CovarianceFloor& floor) const {
+  std::vector<Pose2> poses;
+  for (const Particle& p : particles_) poses.push_back(p.pose);
+  return FitPoseGaussian(poses, Weights(), floor);
+}
+
 std::size_t RbpfSlam::DistinctTiles() const {
   std::unordered_set<const Tile*> seen;
   for (const Particle& p : particles_)

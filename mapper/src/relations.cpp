@@ -104,17 +104,22 @@ std::vector<TimedPose> ReadTrajectory(const std::string& path) {
   return out;
 }
 
+TrajectoryIndex::TrajectoryIndex(std::vector<TimedPose> poses) : sorted_(std::move(poses)) {
+  std::stable_sort(sorted_.begin(), sorted_.end(),
+                   [](const TimedPose& a, const TimedPose& b) { return a.t < b.t; });
+}
+
+const TimedPose* TrajectoryIndex::Find(double t, double tolerance_s) const {
+  auto it = std::lower_bound(sorted_.begin(), sorted_.end(), t - tolerance_s,
+                             [](const TimedPose& a, double x) { return a.t < x; });
+  if (it != sorted_.end() && std::abs(it->t - t) <= tolerance_s) return &*it;
+  return nullptr;
+}
+
 RelationReport EvaluateRelations(const std::vector<Relation>& relations,
                                  const std::vector<TimedPose>& trajectory, double tolerance_s) {
-  std::vector<TimedPose> sorted = trajectory;
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const TimedPose& a, const TimedPose& b) { return a.t < b.t; });
-  auto find = [&](double t) -> const TimedPose* {
-    auto it = std::lower_bound(sorted.begin(), sorted.end(), t - tolerance_s,
-                               [](const TimedPose& a, double x) { return a.t < x; });
-    if (it != sorted.end() && std::abs(it->t - t) <= tolerance_s) return &*it;
-    return nullptr;
-  };
+  const TrajectoryIndex index(trajectory);
+  auto find = [&](double t) { return index.Find(t, tolerance_s); };
   RelationReport r;
   r.relations = relations.size();
   std::vector<double> et, er;

@@ -325,6 +325,24 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
          << Fmt(tally.collisions, 0) << " | " << tally.explored << "/" << rs.size() << " |\n";
     }
   }
+  // The filter's stated pose uncertainty against its real error (summary.json's NEES keys; runs
+  // written before they existed count as missing).
+  md << "\n## Pose consistency\n\n"
+        "Per run, the NEES of the filter's pose estimate against the truth at every mapper update "
+        "(3 DOF; a consistent filter gives a median near 2.37, a mean of 3, and the truth inside "
+        "its 95 % region in 95 % of the updates); cells are median [IQR] over the runs.\n\n"
+     << "| world | strategy | runs | NEES median | NEES p95 | truth in 95 % | NEES x-y median | "
+        "truth in 95 % (x-y) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : groups)
+    for (const auto& label : g.labels) {
+      const auto& rs = g.by_label.at(label);
+      md << "| " << g.world << " | " << label << " | " << rs.size() << " | "
+         << MedIqr(Values(rs, Plain, "nees_median"), 1) << " | "
+         << MedIqr(Values(rs, Plain, "nees_p95"), 1) << " | "
+         << MedIqr(Values(rs, Plain, "truth_in_95"), 3) << " | "
+         << MedIqr(Values(rs, Plain, "nees_xy_median"), 1) << " | "
+         << MedIqr(Values(rs, Plain, "truth_in_95_xy"), 3) << " |\n";
+    }
   md << "\n## Paired comparisons against frontier\n\n"
         "Median of the per-seed differences (strategy − frontier) over the seeds both ran, the "
         "two-sided Wilcoxon signed-rank p-value (exact without ties and for n ≤ 50, else the "

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mapper/consistency.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/rbpf.h"
 #include "mapper/trajectory_tree.h"
@@ -30,19 +31,10 @@ double WeightedMapEntropyBits(const std::vector<const mapper::OccupancyGrid*>& g
 double MapEntropyBitsPerM2(double bits, const mapper::CellBox& region, double resolution_m);
 
 // The floor added to the diagonal of a pose cloud's covariance, so that a cloud collapsed onto
-// one pose (all particles descended from one ancestor) has a finite entropy.
-struct PoseEntropyFloor {
-  double sigma_xy_m = 0.01;
-  double sigma_theta_rad = 0.005;
-  // The variances added to the diagonal: (sigma_xy^2, sigma_xy^2, sigma_theta^2).
-  Eigen::Vector3d Variances() const {
-    return {sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad};
-  }
-};
+// one pose has a finite entropy (the same floor as the filter's NEES, mapper/consistency.h).
+using PoseEntropyFloor = mapper::CovarianceFloor;
 
-// Weighted Gaussian fit over (x, y, theta) of a pose cloud (weights summing to 1); theta with
-// circular statistics: its mean is atan2(sum w sin, sum w cos), its deviations wrapped to
-// (-pi, pi]. The floor's variances are added to the diagonal.
+// The covariance of mapper::FitPoseGaussian (circular statistics for theta, the floor added).
 Eigen::Matrix3d PoseCovariance(const std::vector<mapper::Pose2>& poses,
                                const std::vector<double>& weights, const PoseEntropyFloor& floor);
 // A pose cloud with the sine and cosine of each heading computed once, for fits under many

@@ -13,6 +13,7 @@
 #include "exploration/options.h"
 #include "exploration/planner.h"
 #include "loop/run_record.h"
+#include "mapper/consistency.h"
 #include "mapper/options.h"
 #include "mapper/rbpf.h"
 #include "mapper/settings.h"
@@ -49,6 +50,9 @@ struct ExplorationResult {
   double ate_rmse_m = 0.0, map_accuracy = 0.0, map_entropy_bits = 0.0;
   double map_entropy_bits_per_m2 = 0.0, trajectory_entropy_bits = 0.0, joint_entropy_bits = 0.0;
   double decision_time_p50_s = 0.0, decision_time_p95_s = 0.0, wall_s = 0.0;
+  // The filter's stated pose uncertainty against its real error at every mapper update
+  // (RbpfSlam::PoseEstimate against the true pose, mapper/consistency.h).
+  mapper::ConsistencyReport consistency;
   std::vector<CoverageMilestone> milestones;  // 0.90, 0.95, 0.99
   std::uint64_t seed = 0;
   std::string strategy;
@@ -88,8 +92,9 @@ class ExplorationRun {
 
   ExplorationResult Run(const std::function<void(const ProgressInfo&)>& progress = nullptr);
 
-  // Writes summary.json, entropy.csv, decisions.jsonl, map.pgm + map.yaml, final.png into dir,
-  // and entropy.png when gnuplot is installed (returns false when it is not).
+  // Writes summary.json, entropy.csv, consistency.csv, decisions.jsonl, map.pgm + map.yaml,
+  // final.png into dir, and entropy.png and nees.png when gnuplot is installed (returns false
+  // when it is not).
   bool Write(const std::string& dir, const ExplorationResult& result) const;
 
   const mapper::RbpfSlam& slam() const { return *slam_; }
@@ -128,6 +133,7 @@ class ExplorationRun {
   // Simulated time of each mapper update [s], one per entry of truth_at_update_.
   std::vector<double> update_times_;
   exploration::FilterUncertainty last_uncertainty_;
+  mapper::ConsistencyTrack consistency_;
   std::string frames_dir_;
   const std::atomic<bool>* stop_ = nullptr;
   std::unique_ptr<sim::CarmenLogWriter> log_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "mapper/consistency.h"
 #include "mapper/laser_odometry.h"
 #include "mapper/laser_scan.h"
 #include "mapper/motion_model.h"
@@ -69,6 +70,11 @@ class RbpfSlam {
   const std::vector<Particle>& particles() const { return particles_; }
   std::size_t BestParticleIndex() const;
   const Particle& best() const { return particles_[BestParticleIndex()]; }
+  // The particles' current normalized weights.
+  std::vector<double> Weights() const;
+  // The filter's pose uncertainty: the weighted Gaussian fit of the particles' newest poses
+  // (FitPoseGaussian; the floor keeps a collapsed cloud finite).
+  PoseGaussian PoseEstimate(const CovarianceFloor& floor = {}) const;
   const FilterStats& stats() const { return stats_; }
   const MapperOptions& options() const { return options_; }
   // Distinct tiles over all particles' maps (sharing makes this far less than the sum).

@@ -26,6 +26,16 @@ std::vector<Relation> ReadRelations(const std::string& path);
 // Reads "timestamp x y theta" lines ('#' comments allowed). Throws InputError likewise.
 std::vector<TimedPose> ReadTrajectory(const std::string& path);
 
+// Poses looked up by timestamp: the pose within `tolerance_s` of t, or null.
+class TrajectoryIndex {
+ public:
+  explicit TrajectoryIndex(std::vector<TimedPose> poses);
+  const TimedPose* Find(double t, double tolerance_s = 1e-6) const;
+
+ private:
+  std::vector<TimedPose> sorted_;
+};
+
 struct ErrorStats {
   double mean = 0.0, stddev = 0.0, max = 0.0;
 };

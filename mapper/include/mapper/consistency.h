@@ -1,0 +1,93 @@
+#pragma once
+// The filter's pose uncertainty as a Gaussian, and its consistency against ground truth: the
+// normalized estimation error squared (NEES) of Bar-Shalom, Li and Kirubarajan, "Estimation with
+// Applications to Tracking and Navigation", Wiley 2001, Sec. 5.4.2, eq. (5.4.2-1):
+//   ε = eᵀ P⁻¹ e,  e = x̂ − x (heading wrapped),
+// which for a consistent estimator is χ²-distributed with n = dim(e) degrees of freedom (mean n;
+// the truth falls inside the 95 % region ε ≤ χ²_n(0.95) in 95 % of the updates).
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "mapper/pose2.h"
+
+namespace rbpf::mapper {
+
+// χ² quantiles at 0.95: 3 degrees of freedom (x, y, θ) and 2 (x, y).
+inline constexpr double kChiSquare3Dof95 = 7.814727903251178;
+inline constexpr double kChiSquare2Dof95 = 5.991464547107979;
+
+// The floor added to the diagonal of a pose cloud's covariance, so that a cloud collapsed onto
+// one pose (all particles descended from one ancestor after resampling) has a finite entropy
+// and NEES: (sigma_xy², sigma_xy², sigma_theta²).
+struct CovarianceFloor {
+  double sigma_xy_m = 0.01;
+  double sigma_theta_rad = 0.005;
+  Eigen::Vector3d Variances() const {
+    return {sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad};
+  }
+};
+
+// A pose estimate with its uncertainty: mean (x, y, θ) and the 3×3 covariance of (x, y, θ).
+struct PoseGaussian {
+  Pose2 mean;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+};
+
+// Weighted Gaussian fit over (x, y, θ) of a pose cloud (weights summing to 1): θ with circular
+// statistics, its mean atan2(Σ w sin θ, Σ w cos θ) and its deviations wrapped to (−π, π]; the
+// floor's variances added to the diagonal.
+PoseGaussian FitPoseGaussian(const std::vector<Pose2>& poses, const std::vector<double>& weights,
+                             const CovarianceFloor& floor);
+
+// `g` expressed in the parent frame of T: mean T ⊕ mean, covariance J P Jᵀ with J the rotation
+// of T in (x, y) and 1 for θ (exact: the map from pose to T ⊕ pose is affine in (x, y, θ)).
+PoseGaussian Transformed(const Pose2& T, const PoseGaussian& g);
+
+// One estimate against the truth.
+struct NeesSample {
+  double time_s = 0.0;
+  Eigen::Vector3d error = Eigen::Vector3d::Zero();  // estimate − truth, θ wrapped
+  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  // sqrt of the covariance's diagonal
+  double nees = 0.0;                                // 3 DOF
+  double nees_xy = 0.0;                             // x, y alone (the covariance's xy block)
+};
+NeesSample Compare(const PoseGaussian& estimate, const Pose2& truth, double time_s = 0.0);
+
+// Summary over updates (NaN for the figures of an empty track).
+struct ConsistencyReport {
+  std::size_t updates = 0;
+  double nees_mean = 0.0, nees_median = 0.0, nees_p95 = 0.0;
+  double truth_in_95 = 0.0;  // fraction of updates with nees <= kChiSquare3Dof95
+  double nees_xy_median = 0.0;
+  double truth_in_95_xy = 0.0;  // ... nees_xy <= kChiSquare2Dof95
+};
+
+// The estimates of a run against its truth, compared in the world frame: the estimate is
+// aligned by the first true pose (T = truth₀ ⊕ mean₀⁻¹, as the first-pose ATE aligns), so the
+// first update only defines the frame and is not scored.
+class ConsistencyTrack {
+ public:
+  void Add(double time_s, const PoseGaussian& estimate, const Pose2& truth);
+  const std::vector<NeesSample>& samples() const { return samples_; }
+  ConsistencyReport Report() const;
+  // consistency.csv: time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy
+  // (world frame, metres and radians), one row per scored update.
+  std::string Csv() const;
+
+ private:
+  bool aligned_ = false;
+  Pose2 world_T_estimate_;
+  std::vector<NeesSample> samples_;
+};
+
+ConsistencyReport ReportOf(const std::vector<NeesSample>& samples);
+
+// nees.png from consistency.csv: the error in x, y and θ over time with the ±2σ band the
+// estimate claims, and the NEES against χ²₃'s 95 % bound. Needs gnuplot; returns "" on success,
+// else why not.
+std::string PlotNees(const std::string& csv, const std::string& png, const std::string& title);
+
+}  // namespace rbpf::mapper

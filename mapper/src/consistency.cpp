@@ -1,0 +1,115 @@
+// NEES of a pose estimate against ground truth: Bar-Shalom, Li, Kirubarajan, "Estimation with
+// Applications to Tracking and Navigation", Wiley 2001, Sec. 5.4.2, eq. (5.4.2-1).
+#include "mapper/consistency.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "mapper/gnuplot.h"
+#include "stats/statistics.h"
+
+namespace rbpf::mapper {
+
+extern const char* const kNeesPlotGp;  // generated from plots/nees.gp
+
+PoseGaussian FitPoseGaussian(const std::vector<Pose2>& poses, const std::vector<double>& weights,
+                             const CovarianceFloor& floor) {
+  PoseGaussian g;
+  double s = 0.0, c = 0.0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    g.mean.x += weights[i] * poses[i].x;
+    g.mean.y += weights[i] * poses[i].y;
+    s += weights[i] * std::sin(poses[i].theta);
+    c += weights[i] * std::cos(poses[i].theta);
+  }
+  g.mean.theta = std::atan2(s, c);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d d(poses[i].x - g.mean.x, poses[i].y - g.mean.y,
+                            NormalizeAngle(poses[i].theta - g.mean.theta));
+    g.cov += weights[i] * d * d.transpose();
+  }
+  g.cov.diagonal() += floor.Variances();
+  return g;
+}
+
+PoseGaussian Transformed(const Pose2& T, const PoseGaussian& g) {
+  Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+  const double c = std::cos(T.theta), s = std::sin(T.theta);
+  J.topLeftCorner<2, 2>() << c, -s, s, c;
+  return {T * g.mean, J * g.cov * J.transpose()};
+}
+
+NeesSample Compare(const PoseGaussian& estimate, const Pose2& truth, double time_s) {
+  NeesSample n;
+  n.time_s = time_s;
+  n.error = {estimate.mean.x - truth.x, estimate.mean.y - truth.y,
+             NormalizeAngle(estimate.mean.theta - truth.theta)};
+  n.sigma = estimate.cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+  // Solved through the Cholesky factor, not an explicit inverse; a covariance that is not
+  // positive definite (impossible with a floor) gives +inf.
+  const Eigen::LLT<Eigen::Matrix3d> llt(estimate.cov);
+  const Eigen::LLT<Eigen::Matrix2d> llt_xy(estimate.cov.topLeftCorner<2, 2>());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  n.nees = llt.info() == Eigen::Success ? n.error.dot(llt.solve(n.error)) : kInf;
+  const Eigen::Vector2d exy = n.error.head<2>();
+  n.nees_xy = llt_xy.info() == Eigen::Success ? exy.dot(llt_xy.solve(exy)) : kInf;
+  return n;
+}
+
+void ConsistencyTrack::Add(double time_s, const PoseGaussian& estimate, const Pose2& truth) {
+  if (!aligned_) {
+    world_T_estimate_ = truth * estimate.mean.inverse();
+    aligned_ = true;
+    return;
+  }
+  samples_.push_back(Compare(Transformed(world_T_estimate_, estimate), truth, time_s));
+}
+
+ConsistencyReport ReportOf(const std::vector<NeesSample>& samples) {
+  ConsistencyReport r;
+  r.updates = samples.size();
+  std::vector<double> nees, nees_xy;
+  double sum = 0.0, in = 0.0, in_xy = 0.0;
+  for (const NeesSample& s : samples) {
+    nees.push_back(s.nees);
+    nees_xy.push_back(s.nees_xy);
+    sum += s.nees;
+    in += s.nees <= kChiSquare3Dof95;
+    in_xy += s.nees_xy <= kChiSquare2Dof95;
+  }
+  const double n = static_cast<double>(samples.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.nees_mean = n > 0 ? sum / n : nan;
+  r.nees_median = stats::Quantile(nees, 0.5);
+  r.nees_p95 = stats::Quantile(nees, 0.95);
+  r.truth_in_95 = n > 0 ? in / n : nan;
+  r.nees_xy_median = stats::Quantile(nees_xy, 0.5);
+  r.truth_in_95_xy = n > 0 ? in_xy / n : nan;
+  return r;
+}
+
+ConsistencyReport ConsistencyTrack::Report() const { return ReportOf(samples_); }
+
+std::string ConsistencyTrack::Csv() const {
+  std::string text = "time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy\n";
+  char line[256];
+  for (const NeesSample& s : samples_) {
+    std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g\n", s.time_s,
+                  s.error.x(), s.error.y(), s.error.z(), s.sigma.x(), s.sigma.y(), s.sigma.z(),
+                  s.nees, s.nees_xy);
+    text += line;
+  }
+  return text;
+}
+
+std::string PlotNees(const std::string& csv, const std::string& png, const std::string& title) {
+  if (!HaveGnuplot()) return "gnuplot is not installed";
+  const std::string tmp = png + ".tmp";
+  return RunGnuplot("out = " + GnuplotString(tmp) + "\ndata = " + GnuplotString(csv) +
+                        "\ntitle = " + GnuplotString(title) + "\n" + kNeesPlotGp,
+                    tmp, png, /*show_messages=*/false);
+}
+
+}  // namespace rbpf::mapper
