@@ -6,11 +6,12 @@
 # row per run and a table of medians over the seeds per world and profile.
 #   scripts/consistency-bench.sh [SEEDS...]      (default seeds 1-10)
 #   SLAM_SETS="ogain=2 proposal.samples=50" scripts/consistency-bench.sh   (--set for both)
+#   WORLDS="office cave" OUT=out/other scripts/consistency-bench.sh
 source "$(dirname "$0")/common.sh"
 ensure_build rbpf-sim rbpf-slam
 seeds=("$@")
 [ ${#seeds[@]} -eq 0 ] && seeds=(1 2 3 4 5 6 7 8 9 10)
-out="$ROOT/out/consistency-bench"
+out="${OUT:-$ROOT/out/consistency-bench}"
 worlds=${WORLDS:-"office corridor-loop hall-poles cave"}
 mkdir -p "$out"
 sets=()
