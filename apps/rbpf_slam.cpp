@@ -279,12 +279,7 @@ int Run(int argc, char** argv) {
   if (!truth_path.empty()) {
     const mapper::ConsistencyReport c = consistency.Report();
     js["nees_updates"] = c.updates;
-    js["nees_mean"] = c.nees_mean;
-    js["nees_median"] = c.nees_median;
-    js["nees_p95"] = c.nees_p95;
-    js["truth_in_95"] = c.truth_in_95;
-    js["nees_xy_median"] = c.nees_xy_median;
-    js["truth_in_95_xy"] = c.truth_in_95_xy;
+    mapper::AddConsistencyKeys(c, &js);
     mapper::WriteFileAtomic(out + "/consistency.csv", consistency.Csv());
     const std::string why = mapper::PlotNees(out + "/consistency.csv", out + "/nees.png",
                                              "rbpf-slam " + input + ": pose error against truth");

@@ -94,12 +94,7 @@ std::string SummaryJson(const ExplorationResult& r) {
   j["map_entropy_bits_per_m2"] = r.map_entropy_bits_per_m2;
   j["trajectory_entropy_bits"] = r.trajectory_entropy_bits;
   j["joint_entropy_bits"] = r.joint_entropy_bits;
-  j["nees_mean"] = r.consistency.nees_mean;
-  j["nees_median"] = r.consistency.nees_median;
-  j["nees_p95"] = r.consistency.nees_p95;
-  j["truth_in_95"] = r.consistency.truth_in_95;
-  j["nees_xy_median"] = r.consistency.nees_xy_median;
-  j["truth_in_95_xy"] = r.consistency.truth_in_95_xy;
+  mapper::AddConsistencyKeys(r.consistency, &j);
   j["gain_rank_correlation"] = r.gain_rank_correlation;
   j["gain_pairs"] = r.gain_pairs;
   j["decision_time_p50_s"] = r.decision_time_p50_s;

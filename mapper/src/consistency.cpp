@@ -67,6 +67,8 @@ void ConsistencyTrack::Add(double time_s, const PoseGaussian& estimate, const Po
   samples_.push_back(Compare(Transformed(world_T_estimate_, estimate), truth, time_s));
 }
 
+namespace {
+
 ConsistencyReport ReportOf(const std::vector<NeesSample>& samples) {
   ConsistencyReport r;
   r.updates = samples.size();
@@ -90,6 +92,8 @@ ConsistencyReport ReportOf(const std::vector<NeesSample>& samples) {
   return r;
 }
 
+}  // namespace
+
 ConsistencyReport ConsistencyTrack::Report() const { return ReportOf(samples_); }
 
 std::string ConsistencyTrack::Csv() const {
@@ -102,6 +106,16 @@ std::string ConsistencyTrack::Csv() const {
     text += line;
   }
   return text;
+}
+
+void AddConsistencyKeys(const ConsistencyReport& r, Json* json) {
+  Json& j = *json;
+  j["nees_mean"] = r.nees_mean;
+  j["nees_median"] = r.nees_median;
+  j["nees_p95"] = r.nees_p95;
+  j["truth_in_95"] = r.truth_in_95;
+  j["nees_xy_median"] = r.nees_xy_median;
+  j["truth_in_95_xy"] = r.truth_in_95_xy;
 }
 
 std::string PlotNees(const std::string& csv, const std::string& png, const std::string& title) {

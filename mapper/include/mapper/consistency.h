@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mapper/json.h"
 #include "mapper/pose2.h"
 
 namespace rbpf::mapper {
@@ -83,7 +84,9 @@ class ConsistencyTrack {
   std::vector<NeesSample> samples_;
 };
 
-ConsistencyReport ReportOf(const std::vector<NeesSample>& samples);
+// The report's keys as summary.json and stats.json carry them: nees_mean, nees_median,
+// nees_p95, truth_in_95, nees_xy_median, truth_in_95_xy.
+void AddConsistencyKeys(const ConsistencyReport& r, Json* json);
 
 // nees.png from consistency.csv: the error in x, y and θ over time with the ±2σ band the
 // estimate claims, and the NEES against χ²₃'s 95 % bound. Needs gnuplot; returns "" on success,
