@@ -132,10 +132,7 @@ int Run(int argc, char** argv) {
       r.ate_rmse_m, r.map_accuracy, r.map_entropy_bits, 1e3 * r.decision_time_p50_s,
       1e3 * r.decision_time_p95_s, r.wall_s);
   const mapper::ConsistencyReport& c = r.consistency;
-  std::printf(
-      "pose NEES (3 DOF, consistent: 3) median %.3g, p95 %.3g; truth in the 95 %% region %.1f %% "
-      "of %zu updates\n",
-      c.nees_median, c.nees_p95, 100.0 * c.truth_in_95, c.updates);
+  std::printf("pose %s\n", mapper::ConsistencyLine(c).c_str());
   std::printf(
       "wrote %s/{summary.json,entropy.csv,consistency.csv,decisions.jsonl,map.pgm,map.yaml,"
       "final.png,trajectory.tum,truth.tum%s%s}\n",

@@ -385,6 +385,60 @@ void Unreachable(const std::string& root) {
   Write(root, w, m);
 }
 
+// warehouse: a 36 x 56 m hall: an open marshalling zone along the dock wall (four closed dock
+// doors as niches), two banks of seven shelving rows (1.2 m deep, in 2.7 m bays with gaps the
+// laser sees through and the robot cannot pass) with 3 m aisles, a cross aisle with pillars
+// between the banks, side and top aisles, and a two-room office in a corner. With the default
+// 8 m laser the robot in the marshalling zone or a long aisle sees few distinct structures.
+void Warehouse(const std::string& root) {
+  MapBuilder m(38.0, 58.0, kRes);
+  m.Rect(1, 1, 37, 57, kFree);
+  // The dock wall (south) with four closed dock doors, 3 m wide niches 0.6 m deep.
+  std::vector<std::pair<double, double>> docks;
+  for (double c : {7.0, 14.0, 21.0}) docks.emplace_back(c - 1.0, 3.0);
+  WallWithDoors(m, V(1, 1), V(37, 1), docks);
+  for (double c : {7.0, 14.0, 21.0}) {
+    const double x0 = 1.0 + c - 1.0 - 1.5, x1 = x0 + 3.0;
+    m.Rect(x0, 0.4, x1, 1.0, kFree);
+    m.Wall(x0, 0.4, x1, 0.4, kWall);
+    m.Wall(x0, 0.4, x0, 1.0, kWall);
+    m.Wall(x1, 0.4, x1, 1.0, kWall);
+  }
+  m.Wall(37, 1, 37, 57, kWall);
+  m.Wall(37, 57, 1, 57, kWall);
+  m.Wall(1, 57, 1, 1, kWall);
+  // Office in the south-east corner: x in [29, 37], y in [1, 8], door to the hall, two rooms.
+  WallWithDoors(m, V(29, 8), V(37, 8), {{2.0, 1.0}});
+  m.Wall(29, 1, 29, 8, kWall);
+  WallWithDoors(m, V(33, 1), V(33, 8), {{4.5, 0.9}});
+  Box(m, 30.0, 1.5, 32.0, 2.3);  // desks
+  Box(m, 34.5, 6.0, 36.5, 7.5);
+  // Shelving: seven rows per bank, racks 1.2 m deep with 3 m aisles, in bays of 2.7 m with
+  // 0.2 m gaps.
+  const double bank_y[2][2] = {{13.0, 31.0}, {35.0, 52.0}};
+  for (int r = 0; r < 7; ++r) {
+    const double x0 = 6.0 + 4.2 * r;
+    for (const auto& bank : bank_y)
+      for (double y = bank[0]; y < bank[1] - 0.1; y += 2.9)
+        Box(m, x0, y, x0 + 1.2, std::min(y + 2.7, bank[1]));
+  }
+  // Pillars: in the cross aisle in line with the racks, and in the marshalling zone.
+  for (double x : {6.6, 19.2, 31.8}) Box(m, x - 0.2, 32.8, x + 0.2, 33.2);
+  for (double x : {9.0, 18.0}) Box(m, x - 0.2, 6.3, x + 0.2, 6.7);
+  WorldSpec w{"warehouse",
+              "warehouse: a 36 x 56 m hall with an open marshalling zone, two banks of shelving "
+              "rows with 3 m aisles, a cross aisle with pillars and a corner office; the 8 m "
+              "laser sees long, self-similar aisles and open floor.",
+              3.0,
+              4.0,
+              0.0,
+              {V(26, 4), V(26, 10.5), V(34.7, 10.5), V(34.7, 54.5), V(3.5, 54.5), V(3.5, 10.5),
+               V(8.7, 10.5), V(8.7, 32.2), V(21.3, 32.2), V(21.3, 10.5), V(12, 10.5)},
+              {},
+              ""};
+  Write(root, w, m);
+}
+
 // tiny: a 6 x 4 m room with a wall tongue in the middle, for tests.
 void Tiny(const std::string& root) {
   MapBuilder m(8.0, 6.0, kRes);
@@ -415,6 +469,7 @@ int Run(int argc, char** argv) {
   HallPoles(root);
   Cave(root);
   Unreachable(root);
+  Warehouse(root);
   Tiny(root);
   return 0;
 }

@@ -43,6 +43,7 @@ struct UpdateEstimate {
   std::string timestamp_text;
   std::size_t line;  // in the log (0 for a bag)
   mapper::PoseGaussian estimate;
+  mapper::PoseGaussian cloud;  // the particle cloud's own Gaussian
 };
 
 // The estimates against the truth file: every processed scan must have its true pose there.
@@ -59,7 +60,7 @@ mapper::ConsistencyTrack ScoreAgainstTruth(const std::vector<UpdateEstimate>& es
           truth_path + ": no pose at timestamp " + u.timestamp_text + " (the scan at " + input +
           (u.line ? ":" + std::to_string(u.line) : std::string()) +
           "); the truth file must have a pose for every scan, as rbpf-sim's truth.txt has");
-    track.Add(u.timestamp_s, u.estimate, t->pose);
+    track.Add(u.timestamp_s, u.estimate, u.cloud, t->pose);
   }
   return track;
 }
@@ -192,7 +193,8 @@ int Run(int argc, char** argv) {
     const bool processed = slam.AddScan(scan, item->laser_odometry);
     records.push_back({scan.timestamp_text, scan.odom, processed ? step : -1});
     if (processed && !truth_path.empty())
-      estimates.push_back({scan.timestamp_s, scan.timestamp_text, scan.line, slam.PoseEstimate()});
+      estimates.push_back({scan.timestamp_s, scan.timestamp_text, scan.line, slam.PoseEstimate(),
+                           slam.CloudEstimate()});
     if (records.size() % 32 == 0)
       progress.Update(fraction, std::to_string(records.size()) + " scans, " +
                                     std::to_string(slam.stats().updates) + " updates");
@@ -283,14 +285,7 @@ int Run(int argc, char** argv) {
     mapper::WriteFileAtomic(out + "/consistency.csv", consistency.Csv());
     const std::string why = mapper::PlotNees(out + "/consistency.csv", out + "/nees.png",
                                              "rbpf-slam " + input + ": pose error against truth");
-    char text[200];
-    std::snprintf(
-        text, sizeof text,
-        "NEES (3 DOF, consistent: 3) median %.3g, mean %.3g, p95 %.3g; truth in the 95 %% "
-        "region %.1f %% of %zu updates (x-y: median %.3g, %.1f %%)%s\n",
-        c.nees_median, c.nees_mean, c.nees_p95, 100.0 * c.truth_in_95, c.updates, c.nees_xy_median,
-        100.0 * c.truth_in_95_xy, why.empty() ? "" : ("; no nees.png: " + why).c_str());
-    nees_note = text;
+    nees_note = mapper::ConsistencyLine(c) + (why.empty() ? "" : "; no nees.png: " + why) + "\n";
   }
   mapper::WriteFileAtomic(out + "/stats.json", mapper::WriteJson(js, {/*indent=*/2}) + "\n");
   out_dir.Commit();

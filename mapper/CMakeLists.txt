@@ -4,6 +4,7 @@ rbpf_embed_text(nees_gp_cpp plots/nees.gp rbpf::mapper kNeesPlotGp)
 rbpf_library(mapper
   src/carmen_log.cpp
   src/consistency.cpp
+  src/drift.cpp
   src/scan_source.cpp
   src/distance_transform.cpp
   src/gnuplot.cpp

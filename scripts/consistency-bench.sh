@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The filter's consistency on the scripted routes (issue: a filter that knows how uncertain it
-# is): per world and seed, rbpf-sim drives the route, then rbpf-slam --truth maps its log with the
-# mapper's defaults and with rbpf-explore's profile (exploration/config/mapper.yaml) and scores
-# the stated pose uncertainty against the truth (NEES, truth inside the 95 % region). Prints one
-# row per run and a table of medians over the seeds per world and profile.
+# The filter's consistency on the scripted routes: per world and seed, rbpf-sim drives the route,
+# then rbpf-slam --truth maps its log with the mapper's defaults and with rbpf-explore's profile
+# (exploration/config/mapper.yaml) and scores the stated pose uncertainty (the particle cloud
+# plus the drift covariance, and the cloud alone) against the truth (NEES, truth inside the 95 %
+# region). Prints one row per run and a table of medians over the seeds per world and profile.
 #   scripts/consistency-bench.sh [SEEDS...]      (default seeds 1-10)
 #   SLAM_SETS="ogain=2 proposal.samples=50" scripts/consistency-bench.sh   (--set for both)
 #   WORLDS="office cave" OUT=out/other scripts/consistency-bench.sh
@@ -12,7 +12,7 @@ ensure_build rbpf-sim rbpf-slam
 seeds=("$@")
 [ ${#seeds[@]} -eq 0 ] && seeds=(1 2 3 4 5 6 7 8 9 10)
 out="${OUT:-$ROOT/out/consistency-bench}"
-worlds=${WORLDS:-"office corridor-loop hall-poles cave"}
+worlds=${WORLDS:-"office corridor-loop hall-poles cave warehouse"}
 mkdir -p "$out"
 sets=()
 for s in ${SLAM_SETS:-}; do sets+=(--set "$s"); done
@@ -39,6 +39,8 @@ print(json.dumps({"world": w, "seed": int(seed), "profile": profile, "ate": e["a
                   "nees_median": st["nees_median"], "nees_mean": st["nees_mean"],
                   "nees_p95": st["nees_p95"], "truth_in_95": st["truth_in_95"],
                   "nees_xy_median": st["nees_xy_median"], "truth_in_95_xy": st["truth_in_95_xy"],
+                  "cloud_nees_median": st["cloud_nees_median"],
+                  "cloud_truth_in_95": st["cloud_truth_in_95"],
                   "resamples": st["resamples"], "updates": st["scans_processed"]}))
 PY
       tail -n1 "$rows"
@@ -48,8 +50,8 @@ done
 python3 - "$rows" <<'PY'
 import json, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
-print("\n| world | mapper settings | runs | NEES median (3 DOF) | truth in 95 % | NEES x-y median | truth in 95 % (x-y) | ATE [m] | resamplings per update |")
-print("|---|---|---|---|---|---|---|---|---|")
+print("\n| world | mapper settings | runs | NEES median (3 DOF) | truth in 95 % | NEES x-y median | truth in 95 % (x-y) | cloud alone: NEES median | truth in 95 % | ATE [m] | resamplings per update |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 med = statistics.median
 keys = []
 for r in rows:
@@ -59,6 +61,7 @@ for w, p in keys + [("all", "defaults"), ("all", "exploration")]:
     if not rs: continue
     print(f"| {w} | {p} | {len(rs)} | {med(r['nees_median'] for r in rs):.3g} | "
           f"{med(r['truth_in_95'] for r in rs):.3f} | {med(r['nees_xy_median'] for r in rs):.3g} | "
-          f"{med(r['truth_in_95_xy'] for r in rs):.3f} | {med(r['ate'] for r in rs):.3f} | "
+          f"{med(r['truth_in_95_xy'] for r in rs):.3f} | {med(r['cloud_nees_median'] for r in rs):.3g} | "
+          f"{med(r['cloud_truth_in_95'] for r in rs):.3f} | {med(r['ate'] for r in rs):.3f} | "
           f"{med(r['resamples'] / r['updates'] for r in rs):.3f} |")
 PY

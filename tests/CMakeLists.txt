@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(mapper_tests
   mapper/carmen_log_test.cpp
   mapper/consistency_test.cpp
+  mapper/drift_test.cpp
   mapper/grid_ray_test.cpp
   mapper/json_test.cpp
   mapper/laser_odometry_test.cpp
@@ -65,7 +66,7 @@ endif()
 
 # The simulated loop: the run, its record, the simulator's navigation, the strategy kit.
 add_executable(loop_tests loop/exploration_run_test.cpp loop/sim_navigation_test.cpp
-  loop/strategy_kit_test.cpp)
+  loop/strategy_kit_test.cpp loop/trajectory_entropy_test.cpp)
 target_include_directories(loop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(loop_tests PRIVATE RBPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(loop_tests PRIVATE rbpf::loop rbpf_warnings GTest::gtest_main)

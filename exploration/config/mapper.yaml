@@ -49,3 +49,7 @@ srr: 0.05                # translation std per metre of translation
 srt: 0.02                # translation std per radian of rotation
 str: 0.03                # rotation std [rad] per metre of translation
 stt: 0.1                 # rotation std per radian of rotation
+
+drift:                   # the drift covariance's rates for this profile, fitted as the mapper's
+  xy: 0.01               # (scripts/fit-drift.sh, leave-one-out across the five routed worlds;
+  match: 0.25            # docs/experiments/2026-12-25-drift-covariance.md)

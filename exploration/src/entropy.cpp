@@ -125,7 +125,8 @@ double GaussianEntropyBits(const Eigen::Matrix3d& cov) {
 }
 
 double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& leaves,
-                             const std::vector<double>& weights, const PoseEntropyFloor& floor) {
+                             const std::vector<double>& weights, const PoseEntropyFloor& floor,
+                             const std::vector<Eigen::Matrix3d>* drift) {
   int steps = 0;
   for (const auto* leaf : leaves)
     if (leaf) steps = std::max(steps, leaf->step() + 1);
@@ -157,6 +158,7 @@ double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& l
   for (size_t t = 0; t < cov.size(); ++t) {
     if (sw[t] <= 0.0) continue;
     cov[t].diagonal() += f;
+    if (drift && t < drift->size()) cov[t] += (*drift)[t];
     sum += GaussianEntropyBits(cov[t]);
     ++counted;
   }
@@ -211,7 +213,8 @@ std::vector<ParticleView> ViewOf(const mapper::RbpfSlam& slam) {
 }
 
 FilterUncertainty UncertaintyOf(const std::vector<ParticleView>& particles,
-                                const mapper::CellBox& region, const PoseEntropyFloor& floor) {
+                                const mapper::CellBox& region, const PoseEntropyFloor& floor,
+                                const std::vector<Eigen::Matrix3d>* drift) {
   std::vector<const mapper::OccupancyGrid*> grids;
   std::vector<const mapper::TrajectoryNode*> leaves;
   std::vector<double> w;
@@ -222,7 +225,7 @@ FilterUncertainty UncertaintyOf(const std::vector<ParticleView>& particles,
   }
   FilterUncertainty u;
   u.map_bits = WeightedMapEntropyBits(grids, w, region);
-  u.trajectory_bits = TrajectoryEntropyBits(leaves, w, floor);
+  u.trajectory_bits = TrajectoryEntropyBits(leaves, w, floor, drift);
   u.joint_bits = u.map_bits + u.trajectory_bits;
   return u;
 }

@@ -143,9 +143,10 @@ ExplorationRun::PathFit ExplorationRun::BestPathFit() const {
 void ExplorationRun::RecordUpdate(const sim::SimScan& scan) {
   truth_at_update_.push_back(scan.truth);
   update_times_.push_back(sim_->time());
-  consistency_.Add(sim_->time(), slam_->PoseEstimate(), scan.truth);
+  consistency_.Add(sim_->time(), slam_->PoseEstimate(), slam_->CloudEstimate(), scan.truth);
   const mapper::Particle& best = slam_->best();
-  last_uncertainty_ = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
+  last_uncertainty_ =
+      UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{}, &slam_->drift().History());
   const PathFit fit = BestPathFit();
   const double ate = fit.ate_rmse_m;
   last_coverage_ = sim::Coverage(world_, reachable_, best.map, fit.world_T_map);
@@ -251,7 +252,8 @@ ExplorationResult ExplorationRun::Run(const std::function<void(const ProgressInf
   const PathFit fit = BestPathFit();
   result.ate_rmse_m = fit.ate_rmse_m;
   result.map_accuracy = sim::ScoreMap(world_, reachable_, best.map, fit.world_T_map).accuracy;
-  const FilterUncertainty u = UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{});
+  const FilterUncertainty u =
+      UncertaintyOf(ViewOf(*slam_), region_, PoseEntropyFloor{}, &slam_->drift().History());
   result.map_entropy_bits = u.map_bits;
   result.map_entropy_bits_per_m2 =
       MapEntropyBitsPerM2(u.map_bits, region_, slam_->options().delta_m);

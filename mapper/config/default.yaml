@@ -101,6 +101,22 @@ odometryCalibration:     # a systematic heading drift [rad/m] and translation sc
                          # odometry error (corridor-loop replays: median ATE 0.131 m
                          # with it, 0.076 m without, 0.088 m with no calibration)
 
+# --- Drift covariance beside the particle cloud (mapper/drift.h) ---
+drift:                   # the pose uncertainty the filter reports (NEES, trajectory entropy, the
+                         # planner) is the cloud's covariance plus this calibrated drift of the
+                         # map frame: grown per metre, per radian and per scan match through
+                         # unknown terrain, reset where the robot re-enters terrain it mapped
+  enabled: true          # (the rates: scripts/fit-drift.sh, leave-one-out across the five routed
+                         # worlds, fitted on seeds 1-5 with these settings; held-out scores in
+                         # docs/experiments/2026-12-25-drift-covariance.md)
+  xy: 0.02               # position drift [m per sqrt(m) driven]
+  theta: 0.0             # heading drift [rad per sqrt(m) driven]
+  thetaTurn: 0.0         # heading drift [rad per sqrt(rad) turned] (not fitted: 0)
+  match: 1.0             # scale of the scan matches' covariance accumulated per update
+  reentryRadius: 1.0     # a path pose within this distance [m] ...
+  reentryPath: 5.0       # ... and more than this far back along the path [m] is mapped terrain
+  keySpacing: 0.25       # path poses are kept every this many metres for that test
+
 # --- Filter schedule ---
 linearUpdate: 0.75       # process a scan after this much translation [m]. Between processed scans
                          # trajectory.txt chains the raw odometry (the scoring protocol), so this

@@ -59,12 +59,21 @@ NeesSample Compare(const PoseGaussian& estimate, const Pose2& truth, double time
 }
 
 void ConsistencyTrack::Add(double time_s, const PoseGaussian& estimate, const Pose2& truth) {
+  Add(time_s, estimate, estimate, truth);
+}
+
+void ConsistencyTrack::Add(double time_s, const PoseGaussian& estimate, const PoseGaussian& cloud,
+                           const Pose2& truth) {
   if (!aligned_) {
     world_T_estimate_ = truth * estimate.mean.inverse();
     aligned_ = true;
     return;
   }
-  samples_.push_back(Compare(Transformed(world_T_estimate_, estimate), truth, time_s));
+  NeesSample n = Compare(Transformed(world_T_estimate_, estimate), truth, time_s);
+  const NeesSample c = Compare(Transformed(world_T_estimate_, cloud), truth, time_s);
+  n.cloud_sigma = c.sigma;
+  n.cloud_nees = c.nees;
+  samples_.push_back(n);
 }
 
 namespace {
@@ -72,14 +81,16 @@ namespace {
 ConsistencyReport ReportOf(const std::vector<NeesSample>& samples) {
   ConsistencyReport r;
   r.updates = samples.size();
-  std::vector<double> nees, nees_xy;
-  double sum = 0.0, in = 0.0, in_xy = 0.0;
+  std::vector<double> nees, nees_xy, cloud;
+  double sum = 0.0, in = 0.0, in_xy = 0.0, in_cloud = 0.0;
   for (const NeesSample& s : samples) {
     nees.push_back(s.nees);
     nees_xy.push_back(s.nees_xy);
+    cloud.push_back(s.cloud_nees);
     sum += s.nees;
     in += s.nees <= kChiSquare3Dof95;
     in_xy += s.nees_xy <= kChiSquare2Dof95;
+    in_cloud += s.cloud_nees <= kChiSquare3Dof95;
   }
   const double n = static_cast<double>(samples.size());
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -89,6 +100,8 @@ ConsistencyReport ReportOf(const std::vector<NeesSample>& samples) {
   r.truth_in_95 = n > 0 ? in / n : nan;
   r.nees_xy_median = stats::Quantile(nees_xy, 0.5);
   r.truth_in_95_xy = n > 0 ? in_xy / n : nan;
+  r.cloud_nees_median = stats::Quantile(cloud, 0.5);
+  r.cloud_truth_in_95 = n > 0 ? in_cloud / n : nan;
   return r;
 }
 
@@ -97,12 +110,15 @@ ConsistencyReport ReportOf(const std::vector<NeesSample>& samples) {
 ConsistencyReport ConsistencyTrack::Report() const { return ReportOf(samples_); }
 
 std::string ConsistencyTrack::Csv() const {
-  std::string text = "time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy\n";
-  char line[256];
+  std::string text =
+      "time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy,cloud_sigma_x,"
+      "cloud_sigma_y,cloud_sigma_theta,cloud_nees\n";
+  char line[384];
   for (const NeesSample& s : samples_) {
-    std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g\n", s.time_s,
-                  s.error.x(), s.error.y(), s.error.z(), s.sigma.x(), s.sigma.y(), s.sigma.z(),
-                  s.nees, s.nees_xy);
+    std::snprintf(
+        line, sizeof line, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%.6f,%.6f,%.6f,%.6g\n",
+        s.time_s, s.error.x(), s.error.y(), s.error.z(), s.sigma.x(), s.sigma.y(), s.sigma.z(),
+        s.nees, s.nees_xy, s.cloud_sigma.x(), s.cloud_sigma.y(), s.cloud_sigma.z(), s.cloud_nees);
     text += line;
   }
   return text;
@@ -116,6 +132,20 @@ void AddConsistencyKeys(const ConsistencyReport& r, Json* json) {
   j["truth_in_95"] = r.truth_in_95;
   j["nees_xy_median"] = r.nees_xy_median;
   j["truth_in_95_xy"] = r.truth_in_95_xy;
+  j["cloud_nees_median"] = r.cloud_nees_median;
+  j["cloud_truth_in_95"] = r.cloud_truth_in_95;
+}
+
+std::string ConsistencyLine(const ConsistencyReport& r) {
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "NEES (3 DOF, consistent: 3) median %.3g, mean %.3g, p95 %.3g; truth in the 95 %% "
+                "region %.1f %% of %zu updates (x-y: median %.3g, %.1f %%; the particle cloud "
+                "alone: median %.3g, %.1f %%)",
+                r.nees_median, r.nees_mean, r.nees_p95, 100.0 * r.truth_in_95, r.updates,
+                r.nees_xy_median, 100.0 * r.truth_in_95_xy, r.cloud_nees_median,
+                100.0 * r.cloud_truth_in_95);
+  return text;
 }
 
 std::string PlotNees(const std::string& csv, const std::string& png, const std::string& title) {

@@ -85,6 +85,20 @@ void MapperOptions::Validate(const std::function<std::string(const std::string&)
           "odometryCalibration.window", "must be in (0, 1e6] m");
   Require(odometry_calibration.prior_m > 0.0 && odometry_calibration.prior_m <= 1e6,
           "odometryCalibration.prior", "must be in (0, 1e6] m");
+  Require(drift.xy_per_sqrt_m >= 0.0 && drift.xy_per_sqrt_m <= 10.0, "drift.xy",
+          "must be in [0, 10] m per sqrt(m)");
+  Require(drift.theta_per_sqrt_m >= 0.0 && drift.theta_per_sqrt_m <= 10.0, "drift.theta",
+          "must be in [0, 10] rad per sqrt(m)");
+  Require(drift.theta_per_sqrt_rad >= 0.0 && drift.theta_per_sqrt_rad <= 10.0, "drift.thetaTurn",
+          "must be in [0, 10] rad per sqrt(rad)");
+  Require(drift.match_scale >= 0.0 && drift.match_scale <= 1e6, "drift.match",
+          "must be in [0, 1e6]");
+  Require(drift.reentry_radius_m > 0.0 && drift.reentry_radius_m <= 100.0, "drift.reentryRadius",
+          "must be in (0, 100] m");
+  Require(drift.reentry_path_m >= 0.0 && drift.reentry_path_m <= 1e6, "drift.reentryPath",
+          "must be in [0, 1e6] m");
+  Require(drift.key_spacing_m > 0.0 && drift.key_spacing_m <= 100.0, "drift.keySpacing",
+          "must be in (0, 100] m");
   Require(linear_update_m >= 0.0 && linear_update_m <= 100.0, "linearUpdate",
           "must be in [0, 100] m");
   Require(angular_update_rad >= 0.0 && angular_update_rad <= 2.0 * M_PI, "angularUpdate",
@@ -215,6 +229,22 @@ const SettingsTable<MapperOptions>& MapperSettings() {
         [](auto& o) -> auto& { return o.odometry_calibration.prior_m; });
     t.Flag(
         "odometryCalibration.scale", [](auto& o) -> auto& { return o.odometry_calibration.scale; });
+    t.Flag(
+        "drift.enabled", [](auto& o) -> auto& { return o.drift.enabled; });
+    t.Number(
+        "drift.xy", [](auto& o) -> auto& { return o.drift.xy_per_sqrt_m; });
+    t.Number(
+        "drift.theta", [](auto& o) -> auto& { return o.drift.theta_per_sqrt_m; });
+    t.Number(
+        "drift.thetaTurn", [](auto& o) -> auto& { return o.drift.theta_per_sqrt_rad; });
+    t.Number(
+        "drift.match", [](auto& o) -> auto& { return o.drift.match_scale; });
+    t.Number(
+        "drift.reentryRadius", [](auto& o) -> auto& { return o.drift.reentry_radius_m; });
+    t.Number(
+        "drift.reentryPath", [](auto& o) -> auto& { return o.drift.reentry_path_m; });
+    t.Number(
+        "drift.keySpacing", [](auto& o) -> auto& { return o.drift.key_spacing_m; });
     t.Number(
         "linearUpdate", [](auto& o) -> auto& { return o.linear_update_m; });
     t.Number(

@@ -51,7 +51,8 @@ RbpfSlam::RbpfSlam(const MapperOptions& options)
       laser_odometry_(std::make_unique<LaserOdometry>(options)),
       calibration_(options.odometry_calibration.window_m, options.odometry_calibration.prior_m,
                    options.odometry_calibration.scale, options.srr, options.srt, options.str,
-                   options.stt) {
+                   options.stt),
+      drift_(options.drift) {
   particles_.assign(
       static_cast<size_t>(options.particles),
       Particle{OccupancyGrid(GridParamsFrom(options)), Pose2{}, Pose2{}, 0.0, nullptr});
@@ -105,6 +106,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     Integrate(first, scan);
     first.node = std::make_shared<TrajectoryNode>(first.pose, step_index, nullptr);
     for (int i = 1; i < n; ++i) particles_[static_cast<size_t>(i)] = first;
+    if (options_.drift.enabled) drift_.Update(first.pose, Eigen::Matrix3d::Zero());
     started_ = true;
   } else {
     const Pose2 u_raw = Between(last_processed_odom_, scan.odom);
@@ -116,6 +118,9 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     const std::vector<Eigen::Vector2f> points = matcher_.MatchPoints(scan);
     std::vector<char> fell_back(static_cast<size_t>(n), 0);
     std::vector<Pose2> steps(calibrate ? static_cast<size_t>(n) : 0);
+    // Each particle's scan-match covariance in the world frame, for the drift model: the fitted
+    // proposal's, or on fallback the motion model's for this step.
+    std::vector<Eigen::Matrix3d> match_cov(static_cast<size_t>(n));
     pool_->ParallelFor(n, [&](int i) {
       Particle& p = particles_[static_cast<size_t>(i)];
       const Pose2 previous = p.pose;
@@ -129,6 +134,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       p.estimate = d.mean;
       p.log_weight += d.log_weight_increment;
       fell_back[static_cast<size_t>(i)] = d.fallback;
+      match_cov[static_cast<size_t>(i)] = d.fallback ? MotionCovariance(previous, u) : d.fit.cov;
       if (calibrate) steps[static_cast<size_t>(i)] = Between(previous, d.mean);
       // The scan goes into the map at the drawn pose before resampling (GMapping integrates
       // after): the copies resampling makes of a particle share the result instead of each
@@ -148,6 +154,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     const std::vector<double> w = NormalizeLogWeights(lw);
     stats_.last_neff = EffectiveSampleSize(w);
     if (calibrate) Calibrate(u_raw, steps, fell_back, w);
+    UpdateDrift(w, match_cov);
     if (stats_.last_neff < options_.resample_threshold * n) {
       std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(n)));
       const double u0 = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
@@ -177,6 +184,27 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
   ++stats_.updates;
   stats_.peak_live_tiles = std::max(stats_.peak_live_tiles, Tile::live.load());
   return true;
+}
+
+Eigen::Matrix3d RbpfSlam::MotionCovariance(const Pose2& prev, const Pose2& u) const {
+  // The motion model's noise is independent in the previous robot frame: rotate its x-y block.
+  const Eigen::Vector3d s = motion_.Sigmas(u);
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  const double c = std::cos(prev.theta), sn = std::sin(prev.theta);
+  R.topLeftCorner<2, 2>() << c, -sn, sn, c;
+  return R * s.cwiseProduct(s).asDiagonal() * R.transpose();
+}
+
+void RbpfSlam::UpdateDrift(const std::vector<double>& w,
+                           const std::vector<Eigen::Matrix3d>& match_cov) {
+  if (!options_.drift.enabled) return;
+  std::vector<Pose2> poses;
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    poses.push_back(particles_[i].pose);
+    m += w[i] * match_cov[i];
+  }
+  drift_.Update(FitPoseGaussian(poses, w, CovarianceFloor{0.0, 0.0}).mean, m);
 }
 
 void RbpfSlam::Calibrate(const Pose2& u_raw, const std::vector<Pose2>& steps,
@@ -210,10 +238,16 @@ std::vector<double> RbpfSlam::Weights() const {
   return NormalizeLogWeights(lw);
 }
 
-PoseGaussian RbpfSlam::PoseEstimate(const CovarianceFloor& floor) const {
+PoseGaussian RbpfSlam::CloudEstimate(const CovarianceFloor& floor) const {
   std::vector<Pose2> poses;
   for (const Particle& p : particles_) poses.push_back(p.pose);
   return FitPoseGaussian(poses, Weights(), floor);
+}
+
+PoseGaussian RbpfSlam::PoseEstimate(const CovarianceFloor& floor) const {
+  PoseGaussian g = CloudEstimate(floor);
+  if (options_.drift.enabled) g.cov += drift_.Covariance();
+  return g;
 }
 
 std::size_t RbpfSlam::DistinctTiles() const {

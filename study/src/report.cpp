@@ -330,9 +330,12 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
   md << "\n## Pose consistency\n\n"
         "Per run, the NEES of the filter's pose estimate against the truth at every mapper update "
         "(3 DOF; a consistent filter gives a median near 2.37, a mean of 3, and the truth inside "
-        "its 95 % region in 95 % of the updates); cells are median [IQR] over the runs.\n\n"
+        "its 95 % region in 95 % of the updates); the estimate is the particle cloud plus the "
+        "mapper's drift covariance, and the last two columns score the cloud alone. Cells are "
+        "median [IQR] over the runs.\n\n"
      << "| world | strategy | runs | NEES median | NEES p95 | truth in 95 % | NEES x-y median | "
-        "truth in 95 % (x-y) |\n|---|---|---|---|---|---|---|---|\n";
+        "truth in 95 % (x-y) | cloud alone: NEES median | truth in 95 % |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& g : groups)
     for (const auto& label : g.labels) {
       const auto& rs = g.by_label.at(label);
@@ -341,7 +344,9 @@ std::string SummaryMd(const std::vector<RunRecord>& runs, const std::vector<Grou
          << MedIqr(Values(rs, Plain, "nees_p95"), 1) << " | "
          << MedIqr(Values(rs, Plain, "truth_in_95"), 3) << " | "
          << MedIqr(Values(rs, Plain, "nees_xy_median"), 1) << " | "
-         << MedIqr(Values(rs, Plain, "truth_in_95_xy"), 3) << " |\n";
+         << MedIqr(Values(rs, Plain, "truth_in_95_xy"), 3) << " | "
+         << MedIqr(Values(rs, Plain, "cloud_nees_median"), 1) << " | "
+         << MedIqr(Values(rs, Plain, "cloud_truth_in_95"), 3) << " |\n";
     }
   md << "\n## Paired comparisons against frontier\n\n"
         "Median of the per-seed differences (strategy − frontier) over the seeds both ran, the "

@@ -182,9 +182,32 @@ TEST(Consistency, CsvHasAHeaderAndOneRowPerScoredUpdate) {
   g.cov = Eigen::Matrix3d::Identity();
   for (int t = 0; t < 4; ++t) track.Add(t, g, {0, 0, 0});
   const std::string csv = track.Csv();
-  EXPECT_EQ(csv.rfind("time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy\n", 0),
+  EXPECT_EQ(csv.rfind("time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy,"
+                      "cloud_sigma_x,cloud_sigma_y,cloud_sigma_theta,cloud_nees\n",
+                      0),
             0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+TEST(Consistency, TheCloudAloneIsScoredBesideTheEstimate) {
+  // The estimate is the cloud plus a drift covariance (same mean): the cloud's NEES is the
+  // larger, by the ratio of the variances for an isotropic error.
+  ConsistencyTrack track;
+  PoseGaussian cloud, estimate;
+  cloud.cov = 0.01 * Eigen::Matrix3d::Identity();
+  estimate.cov = 0.04 * Eigen::Matrix3d::Identity();
+  track.Add(0.0, estimate, cloud, {0, 0, 0});  // aligns
+  for (int t = 1; t <= 3; ++t) {
+    estimate.mean = cloud.mean = {0.3, 0.0, 0.0};
+    track.Add(t, estimate, cloud, {0.3 - 0.2, 0.0, 0.0});
+  }
+  const ConsistencyReport r = track.Report();
+  EXPECT_NEAR(r.nees_median, 0.04 / 0.04, 1e-12);
+  EXPECT_NEAR(r.cloud_nees_median, 0.04 / 0.01, 1e-12);
+  EXPECT_DOUBLE_EQ(r.truth_in_95, 1.0);
+  EXPECT_DOUBLE_EQ(r.cloud_truth_in_95, 1.0);
+  EXPECT_NEAR(track.samples()[0].cloud_sigma.x(), 0.1, 1e-12);
+  EXPECT_NEAR(track.samples()[0].sigma.x(), 0.2, 1e-12);
 }
 
 }  // namespace

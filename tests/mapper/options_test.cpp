@@ -73,6 +73,12 @@ TEST(Options, TypeAndRangeErrors) {
             std::string::npos);
   EXPECT_NE(Message("odometryCalibration: {enabled: maybe}\n").find("odometryCalibration.enabled"),
             std::string::npos);
+  EXPECT_NE(
+      Message("", {"drift.reentryRadius=0"}).find("'drift.reentryRadius' must be in (0, 100] m"),
+      std::string::npos);
+  EXPECT_NE(Message("", {"drift.xy=-0.1"}).find("'drift.xy' must be in [0, 10]"),
+            std::string::npos);
+  EXPECT_NE(Message("drift: {rate: 1}\n").find("unknown key 'drift.rate'"), std::string::npos);
   EXPECT_NE(Message("", {"particles"}).find("expected KEY=VALUE"), std::string::npos);
   EXPECT_EQ(Message("# only a comment\n"), "");
 }

@@ -184,8 +184,8 @@ TEST(Route, BadRoutesNameTheFileAndLine) {
 }
 
 TEST(Worlds, EveryShippedRouteIsDrivenWithoutCollision) {
-  for (const char* name :
-       {"tiny", "office", "corridor-loop", "house", "hall-poles", "cave", "unreachable"}) {
+  for (const char* name : {"tiny", "office", "corridor-loop", "house", "hall-poles", "cave",
+                           "unreachable", "warehouse"}) {
     const std::string dir = WorldsDir() + "/" + name;
     const World world = LoadWorld(dir + "/world.yaml", {});
     const Route route = LoadRoute(dir + "/route.yaml", world);

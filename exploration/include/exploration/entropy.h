@@ -57,9 +57,13 @@ double GaussianEntropyBits(const Eigen::Matrix3d& cov);
 // at step t (each particle's path through the shared trajectory tree, weighted by the particle's
 // current weight), averaged over the steps. From the poses, not the weights: GMapping's published
 // "entropy" is that of the weights, which is not pose uncertainty. `leaves`: each particle's
-// newest node. Cost: one walk of each particle's path, O(particles x steps).
+// newest node. `drift` (when given): the filter's drift covariance of each step
+// (mapper::DriftModel::History), added to that step's cloud covariance, so that the entropy
+// rises through unknown terrain and falls when a loop closes even where resampling has
+// collapsed the cloud. Cost: one walk of each particle's path, O(particles x steps).
 double TrajectoryEntropyBits(const std::vector<const mapper::TrajectoryNode*>& leaves,
-                             const std::vector<double>& weights, const PoseEntropyFloor& floor);
+                             const std::vector<double>& weights, const PoseEntropyFloor& floor,
+                             const std::vector<Eigen::Matrix3d>* drift = nullptr);
 
 // The same quantity in the form that is re-evaluated under other weights (the trajectory term of
 // the information-gain planner): the particles' poses at evenly spaced filter steps, at most
@@ -87,7 +91,9 @@ std::vector<ParticleView> ViewOf(const mapper::RbpfSlam& slam);
 struct FilterUncertainty {
   double map_bits = 0.0, trajectory_bits = 0.0, joint_bits = 0.0;
 };
+// `drift` as for TrajectoryEntropyBits.
 FilterUncertainty UncertaintyOf(const std::vector<ParticleView>& particles,
-                                const mapper::CellBox& region, const PoseEntropyFloor& floor);
+                                const mapper::CellBox& region, const PoseEntropyFloor& floor,
+                                const std::vector<Eigen::Matrix3d>* drift = nullptr);
 
 }  // namespace rbpf::exploration

@@ -54,6 +54,10 @@ struct NeesSample {
   Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  // sqrt of the covariance's diagonal
   double nees = 0.0;                                // 3 DOF
   double nees_xy = 0.0;                             // x, y alone (the covariance's xy block)
+  // The particle cloud's own figures when the estimate is the cloud plus the drift covariance
+  // (mapper/drift.h); equal to sigma and nees otherwise.
+  Eigen::Vector3d cloud_sigma = Eigen::Vector3d::Zero();
+  double cloud_nees = 0.0;
 };
 NeesSample Compare(const PoseGaussian& estimate, const Pose2& truth, double time_s = 0.0);
 
@@ -63,7 +67,8 @@ struct ConsistencyReport {
   double nees_mean = 0.0, nees_median = 0.0, nees_p95 = 0.0;
   double truth_in_95 = 0.0;  // fraction of updates with nees <= kChiSquare3Dof95
   double nees_xy_median = 0.0;
-  double truth_in_95_xy = 0.0;  // ... nees_xy <= kChiSquare2Dof95
+  double truth_in_95_xy = 0.0;                              // ... nees_xy <= kChiSquare2Dof95
+  double cloud_nees_median = 0.0, cloud_truth_in_95 = 0.0;  // the cloud alone's
 };
 
 // The estimates of a run against its truth, compared in the world frame: the estimate is
@@ -72,10 +77,14 @@ struct ConsistencyReport {
 class ConsistencyTrack {
  public:
   void Add(double time_s, const PoseGaussian& estimate, const Pose2& truth);
+  // The same, with the particle cloud's own Gaussian (same mean) scored beside the estimate.
+  void Add(double time_s, const PoseGaussian& estimate, const PoseGaussian& cloud,
+           const Pose2& truth);
   const std::vector<NeesSample>& samples() const { return samples_; }
   ConsistencyReport Report() const;
-  // consistency.csv: time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy
-  // (world frame, metres and radians), one row per scored update.
+  // consistency.csv: time_s,err_x,err_y,err_theta,sigma_x,sigma_y,sigma_theta,nees,nees_xy,
+  // cloud_sigma_x,cloud_sigma_y,cloud_sigma_theta,cloud_nees (world frame, metres and radians),
+  // one row per scored update.
   std::string Csv() const;
 
  private:
@@ -85,12 +94,16 @@ class ConsistencyTrack {
 };
 
 // The report's keys as summary.json and stats.json carry them: nees_mean, nees_median,
-// nees_p95, truth_in_95, nees_xy_median, truth_in_95_xy.
+// nees_p95, truth_in_95, nees_xy_median, truth_in_95_xy, cloud_nees_median, cloud_truth_in_95.
 void AddConsistencyKeys(const ConsistencyReport& r, Json* json);
 
+// One line for a tool's output: "NEES (3 DOF, consistent: 3) median …; truth in the 95 % region
+// … % of N updates (x-y: …; cloud alone: median …, … %)".
+std::string ConsistencyLine(const ConsistencyReport& r);
+
 // nees.png from consistency.csv: the error in x, y and θ over time with the ±2σ band the
-// estimate claims, and the NEES against χ²₃'s 95 % bound. Needs gnuplot; returns "" on success,
-// else why not.
+// estimate claims (and the cloud's alone), and the NEES against χ²₃'s 95 % bound. Needs gnuplot;
+// returns "" on success, else why not.
 std::string PlotNees(const std::string& csv, const std::string& png, const std::string& title);
 
 }  // namespace rbpf::mapper

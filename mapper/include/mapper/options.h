@@ -42,6 +42,18 @@ struct ProposalOptions {
                                // (outsideMassMargin)
 };
 
+// The calibrated drift covariance beside the particle cloud (mapper/drift.h).
+struct DriftOptions {
+  bool enabled;               // drift.enabled
+  double xy_per_sqrt_m;       // drift.xy: a, σ of position drift per √m driven
+  double theta_per_sqrt_m;    // drift.theta: b, σ of heading drift per √m driven
+  double theta_per_sqrt_rad;  // drift.thetaTurn: r, σ of heading drift per √rad turned
+  double match_scale;         // drift.match: c, the scale of the scan-match covariance
+  double reentry_radius_m;    // drift.reentryRadius
+  double reentry_path_m;      // drift.reentryPath
+  double key_spacing_m;       // drift.keySpacing: path poses kept for re-entry
+};
+
 // Every parameter of the mapper. Defaults live once, in mapper/config/default.yaml; each field
 // is documented there under its YAML name (given after the field).
 struct MapperOptions {
@@ -67,6 +79,7 @@ struct MapperOptions {
   double unknown_score;                  // unknownScore
   double srr, srt, str, stt;             // motion model, see motion_model.h
   ProposalOptions proposal;              // proposal.*
+  DriftOptions drift;                    // drift.*
   struct OdometryCorrection {
     bool enabled;                // odometryCorrection.enabled
     double min_sigma_xy_m;       // odometryCorrection.minSigmaXy

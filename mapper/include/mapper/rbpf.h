@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mapper/consistency.h"
+#include "mapper/drift.h"
 #include "mapper/laser_odometry.h"
 #include "mapper/laser_scan.h"
 #include "mapper/motion_model.h"
@@ -73,8 +74,13 @@ class RbpfSlam {
   // The particles' current normalized weights.
   std::vector<double> Weights() const;
   // The filter's pose uncertainty: the weighted Gaussian fit of the particles' newest poses
-  // (FitPoseGaussian; the floor keeps a collapsed cloud finite).
+  // (FitPoseGaussian; the floor keeps a collapsed cloud finite), plus the drift covariance when
+  // drift.enabled (mapper/drift.h).
   PoseGaussian PoseEstimate(const CovarianceFloor& floor = {}) const;
+  // The cloud's own Gaussian, without the drift covariance.
+  PoseGaussian CloudEstimate(const CovarianceFloor& floor = {}) const;
+  // The drift covariance of every update (zero matrices when drift.enabled is off).
+  const DriftModel& drift() const { return drift_; }
   const FilterStats& stats() const { return stats_; }
   const MapperOptions& options() const { return options_; }
   // Distinct tiles over all particles' maps (sharing makes this far less than the sum).
@@ -84,6 +90,10 @@ class RbpfSlam {
   void Integrate(Particle& p, const LaserScan& scan) const;
   // Feeds odometryCalibration one update: the raw increment, each particle's proposal step from
   // its previous pose, which of them fell back, and the normalized weights.
+  // The motion model's covariance of increment u from prev, in the world frame.
+  Eigen::Matrix3d MotionCovariance(const Pose2& prev, const Pose2& u) const;
+  // Feeds the drift model one update: the weighted mean pose and scan-match covariance.
+  void UpdateDrift(const std::vector<double>& w, const std::vector<Eigen::Matrix3d>& match_cov);
   void Calibrate(const Pose2& u_raw, const std::vector<Pose2>& steps,
                  const std::vector<char>& fell_back, const std::vector<double>& w);
 
@@ -95,6 +105,7 @@ class RbpfSlam {
   ImprovedProposal proposal_;
   std::unique_ptr<LaserOdometry> laser_odometry_;
   OdometryCalibration calibration_;
+  DriftModel drift_;
   std::vector<Particle> particles_;
   FilterStats stats_;
   bool started_ = false;

@@ -1,0 +1,91 @@
+// The drift covariance of the filter's pose estimate (mapper/drift.h): dead-reckoning error
+// propagation (Thrun, Burgard, Fox 2005, Sec. 5.4) with resets on re-entry into mapped terrain.
+#include "mapper/drift.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rbpf::mapper {
+
+std::int64_t DriftModel::CellOf(double x, double y) const {
+  const double size = std::max(options_.reentry_radius_m, 1e-3);
+  const auto cx = static_cast<std::int64_t>(std::floor(x / size));
+  const auto cy = static_cast<std::int64_t>(std::floor(y / size));
+  return cx * 2654435761LL + cy;
+}
+
+long DriftModel::FindReentry(const Pose2& mean) const {
+  const double size = std::max(options_.reentry_radius_m, 1e-3);
+  const double r2 = options_.reentry_radius_m * options_.reentry_radius_m;
+  long best = -1;
+  double best_trace = 0.0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy) {
+      const auto it = cells_.find(CellOf(mean.x + dx * size, mean.y + dy * size));
+      if (it == cells_.end()) continue;
+      for (const std::size_t k : it->second) {
+        const Key& key = keys_[k];
+        if (path_m_ - key.path_m < options_.reentry_path_m) continue;
+        const double ex = key.pose.x - mean.x, ey = key.pose.y - mean.y;
+        if (ex * ex + ey * ey > r2) continue;
+        const double trace = history_[key.update].topLeftCorner<2, 2>().trace();
+        if (best < 0 || trace < best_trace) {
+          best = static_cast<long>(k);
+          best_trace = trace;
+        }
+      }
+    }
+  return best;
+}
+
+void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
+  if (started_) {
+    const double dx = mean.x - last_.x, dy = mean.y - last_.y;
+    const double d = std::hypot(dx, dy);
+    const double turn = std::abs(NormalizeAngle(mean.theta - last_.theta));
+    Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+    F(0, 2) = -dy;
+    F(1, 2) = dx;
+    const double a2 = options_.xy_per_sqrt_m * options_.xy_per_sqrt_m;
+    const double b2 = options_.theta_per_sqrt_m * options_.theta_per_sqrt_m;
+    const double r2 = options_.theta_per_sqrt_rad * options_.theta_per_sqrt_rad;
+    const Eigen::Vector3d q(a2 * d, a2 * d, b2 * d + r2 * turn);
+    p_ = F * p_ * F.transpose();
+    p_.diagonal() += q;
+    p_ += options_.match_scale * match_cov;
+    path_m_ += d;
+  }
+  last_ = mean;
+  history_.push_back(p_);
+  history_path_.push_back(path_m_);
+
+  const long k = started_ ? FindReentry(mean) : -1;
+  if (k >= 0) {
+    const Key& key = keys_[static_cast<std::size_t>(k)];
+    const Eigen::Matrix3d pinned = history_[key.update];
+    if (pinned.topLeftCorner<2, 2>().trace() < p_.topLeftCorner<2, 2>().trace()) {
+      // Brownian bridge between the key (s = 0) and now (s = ℓ), over the updates not yet
+      // smoothed since the key: P_s ← P_key + (P_s − P_key)(1 − s/ℓ) where P_s exceeds P_key.
+      const double length = path_m_ - key.path_m;
+      const std::size_t now = history_.size() - 1;
+      for (std::size_t u = std::max(key.update, smoothed_from_); u < now; ++u) {
+        const double s = history_path_[u] - key.path_m;
+        const double keep = length > 0.0 ? std::clamp(1.0 - s / length, 0.0, 1.0) : 0.0;
+        if (history_[u].topLeftCorner<2, 2>().trace() > pinned.topLeftCorner<2, 2>().trace())
+          history_[u] = pinned + keep * (history_[u] - pinned);
+      }
+      p_ = pinned;
+      history_.back() = p_;
+      smoothed_from_ = now;
+      ++reentries_;
+    }
+  }
+  if (!started_ || path_m_ - last_key_path_m_ >= options_.key_spacing_m) {
+    keys_.push_back({mean, path_m_, history_.size() - 1});
+    cells_[CellOf(mean.x, mean.y)].push_back(keys_.size() - 1);
+    last_key_path_m_ = path_m_;
+  }
+  started_ = true;
+}
+
+}  // namespace rbpf::mapper

@@ -1,0 +1,7 @@
+image: map.png
+mode: trinary
+resolution: 0.050
+origin: [0.000, 0.000, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
