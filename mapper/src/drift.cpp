@@ -7,16 +7,18 @@
 
 namespace rbpf::mapper {
 
+// Keys are hashed into square cells as wide as the re-entry radius (positive, by
+// MapperOptions::Validate), so a search looks at the 3 × 3 cells around the mean.
 std::int64_t DriftModel::CellOf(double x, double y) const {
-  const double size = std::max(options_.reentry_radius_m, 1e-3);
+  const double size = options_.reentry_radius_m;
   const auto cx = static_cast<std::int64_t>(std::floor(x / size));
   const auto cy = static_cast<std::int64_t>(std::floor(y / size));
   return cx * 2654435761LL + cy;
 }
 
 long DriftModel::FindReentry(const Pose2& mean) const {
-  const double size = std::max(options_.reentry_radius_m, 1e-3);
-  const double r2 = options_.reentry_radius_m * options_.reentry_radius_m;
+  const double size = options_.reentry_radius_m;
+  const double r2 = size * size;
   long best = -1;
   double best_trace = 0.0;
   for (int dx = -1; dx <= 1; ++dx)

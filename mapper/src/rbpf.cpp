@@ -120,7 +120,8 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     std::vector<Pose2> steps(calibrate ? static_cast<size_t>(n) : 0);
     // Each particle's scan-match covariance in the world frame, for the drift model: the fitted
     // proposal's, or on fallback the motion model's for this step.
-    std::vector<Eigen::Matrix3d> match_cov(static_cast<size_t>(n));
+    const bool drift = options_.drift.enabled;
+    std::vector<Eigen::Matrix3d> match_cov(drift ? static_cast<size_t>(n) : 0);
     pool_->ParallelFor(n, [&](int i) {
       Particle& p = particles_[static_cast<size_t>(i)];
       const Pose2 previous = p.pose;
@@ -134,7 +135,8 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
       p.estimate = d.mean;
       p.log_weight += d.log_weight_increment;
       fell_back[static_cast<size_t>(i)] = d.fallback;
-      match_cov[static_cast<size_t>(i)] = d.fallback ? MotionCovariance(previous, u) : d.fit.cov;
+      if (drift)
+        match_cov[static_cast<size_t>(i)] = d.fallback ? MotionCovariance(previous, u) : d.fit.cov;
       if (calibrate) steps[static_cast<size_t>(i)] = Between(previous, d.mean);
       // The scan goes into the map at the drawn pose before resampling (GMapping integrates
       // after): the copies resampling makes of a particle share the result instead of each
@@ -154,7 +156,7 @@ bool RbpfSlam::AddScan(const LaserScan& scan, const Pose2& laser_odometry_pose) 
     const std::vector<double> w = NormalizeLogWeights(lw);
     stats_.last_neff = EffectiveSampleSize(w);
     if (calibrate) Calibrate(u_raw, steps, fell_back, w);
-    UpdateDrift(w, match_cov);
+    if (drift) UpdateDrift(w, match_cov);
     if (stats_.last_neff < options_.resample_threshold * n) {
       std::mt19937_64 rng(StreamSeed(options_.seed, stats_.updates, static_cast<std::uint64_t>(n)));
       const double u0 = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
@@ -197,7 +199,6 @@ Eigen::Matrix3d RbpfSlam::MotionCovariance(const Pose2& prev, const Pose2& u) co
 
 void RbpfSlam::UpdateDrift(const std::vector<double>& w,
                            const std::vector<Eigen::Matrix3d>& match_cov) {
-  if (!options_.drift.enabled) return;
   std::vector<Pose2> poses;
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   for (size_t i = 0; i < particles_.size(); ++i) {

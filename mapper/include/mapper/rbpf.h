@@ -79,7 +79,7 @@ class RbpfSlam {
   PoseGaussian PoseEstimate(const CovarianceFloor& floor = {}) const;
   // The cloud's own Gaussian, without the drift covariance.
   PoseGaussian CloudEstimate(const CovarianceFloor& floor = {}) const;
-  // The drift covariance of every update (zero matrices when drift.enabled is off).
+  // The drift model (its history is empty when drift.enabled is off).
   const DriftModel& drift() const { return drift_; }
   const FilterStats& stats() const { return stats_; }
   const MapperOptions& options() const { return options_; }
@@ -88,12 +88,12 @@ class RbpfSlam {
 
  private:
   void Integrate(Particle& p, const LaserScan& scan) const;
-  // Feeds odometryCalibration one update: the raw increment, each particle's proposal step from
-  // its previous pose, which of them fell back, and the normalized weights.
   // The motion model's covariance of increment u from prev, in the world frame.
   Eigen::Matrix3d MotionCovariance(const Pose2& prev, const Pose2& u) const;
   // Feeds the drift model one update: the weighted mean pose and scan-match covariance.
   void UpdateDrift(const std::vector<double>& w, const std::vector<Eigen::Matrix3d>& match_cov);
+  // Feeds odometryCalibration one update: the raw increment, each particle's proposal step from
+  // its previous pose, which of them fell back, and the normalized weights.
   void Calibrate(const Pose2& u_raw, const std::vector<Pose2>& steps,
                  const std::vector<char>& fell_back, const std::vector<double>& w);
 
