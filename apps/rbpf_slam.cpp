@@ -33,6 +33,7 @@ using mapper::Pose2;
 
 struct ScanRecord {
   std::string timestamp;
+  double timestamp_s;
   Pose2 odom;
   int step;  // filter update that processed it, -1 if not processed
 };
@@ -73,10 +74,11 @@ int Run(int argc, char** argv) {
       "+ ODOM) or a ROS 1 bag (sensor_msgs/LaserScan + nav_msgs/Odometry or tf). Writes into DIR: "
       "map.pgm + map.yaml (ROS map_server), map.png (map and "
       "trajectory), map.bt (OctoMap), trajectory.txt (timestamp x y theta, one line per scan), "
-      "stats.json, manifest.txt; with --truth also consistency.csv and nees.png.",
+      "stats.json, manifest.txt; with --truth also consistency.csv and nees.png; with --relations "
+      "the relation error and NEES in stats.json.",
       "Settings: every key and its default in mapper/config/default.yaml; --config and each "
       "--set override them in that order. Exit codes: 0 done, 2 bad input.");
-  std::string log, bag, config, out_arg, particles, seed, threads, truth_path;
+  std::string log, bag, config, out_arg, particles, seed, threads, truth_path, relations_path;
   std::string scan_topic = "/scan", odom_topic = "/odom", odom_frame = "odom",
               base_frame = "base_link";
   std::vector<std::string> sets;
@@ -95,6 +97,10 @@ int Run(int argc, char** argv) {
       "--truth", truth_path,
       "true poses (timestamp x y theta per scan: rbpf-sim's truth.txt): stats.json then "
       "scores the filter's stated uncertainty against its real error (NEES)");
+  app->add_option(
+      "--relations", relations_path,
+      "reference relations (Kuemmerle et al. 2009) of a real log: stats.json then gives their "
+      "error and scores the drift covariance's relative poses against it (relation NEES)");
   app->add_option("--out", out_arg, "output folder (its outputs replaced all at once)");
   app->add_option("--config", config, "YAML file over the defaults");
   app->add_option("--set", sets, "KEY=VALUE over the config (repeatable; e.g. maxRange=49.9)")
@@ -123,6 +129,9 @@ int Run(int argc, char** argv) {
   // The truth is read before the filter runs: a bad file fails at once.
   const std::vector<mapper::TimedPose> truth =
       truth_path.empty() ? std::vector<mapper::TimedPose>{} : mapper::ReadTrajectory(truth_path);
+  const std::vector<mapper::Relation> relations = relations_path.empty()
+                                                      ? std::vector<mapper::Relation>{}
+                                                      : mapper::ReadRelations(relations_path);
   std::unique_ptr<mapper::ScanSource> source;
   if (!log.empty()) {
     source = std::make_unique<mapper::CarmenReader>(
@@ -191,7 +200,7 @@ int Run(int argc, char** argv) {
     t_max = std::max(t_max, scan.timestamp_s);
     const int step = static_cast<int>(slam.stats().updates);
     const bool processed = slam.AddScan(scan, item->laser_odometry);
-    records.push_back({scan.timestamp_text, scan.odom, processed ? step : -1});
+    records.push_back({scan.timestamp_text, scan.timestamp_s, scan.odom, processed ? step : -1});
     if (processed && !truth_path.empty())
       estimates.push_back({scan.timestamp_s, scan.timestamp_text, scan.line, slam.PoseEstimate(),
                            slam.CloudEstimate()});
@@ -214,6 +223,9 @@ int Run(int argc, char** argv) {
   const mapper::FilterStats st = slam.stats();
   const std::size_t distinct_tiles = slam.DistinctTiles();
   const mapper::Particle best = slam.best();
+  // The drift model's error tree, for the relation NEES (small: one node per update).
+  const mapper::DriftModel drift =
+      relations_path.empty() ? mapper::DriftModel(options.drift) : slam.drift();
   slam_ptr.reset();
   const mapper::ConsistencyTrack consistency =
       truth_path.empty() ? mapper::ConsistencyTrack{}
@@ -232,6 +244,8 @@ int Run(int argc, char** argv) {
   traj << "# timestamp x y theta (best particle; unprocessed scans: last processed pose + "
           "odometry)\n";
   Pose2 anchor_pose, anchor_odom;
+  std::size_t anchor_step = 0;
+  std::vector<mapper::UpdatePose> scored;  // the trajectory with each scan's update
   std::vector<Pose2> per_scan;  // what map.png draws: one pose per scan, as trajectory.txt
   per_scan.reserve(records.size());
   char line[160];
@@ -241,10 +255,12 @@ int Run(int argc, char** argv) {
       p = by_step[static_cast<size_t>(r.step)];
       anchor_pose = p;
       anchor_odom = r.odom;
+      anchor_step = static_cast<std::size_t>(r.step);
     } else {
       p = anchor_pose * mapper::Between(anchor_odom, r.odom);
     }
     per_scan.push_back(p);
+    if (!relations.empty()) scored.push_back({r.timestamp_s, p, anchor_step});
     std::snprintf(line, sizeof line, " %.6f %.6f %.6f\n", p.x, p.y, p.theta);
     traj << r.timestamp << line;
   }
@@ -278,6 +294,34 @@ int Run(int argc, char** argv) {
   js["peak_rss_mb_filter"] = filter_rss;
   js["peak_rss_mb"] = rss;
   std::string nees_note;
+  if (!relations.empty()) {
+    std::vector<mapper::TimedPose> timed;
+    for (const mapper::UpdatePose& u : scored) timed.push_back({u.t, u.pose});
+    const mapper::RelationReport rr = mapper::EvaluateRelations(relations, timed);
+    if (rr.used == 0)
+      throw mapper::InputError(relations_path + ": none of its " + std::to_string(rr.relations) +
+                               " relations has both timestamps in " + input);
+    js["relations_used"] = rr.used;
+    js["relation_translation_m"] = rr.translation_m.mean;
+    js["relation_rotation_deg"] = rr.rotation_deg.mean;
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "relations %zu of %zu: translational error %.4f m, rotational %.3f deg\n",
+                  rr.used, rr.relations, rr.translation_m.mean, rr.rotation_deg.mean);
+    nees_note += text;
+    if (options.drift.enabled) {
+      const mapper::RelationConsistency rc = mapper::ScoreRelations(relations, scored, drift);
+      mapper::AddRelationConsistencyKeys(rc, &js);
+      std::snprintf(
+          text, sizeof text,
+          "relation NEES (3 DOF, consistent: 3; drift covariance of the relative pose) "
+          "median %.3g, mean %.3g, p95 %.3g; inside the 95 %% region %.1f %% of %zu (x-y: "
+          "median %.3g, %.1f %%)\n",
+          rc.nees_median, rc.nees_mean, rc.nees_p95, 100.0 * rc.truth_in_95, rc.scored,
+          rc.nees_xy_median, 100.0 * rc.truth_in_95_xy);
+      nees_note += text;
+    }
+  }
   if (!truth_path.empty()) {
     const mapper::ConsistencyReport c = consistency.Report();
     js["nees_updates"] = c.updates;
@@ -285,7 +329,7 @@ int Run(int argc, char** argv) {
     mapper::WriteFileAtomic(out + "/consistency.csv", consistency.Csv());
     const std::string why = mapper::PlotNees(out + "/consistency.csv", out + "/nees.png",
                                              "rbpf-slam " + input + ": pose error against truth");
-    nees_note = mapper::ConsistencyLine(c) + (why.empty() ? "" : "; no nees.png: " + why) + "\n";
+    nees_note += mapper::ConsistencyLine(c) + (why.empty() ? "" : "; no nees.png: " + why) + "\n";
   }
   mapper::WriteFileAtomic(out + "/stats.json", mapper::WriteJson(js, {/*indent=*/2}) + "\n");
   out_dir.Commit();

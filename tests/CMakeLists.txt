@@ -118,6 +118,10 @@ rbpf_app_test(apps.slam_truth_columns 2 "truth_columns.txt:1: expected 4 numbers
   $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${data}/truth_columns.txt --out ${bin}/truth_columns)
 rbpf_app_test(apps.slam_truth_missing 2 "truth_missing.txt: no pose at timestamp 103.000000 \\(the scan at .*tiny.clf:7\\)"
   $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${data}/truth_missing.txt --out ${bin}/truth_missing)
+rbpf_app_test(apps.slam_relations_absent 2 "no.relations: cannot open file"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --relations ${bin}/no.relations --out ${bin}/relations_absent)
+rbpf_app_test(apps.slam_relations_unused 2 "none of its [0-9]+ relations has both timestamps"
+  $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --relations ${data}/one.relations --out ${bin}/relations_unused)
 rbpf_app_test(apps.slam_truth_absent 2 "no_truth.txt: cannot open file"
   $<TARGET_FILE:rbpf-slam> --log ${data}/tiny.clf --truth ${bin}/no_truth.txt --out ${bin}/truth_absent)
 set_tests_properties(apps.slam_truth PROPERTIES DEPENDS apps.sim_tiny)

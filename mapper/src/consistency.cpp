@@ -3,6 +3,8 @@
 #include "mapper/consistency.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -134,6 +136,70 @@ void AddConsistencyKeys(const ConsistencyReport& r, Json* json) {
   j["truth_in_95_xy"] = r.truth_in_95_xy;
   j["cloud_nees_median"] = r.cloud_nees_median;
   j["cloud_truth_in_95"] = r.cloud_truth_in_95;
+}
+
+RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
+                                   const std::vector<UpdatePose>& trajectory,
+                                   const DriftModel& drift, double tolerance_s) {
+  std::vector<UpdatePose> sorted = trajectory;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const UpdatePose& a, const UpdatePose& b) { return a.t < b.t; });
+  const auto find = [&](double t) -> const UpdatePose* {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), t - tolerance_s,
+                               [](const UpdatePose& p, double v) { return p.t < v; });
+    return it != sorted.end() && std::abs(it->t - t) <= tolerance_s ? &*it : nullptr;
+  };
+  RelationConsistency r;
+  r.relations = relations.size();
+  std::vector<double> nees, nees_xy;
+  double sum = 0.0, in = 0.0, in_xy = 0.0;
+  for (const Relation& rel : relations) {
+    const UpdatePose* a = find(rel.t1);
+    const UpdatePose* b = find(rel.t2);
+    if (!a || !b) {
+      ++r.missing;
+      continue;
+    }
+    const Eigen::Matrix3d cov = a->update == b->update
+                                    ? Eigen::Matrix3d::Zero()
+                                    : drift.RelativeCovariance(a->update, b->update);
+    if (!(cov.determinant() > 0.0)) {
+      ++r.same_update;
+      continue;
+    }
+    const Pose2 e = rel.delta.inverse() * Between(a->pose, b->pose);
+    const Eigen::Vector3d v(e.x, e.y, NormalizeAngle(e.theta));
+    const double eps = v.dot(cov.ldlt().solve(v));
+    const Eigen::Vector2d vxy = v.head<2>();
+    const double eps_xy = vxy.dot(cov.topLeftCorner<2, 2>().ldlt().solve(vxy));
+    nees.push_back(eps);
+    nees_xy.push_back(eps_xy);
+    sum += eps;
+    in += eps <= kChiSquare3Dof95;
+    in_xy += eps_xy <= kChiSquare2Dof95;
+  }
+  r.scored = nees.size();
+  const double n = static_cast<double>(r.scored);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.nees_mean = n > 0 ? sum / n : nan;
+  r.nees_median = stats::Quantile(nees, 0.5);
+  r.nees_p95 = stats::Quantile(nees, 0.95);
+  r.truth_in_95 = n > 0 ? in / n : nan;
+  r.nees_xy_median = stats::Quantile(nees_xy, 0.5);
+  r.truth_in_95_xy = n > 0 ? in_xy / n : nan;
+  return r;
+}
+
+void AddRelationConsistencyKeys(const RelationConsistency& r, Json* json) {
+  Json& j = *json;
+  j["relation_nees_scored"] = r.scored;
+  j["relation_nees_same_update"] = r.same_update;
+  j["relation_nees_mean"] = r.nees_mean;
+  j["relation_nees_median"] = r.nees_median;
+  j["relation_nees_p95"] = r.nees_p95;
+  j["relation_truth_in_95"] = r.truth_in_95;
+  j["relation_nees_xy_median"] = r.nees_xy_median;
+  j["relation_truth_in_95_xy"] = r.truth_in_95_xy;
 }
 
 std::string ConsistencyLine(const ConsistencyReport& r) {

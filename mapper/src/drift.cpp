@@ -41,6 +41,8 @@ long DriftModel::FindReentry(const Pose2& mean) const {
 }
 
 void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
+  Node node;
+  node.mean = mean;
   if (started_) {
     const double dx = mean.x - last_.x, dy = mean.y - last_.y;
     const double d = std::hypot(dx, dy);
@@ -56,6 +58,10 @@ void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
     p_.diagonal() += q;
     p_ += options_.match_scale * match_cov;
     path_m_ += d;
+    node.parent = nodes_.size() - 1;
+    node.depth = nodes_.back().depth + 1;
+    node.increment = options_.match_scale * match_cov;
+    node.increment.diagonal() += q;
   }
   last_ = mean;
   history_.push_back(p_);
@@ -78,16 +84,50 @@ void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
       }
       p_ = pinned;
       history_.back() = p_;
+      node.parent = key.update;
+      node.depth = nodes_[key.update].depth + 1;
+      node.increment = options_.match_scale * match_cov;
       smoothed_from_ = now;
       ++reentries_;
     }
   }
+  nodes_.push_back(node);
   if (!started_ || path_m_ - last_key_path_m_ >= options_.key_spacing_m) {
     keys_.push_back({mean, path_m_, history_.size() - 1});
     cells_[CellOf(mean.x, mean.y)].push_back(keys_.size() - 1);
     last_key_path_m_ = path_m_;
   }
   started_ = true;
+}
+
+Eigen::Matrix3d DriftModel::RelativeCovariance(std::size_t u1, std::size_t u2) const {
+  const Pose2& end = nodes_.at(u2).mean;
+  Eigen::Matrix3d world = Eigen::Matrix3d::Zero();
+  const auto add = [&](std::size_t i) {
+    const Node& n = nodes_[i];
+    Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+    S(0, 2) = -(end.y - n.mean.y);
+    S(1, 2) = end.x - n.mean.x;
+    world += S * n.increment * S.transpose();
+  };
+  // Climb both ends to their lowest common ancestor; the increments passed on the way are those
+  // of the nodes strictly below it.
+  std::size_t a = nodes_.at(u1).depth >= nodes_[u2].depth ? u1 : u2;
+  std::size_t b = a == u1 ? u2 : u1;
+  while (nodes_[a].depth > nodes_[b].depth) {
+    add(a);
+    a = nodes_[a].parent;
+  }
+  while (a != b) {
+    add(a);
+    add(b);
+    a = nodes_[a].parent;
+    b = nodes_[b].parent;
+  }
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  const double c = std::cos(end.theta), s = std::sin(end.theta);
+  R.topLeftCorner<2, 2>() << c, -s, s, c;
+  return R.transpose() * world * R;
 }
 
 }  // namespace rbpf::mapper

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace rbpf::mapper {
 namespace {
@@ -208,6 +210,58 @@ TEST(Consistency, TheCloudAloneIsScoredBesideTheEstimate) {
   EXPECT_DOUBLE_EQ(r.cloud_truth_in_95, 1.0);
   EXPECT_NEAR(track.samples()[0].cloud_sigma.x(), 0.1, 1e-12);
   EXPECT_NEAR(track.samples()[0].sigma.x(), 0.2, 1e-12);
+}
+
+}  // namespace
+}  // namespace rbpf::mapper
+
+namespace rbpf::mapper {
+namespace {
+
+// The relation NEES: each relation's error against the drift model's relative covariance, in
+// the later pose's frame; ends on one update and ends not in the trajectory are counted apart.
+TEST(RelationConsistency, ScoresEachRelationByTheDriftModelsRelativeCovariance) {
+  DriftOptions o;
+  o.enabled = true;
+  o.xy_per_sqrt_m = 0.0;
+  o.theta_per_sqrt_m = 0.0;
+  o.theta_per_sqrt_rad = 0.0;
+  o.match_scale = 1.0;
+  DriftModel drift(o);
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  m.diagonal() << 1e-4, 4e-4, 1e-5;
+  const std::vector<Pose2> truth = {{0, 0, 0}, {0.5, 0, 0.2}, {1.0, 0.1, 0.4}};
+  for (std::size_t u = 0; u < truth.size(); ++u)
+    drift.Update(truth[u], u ? m : Eigen::Matrix3d::Zero());
+  // The estimate: the last pose off by (0.01, −0.02, 0.003) in its own frame; a fourth scan
+  // (t = 3) that the filter did not process belongs to update 2.
+  const Pose2 off{0.01, -0.02, 0.003};
+  const std::vector<UpdatePose> traj = {
+      {0.0, truth[0], 0}, {1.0, truth[1], 1}, {2.0, truth[2] * off, 2}, {3.0, truth[2] * off, 2}};
+  const std::vector<Relation> rel = {
+      {0.0, 2.0, Between(truth[0], truth[2])},  // scored: the error is `off`
+      {2.0, 3.0, Pose2{}},                      // one update: not scored
+      {0.0, 9.0, Pose2{}}};                     // t = 9 is not in the trajectory
+  const RelationConsistency r = ScoreRelations(rel, traj, drift);
+  EXPECT_EQ(r.relations, 3u);
+  EXPECT_EQ(r.scored, 1u);
+  EXPECT_EQ(r.same_update, 1u);
+  EXPECT_EQ(r.missing, 1u);
+  const Eigen::Vector3d e(off.x, off.y, off.theta);
+  const Eigen::Matrix3d cov = drift.RelativeCovariance(0, 2);
+  EXPECT_NEAR(r.nees_median, e.dot(cov.inverse() * e), 1e-9);
+  const Eigen::Vector2d exy = e.head<2>();
+  EXPECT_NEAR(r.nees_xy_median, exy.dot(cov.topLeftCorner<2, 2>().inverse() * exy), 1e-9);
+  EXPECT_EQ(r.truth_in_95, e.dot(cov.inverse() * e) <= kChiSquare3Dof95 ? 1.0 : 0.0);
+  // The covariance is the two matches', the first carried to the end by its lever arm and
+  // expressed in the end's frame (closed form of DriftModel::RelativeCovariance).
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  S(0, 2) = -(truth[2].y - truth[1].y);
+  S(1, 2) = truth[2].x - truth[1].x;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  R.topLeftCorner<2, 2>() << std::cos(0.4), -std::sin(0.4), std::sin(0.4), std::cos(0.4);
+  const Eigen::Matrix3d expected = R.transpose() * (m + S * m * S.transpose()) * R;
+  EXPECT_TRUE(cov.isApprox(expected, 1e-12)) << cov << "\n" << expected;
 }
 
 }  // namespace

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -141,6 +143,93 @@ TEST(DriftModel, NoReentryWhileTheRobotStaysOnItsRecentPath) {
   Drive(&m, {{2, 0}, {0.5, 0}});
   EXPECT_EQ(m.reentries(), 0u);
   EXPECT_NEAR(m.Covariance()(0, 0), 0.05 * 0.05 * 3.5, 1e-9);
+}
+
+// Brute force for the error tree: each update's estimate is the true pose moved by the rigid
+// error G_u = G_parent ∘ T(w_u), T(w) rotating by w_θ about the update's position, then shifting
+// by w_xy; the relative poses of sampled estimates against the true ones give the covariance
+// that RelativeCovariance states, and the absolute errors the one Covariance() states.
+TEST(DriftModel, RelativeCovarianceMatchesSampledRigidErrorsAlongTheTree) {
+  DriftModel m(Rates(0.02, 0.004, 1.0));
+  Eigen::Matrix3d match = Eigen::Matrix3d::Zero();
+  match.diagonal() << 4e-6, 1e-6, 1e-6;
+  m.Update({0, 0, 0}, Eigen::Matrix3d::Zero());
+  Pose2 p{0, 0, 0};
+  for (const auto& [x, y] :
+       std::vector<std::pair<double, double>>{{6, 0}, {6, 6}, {0, 6}, {0, 0.3}, {3, 0.3}})
+    p = DriveTo(&m, p, x, y, 0.1, match);
+  const auto& nodes = m.nodes();
+  ASSERT_EQ(nodes.size(), m.History().size());
+  ASSERT_GE(m.reentries(), 1u);
+  std::size_t reset = 0;  // the first re-entry
+  for (std::size_t u = 1; u < nodes.size() && !reset; ++u)
+    if (nodes[u].parent != u - 1) reset = u;
+  ASSERT_GT(reset, 0u);
+  ASSERT_LT(reset + 20, nodes.size());
+
+  // Pairs: along the first side; from the start to after the re-entry (their tree path is short);
+  // half-way round to after the re-entry (through the loop); the same reversed.
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = {
+      {10, 50}, {3, reset + 20}, {120, reset + 20}, {reset + 20, 120}};
+  std::vector<Eigen::Matrix3d> sums(pairs.size(), Eigen::Matrix3d::Zero());
+  Eigen::Matrix3d abs_sum = Eigen::Matrix3d::Zero();
+  const std::size_t chain = reset - 1;  // no re-entry above it: its covariance is exact
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const int trials = 20000;
+  std::vector<Pose2> g(nodes.size());
+  for (int t = 0; t < trials; ++t) {
+    for (std::size_t u = 0; u < nodes.size(); ++u) {
+      const DriftModel::Node& n = nodes[u];
+      if (u == 0) {
+        g[0] = Pose2{0, 0, 0};
+        continue;
+      }
+      const Eigen::LLT<Eigen::Matrix3d> llt(n.increment);
+      const Eigen::Vector3d w = llt.matrixL() * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+      const Pose2 about{n.mean.x + w.x(), n.mean.y + w.y(), w.z()};
+      g[u] = g[n.parent] * (about * Pose2{-n.mean.x, -n.mean.y, 0.0});
+    }
+    const auto vec = [](const Pose2& e) {
+      return Eigen::Vector3d(e.x, e.y, NormalizeAngle(e.theta));
+    };
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto [u1, u2] = pairs[k];
+      const Pose2 truth = Between(nodes[u1].mean, nodes[u2].mean);
+      const Pose2 est = Between(g[u1] * nodes[u1].mean, g[u2] * nodes[u2].mean);
+      const Eigen::Vector3d e = vec(truth.inverse() * est);
+      sums[k] += e * e.transpose();
+    }
+    const Pose2 est = g[chain] * nodes[chain].mean;
+    const Eigen::Vector3d e(est.x - nodes[chain].mean.x, est.y - nodes[chain].mean.y,
+                            NormalizeAngle(est.theta - nodes[chain].mean.theta));
+    abs_sum += e * e.transpose();
+  }
+  const auto expect_close = [](const Eigen::Matrix3d& sampled, const Eigen::Matrix3d& stated,
+                               const char* what) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        // 20,000 trials: the s.e. of a sampled (co)variance is at most √(2/N) ≈ 1 % of the
+        // product of the standard deviations.
+        const double scale = std::sqrt(stated(i, i) * stated(j, j));
+        EXPECT_NEAR(sampled(i, j), stated(i, j), 0.05 * scale)
+            << what << " (" << i << "," << j << ")";
+      }
+  };
+  // History() is smoothed by the loop's bridge: the unsmoothed covariance at `chain` is that of
+  // the same path driven only that far.
+  DriftModel upto(Rates(0.02, 0.004, 1.0));
+  for (std::size_t u = 0; u <= chain; ++u)
+    upto.Update(nodes[u].mean, u ? match : Eigen::Matrix3d::Zero());
+  expect_close(abs_sum / trials, upto.Covariance(), "absolute, before the re-entry");
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Eigen::Matrix3d stated = m.RelativeCovariance(pairs[k].first, pairs[k].second);
+    expect_close(sums[k] / trials, stated, ("pair " + std::to_string(k)).c_str());
+  }
+  // The pair across the re-entry is far tighter than the loop between them.
+  EXPECT_LT(m.RelativeCovariance(3, reset + 20).trace(),
+            0.2 * m.RelativeCovariance(120, reset + 20).trace());
+  EXPECT_EQ(m.RelativeCovariance(40, 40), Eigen::Matrix3d::Zero());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mapper/carmen_log.h"
+#include "mapper/consistency.h"
 #include "mapper/relations.h"
 #include "mapper/test_world.h"
 
@@ -152,21 +153,33 @@ TEST(Rbpf, IntelFirstPartMatchesTheRelations) {
   }
   const auto path = PathTo(slam.best().node.get());
   std::vector<TimedPose> traj;
+  std::vector<UpdatePose> by_update;
   Pose2 anchor, anchor_odom;
+  std::size_t anchor_step = 0;
   for (const Rec& r : recs) {
     if (r.step >= 0) {
       anchor = path[static_cast<size_t>(r.step)]->pose();
       anchor_odom = r.odom;
+      anchor_step = static_cast<std::size_t>(r.step);
       traj.push_back({r.t, anchor});
     } else {
       traj.push_back({r.t, anchor * Between(anchor_odom, r.odom)});
     }
+    by_update.push_back({r.t, traj.back().pose, anchor_step});
   }
   auto relations = ReadRelations(dir + "intel.relations");
   const RelationReport rep = EvaluateRelations(relations, traj);
   ASSERT_GT(rep.used, 300u);
   EXPECT_LT(rep.translation_m.mean, 0.07) << "used " << rep.used;
   EXPECT_LT(rep.rotation_deg.mean, 3.0);
+  // The drift covariance of the relative poses against the relations' errors, in x-y (the
+  // heading part is dominated by the relations' own ~1.3 deg error: docs/mapper.md): a
+  // consistent 2-DOF NEES has median 1.39 and holds 95 % of the errors.
+  const RelationConsistency rc = ScoreRelations(relations, by_update, slam.drift());
+  ASSERT_GT(rc.scored, 200u);
+  EXPECT_GT(rc.nees_xy_median, 0.35) << "covariance far too wide";
+  EXPECT_LT(rc.nees_xy_median, 5.5) << "covariance far too narrow";
+  EXPECT_GT(rc.truth_in_95_xy, 0.7);
 }
 
 }  // namespace

@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "mapper/drift.h"
 #include "mapper/json.h"
 #include "mapper/pose2.h"
+#include "mapper/relations.h"
 
 namespace rbpf::mapper {
 
@@ -100,6 +102,35 @@ void AddConsistencyKeys(const ConsistencyReport& r, Json* json);
 // One line for a tool's output: "NEES (3 DOF, consistent: 3) median …; truth in the 95 % region
 // … % of N updates (x-y: …; cloud alone: median …, … %)".
 std::string ConsistencyLine(const ConsistencyReport& r);
+
+// On a real log there is no true pose, but there are reference relations (Kümmerle et al.,
+// Autonomous Robots 27(4), 2009): the true relative pose δ* between the robot's poses at two
+// timestamps. Their error e = δ*⁻¹ ⊕ (x(t1)⁻¹ ⊕ x(t2)) is scored against the drift model's
+// covariance of that relative pose (DriftModel::RelativeCovariance): ε = eᵀ Σ_rel⁻¹ e, χ²₃ for a
+// consistent model. A scan the filter did not process takes the update before it (the
+// trajectory chains raw odometry there; that short stretch adds no modelled uncertainty).
+struct UpdatePose {
+  double t = 0.0;
+  Pose2 pose;
+  std::size_t update = 0;  // the filter update that processed the scan, or the last before it
+};
+struct RelationConsistency {
+  std::size_t relations = 0;    // in the file
+  std::size_t scored = 0;       // both ends found, on different updates
+  std::size_t same_update = 0;  // both ends on one update (no drift between them): not scored
+  std::size_t missing = 0;      // an end not in the trajectory
+  double nees_mean = 0.0, nees_median = 0.0, nees_p95 = 0.0;
+  double truth_in_95 = 0.0;  // fraction of the scored relations with ε <= kChiSquare3Dof95
+  double nees_xy_median = 0.0, truth_in_95_xy = 0.0;  // x-y alone (2 DOF)
+};
+RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
+                                   const std::vector<UpdatePose>& trajectory,
+                                   const DriftModel& drift, double tolerance_s = 1e-6);
+
+// The keys stats.json carries: relation_nees_scored, relation_nees_same_update,
+// relation_nees_mean, relation_nees_median, relation_nees_p95, relation_truth_in_95,
+// relation_nees_xy_median, relation_truth_in_95_xy.
+void AddRelationConsistencyKeys(const RelationConsistency& r, Json* json);
 
 // nees.png from consistency.csv: the error in x, y and θ over time with the ±2σ band the
 // estimate claims (and the cloud's alone), and the NEES against χ²₃'s 95 % bound. Needs gnuplot;

@@ -47,6 +47,31 @@ class DriftModel {
   std::size_t reentries() const { return reentries_; }
   double path_m() const { return path_m_; }
 
+  // The error model behind these covariances, as a tree over the updates. The estimate at update
+  // u is the true pose moved by a rigid error G_u = G_parent ∘ T(w_u), T(w) the rotation by w_θ
+  // about the update's mean position followed by the shift w_xy, w_u ~ N(0, increment). The
+  // parent is the previous update (increment Q_u + c·M_u, the propagation above), or at a
+  // re-entry the key whose drift was taken (increment c·M_u: the re-entering match alone). Along
+  // a chain without re-entry this gives exactly Covariance(); at a re-entry the covariance is
+  // the key's, without that one match and the key's lever arm of at most reentryRadius.
+  struct Node {
+    std::size_t parent = 0;  // the root (update 0) is its own parent
+    std::size_t depth = 0;
+    Pose2 mean;
+    Eigen::Matrix3d increment = Eigen::Matrix3d::Zero();
+  };
+  const std::vector<Node>& nodes() const { return nodes_; }
+
+  // The covariance of the error of the relative pose x_u1⁻¹ ⊕ x_u2 of two updates' estimates,
+  // in the frame of x_u2 (the frame of the relation error e = δ*⁻¹ ⊕ (x_u1⁻¹ ⊕ x_u2) of
+  // Kümmerle et al., Autonomous Robots 27(4), 2009, eq. (1)): the errors the two estimates share
+  // (the tree above their lowest common ancestor) move both rigidly and cancel; each increment w_i
+  // on the tree path between them moves x_u2 relative to x_u1 by S(p_u2 − p_i) w_i in the world
+  // frame, S(d) = [1 0 −d_y; 0 1 d_x; 0 0 1], so
+  //   Σ_rel = R₂ᵀ (Σ_i S(p_u2 − p_i) W_i S(p_u2 − p_i)ᵀ) R₂,  R₂ = diag(rotation of θ_u2, 1).
+  // Zero for u1 = u2. Both must be updates of this model.
+  Eigen::Matrix3d RelativeCovariance(std::size_t u1, std::size_t u2) const;
+
  private:
   struct Key {
     Pose2 pose;
@@ -61,6 +86,7 @@ class DriftModel {
   Eigen::Matrix3d p_ = Eigen::Matrix3d::Zero();
   std::vector<Eigen::Matrix3d> history_;
   std::vector<double> history_path_;  // path length at each update
+  std::vector<Node> nodes_;           // index = update
   std::vector<Key> keys_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;  // key indices by cell
   bool started_ = false;
