@@ -317,8 +317,9 @@ int Run(int argc, char** argv) {
           "relation NEES (3 DOF, consistent: 3; drift covariance of the relative pose) "
           "median %.3g, mean %.3g, p95 %.3g; inside the 95 %% region %.1f %% of %zu (x-y: "
           "median %.3g, %.1f %%)\n",
-          rc.nees_median, rc.nees_mean, rc.nees_p95, 100.0 * rc.truth_in_95, rc.scored,
-          rc.nees_xy_median, 100.0 * rc.truth_in_95_xy);
+          rc.figures.nees_median, rc.figures.nees_mean, rc.figures.nees_p95,
+          100.0 * rc.figures.truth_in_95, rc.figures.updates, rc.figures.nees_xy_median,
+          100.0 * rc.figures.truth_in_95_xy);
       nees_note += text;
     }
   }

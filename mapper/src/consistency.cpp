@@ -126,16 +126,18 @@ std::string ConsistencyTrack::Csv() const {
   return text;
 }
 
-void AddConsistencyKeys(const ConsistencyReport& r, Json* json) {
+void AddConsistencyKeys(const ConsistencyReport& r, Json* json, const std::string& prefix,
+                        bool cloud) {
   Json& j = *json;
-  j["nees_mean"] = r.nees_mean;
-  j["nees_median"] = r.nees_median;
-  j["nees_p95"] = r.nees_p95;
-  j["truth_in_95"] = r.truth_in_95;
-  j["nees_xy_median"] = r.nees_xy_median;
-  j["truth_in_95_xy"] = r.truth_in_95_xy;
-  j["cloud_nees_median"] = r.cloud_nees_median;
-  j["cloud_truth_in_95"] = r.cloud_truth_in_95;
+  j[prefix + "nees_mean"] = r.nees_mean;
+  j[prefix + "nees_median"] = r.nees_median;
+  j[prefix + "nees_p95"] = r.nees_p95;
+  j[prefix + "truth_in_95"] = r.truth_in_95;
+  j[prefix + "nees_xy_median"] = r.nees_xy_median;
+  j[prefix + "truth_in_95_xy"] = r.truth_in_95_xy;
+  if (!cloud) return;
+  j[prefix + "cloud_nees_median"] = r.cloud_nees_median;
+  j[prefix + "cloud_truth_in_95"] = r.cloud_truth_in_95;
 }
 
 RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
@@ -151,8 +153,7 @@ RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
   };
   RelationConsistency r;
   r.relations = relations.size();
-  std::vector<double> nees, nees_xy;
-  double sum = 0.0, in = 0.0, in_xy = 0.0;
+  std::vector<NeesSample> samples;
   for (const Relation& rel : relations) {
     const UpdatePose* a = find(rel.t1);
     const UpdatePose* b = find(rel.t2);
@@ -169,37 +170,25 @@ RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
     }
     const Pose2 e = rel.delta.inverse() * Between(a->pose, b->pose);
     const Eigen::Vector3d v(e.x, e.y, NormalizeAngle(e.theta));
-    const double eps = v.dot(cov.ldlt().solve(v));
+    NeesSample n;
+    n.time_s = rel.t2;
+    n.error = v;
+    n.sigma = cov.diagonal().cwiseSqrt();
+    n.nees = v.dot(cov.ldlt().solve(v));
     const Eigen::Vector2d vxy = v.head<2>();
-    const double eps_xy = vxy.dot(cov.topLeftCorner<2, 2>().ldlt().solve(vxy));
-    nees.push_back(eps);
-    nees_xy.push_back(eps_xy);
-    sum += eps;
-    in += eps <= kChiSquare3Dof95;
-    in_xy += eps_xy <= kChiSquare2Dof95;
+    n.nees_xy = vxy.dot(cov.topLeftCorner<2, 2>().ldlt().solve(vxy));
+    n.cloud_sigma = n.sigma;
+    n.cloud_nees = n.nees;
+    samples.push_back(n);
   }
-  r.scored = nees.size();
-  const double n = static_cast<double>(r.scored);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  r.nees_mean = n > 0 ? sum / n : nan;
-  r.nees_median = stats::Quantile(nees, 0.5);
-  r.nees_p95 = stats::Quantile(nees, 0.95);
-  r.truth_in_95 = n > 0 ? in / n : nan;
-  r.nees_xy_median = stats::Quantile(nees_xy, 0.5);
-  r.truth_in_95_xy = n > 0 ? in_xy / n : nan;
+  r.figures = ReportOf(samples);
   return r;
 }
 
 void AddRelationConsistencyKeys(const RelationConsistency& r, Json* json) {
-  Json& j = *json;
-  j["relation_nees_scored"] = r.scored;
-  j["relation_nees_same_update"] = r.same_update;
-  j["relation_nees_mean"] = r.nees_mean;
-  j["relation_nees_median"] = r.nees_median;
-  j["relation_nees_p95"] = r.nees_p95;
-  j["relation_truth_in_95"] = r.truth_in_95;
-  j["relation_nees_xy_median"] = r.nees_xy_median;
-  j["relation_truth_in_95_xy"] = r.truth_in_95_xy;
+  (*json)["relation_nees_scored"] = r.figures.updates;
+  (*json)["relation_nees_same_update"] = r.same_update;
+  AddConsistencyKeys(r.figures, json, "relation_", /*cloud=*/false);
 }
 
 std::string ConsistencyLine(const ConsistencyReport& r) {

@@ -244,15 +244,15 @@ TEST(RelationConsistency, ScoresEachRelationByTheDriftModelsRelativeCovariance) 
       {0.0, 9.0, Pose2{}}};                     // t = 9 is not in the trajectory
   const RelationConsistency r = ScoreRelations(rel, traj, drift);
   EXPECT_EQ(r.relations, 3u);
-  EXPECT_EQ(r.scored, 1u);
+  EXPECT_EQ(r.figures.updates, 1u);
   EXPECT_EQ(r.same_update, 1u);
   EXPECT_EQ(r.missing, 1u);
   const Eigen::Vector3d e(off.x, off.y, off.theta);
   const Eigen::Matrix3d cov = drift.RelativeCovariance(0, 2);
-  EXPECT_NEAR(r.nees_median, e.dot(cov.inverse() * e), 1e-9);
+  EXPECT_NEAR(r.figures.nees_median, e.dot(cov.inverse() * e), 1e-9);
   const Eigen::Vector2d exy = e.head<2>();
-  EXPECT_NEAR(r.nees_xy_median, exy.dot(cov.topLeftCorner<2, 2>().inverse() * exy), 1e-9);
-  EXPECT_EQ(r.truth_in_95, e.dot(cov.inverse() * e) <= kChiSquare3Dof95 ? 1.0 : 0.0);
+  EXPECT_NEAR(r.figures.nees_xy_median, exy.dot(cov.topLeftCorner<2, 2>().inverse() * exy), 1e-9);
+  EXPECT_EQ(r.figures.truth_in_95, e.dot(cov.inverse() * e) <= kChiSquare3Dof95 ? 1.0 : 0.0);
   // The covariance is the two matches', the first carried to the end by its lever arm and
   // expressed in the end's frame (closed form of DriftModel::RelativeCovariance).
   Eigen::Matrix3d S = Eigen::Matrix3d::Identity();

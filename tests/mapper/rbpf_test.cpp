@@ -176,10 +176,10 @@ TEST(Rbpf, IntelFirstPartMatchesTheRelations) {
   // heading part is dominated by the relations' own ~1.3 deg error: docs/mapper.md): a
   // consistent 2-DOF NEES has median 1.39 and holds 95 % of the errors.
   const RelationConsistency rc = ScoreRelations(relations, by_update, slam.drift());
-  ASSERT_GT(rc.scored, 200u);
-  EXPECT_GT(rc.nees_xy_median, 0.35) << "covariance far too wide";
-  EXPECT_LT(rc.nees_xy_median, 5.5) << "covariance far too narrow";
-  EXPECT_GT(rc.truth_in_95_xy, 0.7);
+  ASSERT_GT(rc.figures.updates, 200u);
+  EXPECT_GT(rc.figures.nees_xy_median, 0.35) << "covariance far too wide";
+  EXPECT_LT(rc.figures.nees_xy_median, 5.5) << "covariance far too narrow";
+  EXPECT_GT(rc.figures.truth_in_95_xy, 0.7);
 }
 
 }  // namespace

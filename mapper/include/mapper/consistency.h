@@ -96,8 +96,10 @@ class ConsistencyTrack {
 };
 
 // The report's keys as summary.json and stats.json carry them: nees_mean, nees_median,
-// nees_p95, truth_in_95, nees_xy_median, truth_in_95_xy, cloud_nees_median, cloud_truth_in_95.
-void AddConsistencyKeys(const ConsistencyReport& r, Json* json);
+// nees_p95, truth_in_95, nees_xy_median, truth_in_95_xy, cloud_nees_median, cloud_truth_in_95
+// (each after `prefix`; the cloud's only when `cloud`).
+void AddConsistencyKeys(const ConsistencyReport& r, Json* json, const std::string& prefix = "",
+                        bool cloud = true);
 
 // One line for a tool's output: "NEES (3 DOF, consistent: 3) median …; truth in the 95 % region
 // … % of N updates (x-y: …; cloud alone: median …, … %)".
@@ -116,12 +118,10 @@ struct UpdatePose {
 };
 struct RelationConsistency {
   std::size_t relations = 0;    // in the file
-  std::size_t scored = 0;       // both ends found, on different updates
   std::size_t same_update = 0;  // both ends on one update (no drift between them): not scored
   std::size_t missing = 0;      // an end not in the trajectory
-  double nees_mean = 0.0, nees_median = 0.0, nees_p95 = 0.0;
-  double truth_in_95 = 0.0;  // fraction of the scored relations with ε <= kChiSquare3Dof95
-  double nees_xy_median = 0.0, truth_in_95_xy = 0.0;  // x-y alone (2 DOF)
+  // Over the scored relations (figures.updates of them; the cloud's figures are the same).
+  ConsistencyReport figures;
 };
 RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
                                    const std::vector<UpdatePose>& trajectory,
