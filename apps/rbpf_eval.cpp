@@ -1,6 +1,8 @@
 // rbpf-eval: scores a trajectory against reference relations (Kümmerle et al. 2009).
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli.h"
 #include "mapper/error.h"
@@ -13,21 +15,62 @@ namespace {
 // The figures with 6 decimals, as the text output's precision allows comparing them.
 constexpr rbpf::mapper::JsonFormat kFigures{/*indent=*/-1, /*digits=*/6, /*fixed=*/true};
 
+int Agreement(const std::vector<std::string>& files, bool json) {
+  if (files.size() < 2)
+    throw rbpf::mapper::InputError("usage: --agreement needs two or more trajectories");
+  std::vector<std::vector<rbpf::mapper::TimedPose>> runs;
+  for (const std::string& f : files) runs.push_back(rbpf::mapper::ReadTrajectory(f));
+  const rbpf::sim::Agreement a = rbpf::sim::SeedAgreement(runs);
+  if (a.poses == 0)
+    throw rbpf::mapper::InputError(files[0] + ": no timestamp is in every one of the " +
+                                   std::to_string(files.size()) + " trajectories");
+  if (json) {
+    rbpf::mapper::Json j;
+    j["poses"] = a.poses;
+    j["rmse_m"] = a.rmse_m;
+    j["worst_rmse_m"] = a.worst_rmse_m;
+    j["worst"] = files[a.worst];
+    std::printf("%s\n", rbpf::mapper::WriteJson(j, kFigures).c_str());
+    return 0;
+  }
+  std::printf("poses %zu at the timestamps of all %zu trajectories\n", a.poses, files.size());
+  for (size_t k = 0; k < files.size(); ++k)
+    std::printf("%s: RMSE %.4f m against the consensus\n", files[k].c_str(), a.rmse_m[k]);
+  std::printf("worst %.4f m (%s)\n", a.worst_rmse_m, files[a.worst].c_str());
+  return 0;
+}
+
 int Run(int argc, char** argv) {
   const auto app = rbpf::apps::NewApp(
       "rbpf-eval",
       "Scores a trajectory: with --relations, the relation metric of Kuemmerle et al. 2009; with "
       "--truth, ATE (after the least-squares rigid alignment, and after aligning the first pose) "
       "and RPE per metre against a ground-truth trajectory (rbpf-sim's truth.txt), poses paired "
-      "by timestamp. All files hold 'timestamp x y theta' lines.",
+      "by timestamp. With --agreement, how far several runs of one log (other seeds) are from "
+      "their consensus, for logs without ground truth. All files hold 'timestamp x y theta' "
+      "lines.",
       "Exit codes: 0 done, 2 bad input (also when no relation or pose pairs up).");
   std::string trajectory, relations, truth;
+  std::vector<std::string> runs;
   bool json = false;
-  app->add_option("--trajectory", trajectory, "the trajectory to score")->required();
+  CLI::Option* traj_opt = app->add_option("--trajectory", trajectory, "the trajectory to score");
+  app->add_option("--agreement", runs,
+                  "two or more trajectories of one log (e.g. rbpf-slam's with other seeds): each "
+                  "one's RMSE against their consensus, the per-timestamp median after rigid "
+                  "alignment, and the worst")
+      ->expected(2, 1000)
+      ->excludes(traj_opt);
   app->add_option("--relations", relations, "relations file (Kuemmerle et al. 2009)");
   app->add_option("--truth", truth, "ground-truth trajectory");
   app->add_flag("--json", json, "print the figures as one JSON object");
   if (!rbpf::apps::ParseCommandLine(*app, argc, argv)) return 0;
+  if (!runs.empty()) {
+    if (!relations.empty() || !truth.empty())
+      throw rbpf::mapper::InputError("usage: --agreement takes no --relations or --truth");
+    return Agreement(runs, json);
+  }
+  if (trajectory.empty())
+    throw rbpf::mapper::InputError("usage: --trajectory or --agreement is required (see --help)");
   if (relations.empty() && truth.empty())
     throw rbpf::mapper::InputError("usage: --relations or --truth is required (see --help)");
   if (!truth.empty()) {

@@ -13,4 +13,4 @@ rbpf_library(sim
   ${world_default_yaml_cpp})
 target_link_libraries(rbpf_sim
   PUBLIC rbpf::mapper Eigen3::Eigen yaml-cpp::yaml-cpp
-  PRIVATE $<BUILD_INTERFACE:rbpf_warnings> PNG::PNG)
+  PRIVATE $<BUILD_INTERFACE:rbpf_warnings> rbpf::stats PNG::PNG)

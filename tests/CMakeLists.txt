@@ -127,6 +127,12 @@ rbpf_app_test(apps.slam_truth_absent 2 "no_truth.txt: cannot open file"
 set_tests_properties(apps.slam_truth PROPERTIES DEPENDS apps.sim_tiny)
 set_tests_properties(apps.slam_on_sim PROPERTIES DEPENDS apps.sim_tiny)
 set_tests_properties(apps.eval_truth PROPERTIES DEPENDS apps.slam_on_sim)
+# Agreement between runs of one log (here the filter's path and the truth), and a missing file.
+rbpf_app_test(apps.eval_agreement 0 "worst [0-9.]+ m"
+  $<TARGET_FILE:rbpf-eval> --agreement ${bin}/sim_tiny/truth.txt ${bin}/slam_tiny/trajectory.txt)
+set_tests_properties(apps.eval_agreement PROPERTIES DEPENDS apps.slam_on_sim)
+rbpf_app_test(apps.eval_agreement_missing 2 "nope3.txt: cannot open file"
+  $<TARGET_FILE:rbpf-eval> --agreement ${bin}/sim_tiny/truth.txt ${bin}/nope3.txt)
 if(RBPF_HAVE_ROSBAG)
   # One simulated run as a CARMEN log and as a bag: the same trajectory.txt from each.
   add_test(NAME apps.slam_bag_equals_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_io/bag_vs_log_test.sh

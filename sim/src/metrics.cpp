@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "mapper/distance_transform.h"
+#include "stats/statistics.h"
 
 namespace rbpf::sim {
 
@@ -246,6 +247,61 @@ size_t PairByTime(const std::vector<mapper::TimedPose>& truth,
     estimate_out->push_back(e.pose);
   }
   return missing;
+}
+
+Agreement SeedAgreement(const std::vector<std::vector<mapper::TimedPose>>& runs,
+                        double tolerance_s) {
+  Agreement a;
+  a.rmse_m.assign(runs.size(), 0.0);
+  if (runs.size() < 2) return a;
+  // Poses at the timestamps of the first run that every other run has too.
+  std::vector<mapper::TrajectoryIndex> index;
+  for (size_t k = 1; k < runs.size(); ++k) index.emplace_back(runs[k]);
+  std::vector<std::vector<Pose2>> poses(runs.size());
+  for (const mapper::TimedPose& p : runs[0]) {
+    std::vector<Pose2> at{p.pose};
+    for (const auto& idx : index) {
+      const mapper::TimedPose* q = idx.Find(p.t, tolerance_s);
+      if (!q) break;
+      at.push_back(q->pose);
+    }
+    if (at.size() != runs.size()) continue;
+    for (size_t k = 0; k < runs.size(); ++k) poses[k].push_back(at[k]);
+  }
+  const size_t n = a.poses = poses[0].size();
+  if (n == 0) return a;
+  std::vector<Pose2> consensus = poses[0];
+  std::vector<std::vector<Pose2>> aligned(runs.size());
+  std::vector<double> xs(runs.size()), ys(runs.size());
+  for (a.iterations = 1; a.iterations <= 100; ++a.iterations) {
+    for (size_t k = 0; k < runs.size(); ++k) {
+      const Pose2 T = AlignRigid(consensus, poses[k]);
+      aligned[k].resize(n);
+      for (size_t i = 0; i < n; ++i) aligned[k][i] = T * poses[k][i];
+    }
+    double moved = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t k = 0; k < runs.size(); ++k) {
+        xs[k] = aligned[k][i].x;
+        ys[k] = aligned[k][i].y;
+      }
+      const Pose2 c{stats::Quantile(xs, 0.5), stats::Quantile(ys, 0.5), 0.0};
+      moved = std::max(moved, (c.translation() - consensus[i].translation()).norm());
+      consensus[i] = c;
+    }
+    if (moved < 1e-9) break;
+  }
+  for (size_t k = 0; k < runs.size(); ++k) {
+    double s2 = 0.0;
+    for (size_t i = 0; i < n; ++i)
+      s2 += (aligned[k][i].translation() - consensus[i].translation()).squaredNorm();
+    a.rmse_m[k] = std::sqrt(s2 / static_cast<double>(n));
+    if (a.rmse_m[k] > a.worst_rmse_m) {
+      a.worst_rmse_m = a.rmse_m[k];
+      a.worst = k;
+    }
+  }
+  return a;
 }
 
 }  // namespace rbpf::sim

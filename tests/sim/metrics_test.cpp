@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "mapper/occupancy_grid.h"
 #include "sim_test_util.h"
@@ -140,6 +141,50 @@ TEST(Metrics, PairByTimeCountsMissingPoses) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_DOUBLE_EQ(a[0].x, 0.5);
   EXPECT_DOUBLE_EQ(a[1].x, 2.0);
+}
+
+// Seed agreement: runs that differ by a rigid motion agree exactly; a noisy run is as far from
+// the consensus as its noise; a broken run does not move the consensus of the others.
+TEST(Metrics, SeedAgreementAlignsRunsOntoTheirMedianConsensus) {
+  std::vector<mapper::TimedPose> base;
+  for (int i = 0; i < 400; ++i) {
+    const double s = 0.05 * i;
+    base.push_back({100.0 + i, Pose2{3.0 * std::cos(s), 2.0 * std::sin(2.0 * s), s}});
+  }
+  const auto moved = [&](const Pose2& T) {
+    std::vector<mapper::TimedPose> r = base;
+    for (auto& p : r) p.pose = T * p.pose;
+    return r;
+  };
+  // Rigid copies, one with a pose fewer: the poses every run has.
+  std::vector<mapper::TimedPose> shorter = moved({1.0, -2.0, 0.3});
+  shorter.pop_back();
+  const Agreement same = SeedAgreement({base, moved({5.0, 1.0, -1.0}), shorter});
+  EXPECT_EQ(same.poses, 399u);
+  for (double r : same.rmse_m) EXPECT_NEAR(r, 0.0, 1e-9);
+
+  // A run with ±3 cm of alternating lateral noise: its RMSE is 3 cm, the others' 0.
+  std::vector<mapper::TimedPose> noisy = base;
+  for (size_t i = 0; i < noisy.size(); ++i) noisy[i].pose.y += (i % 2 ? 0.03 : -0.03);
+  const Agreement n = SeedAgreement({base, moved({0.5, 0.5, 0.5}), noisy});
+  EXPECT_NEAR(n.rmse_m[0], 0.0, 1e-6);
+  EXPECT_NEAR(n.rmse_m[1], 0.0, 1e-6);
+  EXPECT_NEAR(n.rmse_m[2], 0.03, 1e-3);
+  EXPECT_EQ(n.worst, 2u);
+  EXPECT_NEAR(n.worst_rmse_m, n.rmse_m[2], 1e-15);
+
+  // A broken run (its second half turned by 0.5 rad about the midpoint): the three good runs
+  // stay at 0, the broken one is far off.
+  std::vector<mapper::TimedPose> broken = base;
+  const Pose2 mid = base[200].pose;
+  const Pose2 turn = Pose2{mid.x, mid.y, 0.5} * Pose2{-mid.x, -mid.y, 0.0};
+  for (size_t i = 200; i < broken.size(); ++i) broken[i].pose = turn * broken[i].pose;
+  const Agreement b = SeedAgreement({base, moved({1, 1, 1}), broken, moved({-2, 0, 2})});
+  EXPECT_EQ(b.worst, 2u);
+  EXPECT_GT(b.worst_rmse_m, 0.3);
+  for (size_t k : {0u, 1u, 3u}) EXPECT_LT(b.rmse_m[k], 1e-6) << k;
+
+  EXPECT_EQ(SeedAgreement({base}).poses, 0u);  // one run: nothing to agree with
 }
 
 }  // namespace

@@ -74,4 +74,21 @@ size_t PairByTime(const std::vector<mapper::TimedPose>& truth,
 // The least-squares rigid transform T minimizing sum |truth_i - T * estimate_i|^2 (positions).
 Pose2 AlignRigid(const std::vector<Pose2>& truth, const std::vector<Pose2>& estimate);
 
+// How well several runs of one log agree where there is no ground truth (real logs without
+// relations): the runs' poses at the timestamps they all have, each run aligned rigidly onto a
+// consensus (AlignRigid), the consensus being the per-timestamp median of the aligned positions
+// (coordinate-wise, so that one broken run out of three or more does not move it); alignment and
+// consensus alternate until the consensus moves less than 1e-9 m (generalized Procrustes
+// analysis, Gower 1975, with a median for the mean). A run's figure is the RMSE of its aligned
+// positions against the consensus.
+struct Agreement {
+  size_t poses = 0;            // timestamps every run has
+  std::vector<double> rmse_m;  // per run, in input order
+  double worst_rmse_m = 0.0;   // the largest of them
+  size_t worst = 0;            // its index
+  size_t iterations = 0;
+};
+Agreement SeedAgreement(const std::vector<std::vector<mapper::TimedPose>>& runs,
+                        double tolerance_s = 1e-6);
+
 }  // namespace rbpf::sim
