@@ -17,7 +17,7 @@ row() {  # row NAME LOGFILE RELATIONS|- FLAGS...
   local name=$1 log=$2 rel=$3; shift 3
   local with=()
   [ "$rel" != - ] && with=(--relations "$rel")
-  "$BUILD_DIR/apps/rbpf-slam" --log "$log" "${with[@]}" --out "$out/$name" "$@" > "$out/$name.log"
+  "$BUILD_DIR/apps/rbpf-slam" --log "$log" "${with[@]}" --out "$out/$name" "$@" > "$out/$name.log" 2>&1
   python3 - "$name" "$out/$name/stats.json" <<'PY'
 import json, sys
 name, s = sys.argv[1], json.load(open(sys.argv[2]))
