@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "mapper/options.h"
+
 namespace rbpf::mapper {
 namespace {
 
@@ -221,7 +223,7 @@ namespace {
 // The relation NEES: each relation's error against the drift model's relative covariance, in
 // the later pose's frame; ends on one update and ends not in the trajectory are counted apart.
 TEST(RelationConsistency, ScoresEachRelationByTheDriftModelsRelativeCovariance) {
-  DriftOptions o;
+  DriftOptions o = LoadMapperOptions("", {}).drift;  // the struct has no defaults of its own
   o.enabled = true;
   o.xy_per_sqrt_m = 0.0;
   o.theta_per_sqrt_m = 0.0;
