@@ -245,7 +245,8 @@ int Run(int argc, char** argv) {
           "odometry)\n";
   Pose2 anchor_pose, anchor_odom;
   std::size_t anchor_step = 0;
-  std::vector<mapper::UpdatePose> scored;  // the trajectory with each scan's update
+  std::vector<mapper::TimedPose> timed;  // for --relations: the trajectory, and each scan's update
+  std::vector<std::size_t> update_of;
   std::vector<Pose2> per_scan;  // what map.png draws: one pose per scan, as trajectory.txt
   per_scan.reserve(records.size());
   char line[160];
@@ -260,7 +261,10 @@ int Run(int argc, char** argv) {
       p = anchor_pose * mapper::Between(anchor_odom, r.odom);
     }
     per_scan.push_back(p);
-    if (!relations.empty()) scored.push_back({r.timestamp_s, p, anchor_step});
+    if (!relations.empty()) {
+      timed.push_back({r.timestamp_s, p});
+      update_of.push_back(anchor_step);
+    }
     std::snprintf(line, sizeof line, " %.6f %.6f %.6f\n", p.x, p.y, p.theta);
     traj << r.timestamp << line;
   }
@@ -295,8 +299,6 @@ int Run(int argc, char** argv) {
   js["peak_rss_mb"] = rss;
   std::string nees_note;
   if (!relations.empty()) {
-    std::vector<mapper::TimedPose> timed;
-    for (const mapper::UpdatePose& u : scored) timed.push_back({u.t, u.pose});
     const mapper::RelationReport rr = mapper::EvaluateRelations(relations, timed);
     if (rr.used == 0)
       throw mapper::InputError(relations_path + ": none of its " + std::to_string(rr.relations) +
@@ -310,7 +312,8 @@ int Run(int argc, char** argv) {
                   rr.used, rr.relations, rr.translation_m.mean, rr.rotation_deg.mean);
     nees_note += text;
     if (options.drift.enabled) {
-      const mapper::RelationConsistency rc = mapper::ScoreRelations(relations, scored, drift);
+      const mapper::RelationConsistency rc =
+          mapper::ScoreRelations(relations, timed, update_of, drift);
       mapper::AddRelationConsistencyKeys(rc, &js);
       std::snprintf(
           text, sizeof text,

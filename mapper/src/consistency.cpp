@@ -4,7 +4,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -141,34 +140,29 @@ void AddConsistencyKeys(const ConsistencyReport& r, Json* json, const std::strin
 }
 
 RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
-                                   const std::vector<UpdatePose>& trajectory,
-                                   const DriftModel& drift, double tolerance_s) {
-  std::vector<UpdatePose> sorted = trajectory;
-  std::sort(sorted.begin(), sorted.end(),
-            [](const UpdatePose& a, const UpdatePose& b) { return a.t < b.t; });
-  const auto find = [&](double t) -> const UpdatePose* {
-    auto it = std::lower_bound(sorted.begin(), sorted.end(), t - tolerance_s,
-                               [](const UpdatePose& p, double v) { return p.t < v; });
-    return it != sorted.end() && std::abs(it->t - t) <= tolerance_s ? &*it : nullptr;
-  };
+                                   const std::vector<TimedPose>& trajectory,
+                                   const std::vector<std::size_t>& updates, const DriftModel& drift,
+                                   double tolerance_s) {
+  const TrajectoryIndex index(trajectory);
   RelationConsistency r;
   r.relations = relations.size();
   std::vector<NeesSample> samples;
   for (const Relation& rel : relations) {
-    const UpdatePose* a = find(rel.t1);
-    const UpdatePose* b = find(rel.t2);
-    if (!a || !b) {
+    const long a = index.IndexOf(rel.t1, tolerance_s), b = index.IndexOf(rel.t2, tolerance_s);
+    if (a < 0 || b < 0) {
       ++r.missing;
       continue;
     }
-    const Eigen::Matrix3d cov = a->update == b->update
-                                    ? Eigen::Matrix3d::Zero()
-                                    : drift.RelativeCovariance(a->update, b->update);
+    const std::size_t ua = updates.at(static_cast<std::size_t>(a));
+    const std::size_t ub = updates.at(static_cast<std::size_t>(b));
+    const Eigen::Matrix3d cov =
+        ua == ub ? Eigen::Matrix3d::Zero() : drift.RelativeCovariance(ua, ub);
     if (!(cov.determinant() > 0.0)) {
       ++r.same_update;
       continue;
     }
-    const Pose2 e = rel.delta.inverse() * Between(a->pose, b->pose);
+    const Pose2 e = rel.delta.inverse() * Between(trajectory[static_cast<std::size_t>(a)].pose,
+                                                  trajectory[static_cast<std::size_t>(b)].pose);
     const Eigen::Vector3d v(e.x, e.y, NormalizeAngle(e.theta));
     NeesSample n;
     n.time_s = rel.t2;

@@ -7,6 +7,17 @@
 
 namespace rbpf::mapper {
 
+namespace {
+// The linearized effect of a heading error on a pose `d` further on: [1 0 −d_y; 0 1 d_x; 0 0 1]
+// (F of the propagation, S of the relative covariance).
+Eigen::Matrix3d LeverArm(double dx, double dy) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  m(0, 2) = -dy;
+  m(1, 2) = dx;
+  return m;
+}
+}  // namespace
+
 // Keys are hashed into square cells as wide as the re-entry radius (positive, by
 // MapperOptions::Validate), so a search looks at the 3 × 3 cells around the mean.
 std::int64_t DriftModel::CellOf(double x, double y) const {
@@ -41,15 +52,15 @@ long DriftModel::FindReentry(const Pose2& mean) const {
 }
 
 void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
+  const bool started = !nodes_.empty();
   Node node;
   node.mean = mean;
-  if (started_) {
-    const double dx = mean.x - last_.x, dy = mean.y - last_.y;
+  if (started) {
+    const Pose2& last = nodes_.back().mean;
+    const double dx = mean.x - last.x, dy = mean.y - last.y;
     const double d = std::hypot(dx, dy);
-    const double turn = std::abs(NormalizeAngle(mean.theta - last_.theta));
-    Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
-    F(0, 2) = -dy;
-    F(1, 2) = dx;
+    const double turn = std::abs(NormalizeAngle(mean.theta - last.theta));
+    const Eigen::Matrix3d F = LeverArm(dx, dy);
     const double a2 = options_.xy_per_sqrt_m * options_.xy_per_sqrt_m;
     const double b2 = options_.theta_per_sqrt_m * options_.theta_per_sqrt_m;
     const double r2 = options_.theta_per_sqrt_rad * options_.theta_per_sqrt_rad;
@@ -63,11 +74,10 @@ void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
     node.increment = options_.match_scale * match_cov;
     node.increment.diagonal() += q;
   }
-  last_ = mean;
   history_.push_back(p_);
   history_path_.push_back(path_m_);
 
-  const long k = started_ ? FindReentry(mean) : -1;
+  const long k = started ? FindReentry(mean) : -1;
   if (k >= 0) {
     const Key& key = keys_[static_cast<std::size_t>(k)];
     const Eigen::Matrix3d pinned = history_[key.update];
@@ -92,12 +102,11 @@ void DriftModel::Update(const Pose2& mean, const Eigen::Matrix3d& match_cov) {
     }
   }
   nodes_.push_back(node);
-  if (!started_ || path_m_ - last_key_path_m_ >= options_.key_spacing_m) {
+  if (!started || path_m_ - last_key_path_m_ >= options_.key_spacing_m) {
     keys_.push_back({mean, path_m_, history_.size() - 1});
     cells_[CellOf(mean.x, mean.y)].push_back(keys_.size() - 1);
     last_key_path_m_ = path_m_;
   }
-  started_ = true;
 }
 
 Eigen::Matrix3d DriftModel::RelativeCovariance(std::size_t u1, std::size_t u2) const {
@@ -105,9 +114,7 @@ Eigen::Matrix3d DriftModel::RelativeCovariance(std::size_t u1, std::size_t u2) c
   Eigen::Matrix3d world = Eigen::Matrix3d::Zero();
   const auto add = [&](std::size_t i) {
     const Node& n = nodes_[i];
-    Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
-    S(0, 2) = -(end.y - n.mean.y);
-    S(1, 2) = end.x - n.mean.x;
+    const Eigen::Matrix3d S = LeverArm(end.x - n.mean.x, end.y - n.mean.y);
     world += S * n.increment * S.transpose();
   };
   // Climb both ends to their lowest common ancestor; the increments passed on the way are those

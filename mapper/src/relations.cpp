@@ -104,16 +104,29 @@ std::vector<TimedPose> ReadTrajectory(const std::string& path) {
   return out;
 }
 
-TrajectoryIndex::TrajectoryIndex(std::vector<TimedPose> poses) : sorted_(std::move(poses)) {
-  std::stable_sort(sorted_.begin(), sorted_.end(),
-                   [](const TimedPose& a, const TimedPose& b) { return a.t < b.t; });
+TrajectoryIndex::TrajectoryIndex(const std::vector<TimedPose>& poses) : order_(poses.size()) {
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return poses[a].t < poses[b].t; });
+  sorted_.reserve(poses.size());
+  for (const std::size_t i : order_) sorted_.push_back(poses[i]);
+}
+
+long TrajectoryIndex::Position(double t, double tolerance_s) const {
+  auto it = std::lower_bound(sorted_.begin(), sorted_.end(), t - tolerance_s,
+                             [](const TimedPose& a, double x) { return a.t < x; });
+  if (it != sorted_.end() && std::abs(it->t - t) <= tolerance_s) return it - sorted_.begin();
+  return -1;
 }
 
 const TimedPose* TrajectoryIndex::Find(double t, double tolerance_s) const {
-  auto it = std::lower_bound(sorted_.begin(), sorted_.end(), t - tolerance_s,
-                             [](const TimedPose& a, double x) { return a.t < x; });
-  if (it != sorted_.end() && std::abs(it->t - t) <= tolerance_s) return &*it;
-  return nullptr;
+  const long k = Position(t, tolerance_s);
+  return k < 0 ? nullptr : &sorted_[static_cast<std::size_t>(k)];
+}
+
+long TrajectoryIndex::IndexOf(double t, double tolerance_s) const {
+  const long k = Position(t, tolerance_s);
+  return k < 0 ? -1 : static_cast<long>(order_[static_cast<std::size_t>(k)]);
 }
 
 RelationReport EvaluateRelations(const std::vector<Relation>& relations,

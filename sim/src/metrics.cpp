@@ -273,7 +273,7 @@ Agreement SeedAgreement(const std::vector<std::vector<mapper::TimedPose>>& runs,
   std::vector<Pose2> consensus = poses[0];
   std::vector<std::vector<Pose2>> aligned(runs.size());
   std::vector<double> xs(runs.size()), ys(runs.size());
-  for (a.iterations = 1; a.iterations <= 100; ++a.iterations) {
+  for (int iteration = 0; iteration < 100; ++iteration) {
     for (size_t k = 0; k < runs.size(); ++k) {
       const Pose2 T = AlignRigid(consensus, poses[k]);
       aligned[k].resize(n);

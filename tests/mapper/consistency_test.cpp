@@ -238,13 +238,14 @@ TEST(RelationConsistency, ScoresEachRelationByTheDriftModelsRelativeCovariance) 
   // The estimate: the last pose off by (0.01, −0.02, 0.003) in its own frame; a fourth scan
   // (t = 3) that the filter did not process belongs to update 2.
   const Pose2 off{0.01, -0.02, 0.003};
-  const std::vector<UpdatePose> traj = {
-      {0.0, truth[0], 0}, {1.0, truth[1], 1}, {2.0, truth[2] * off, 2}, {3.0, truth[2] * off, 2}};
+  const std::vector<TimedPose> traj = {
+      {0.0, truth[0]}, {1.0, truth[1]}, {2.0, truth[2] * off}, {3.0, truth[2] * off}};
+  const std::vector<std::size_t> updates = {0, 1, 2, 2};
   const std::vector<Relation> rel = {
       {0.0, 2.0, Between(truth[0], truth[2])},  // scored: the error is `off`
       {2.0, 3.0, Pose2{}},                      // one update: not scored
       {0.0, 9.0, Pose2{}}};                     // t = 9 is not in the trajectory
-  const RelationConsistency r = ScoreRelations(rel, traj, drift);
+  const RelationConsistency r = ScoreRelations(rel, traj, updates, drift);
   EXPECT_EQ(r.relations, 3u);
   EXPECT_EQ(r.figures.updates, 1u);
   EXPECT_EQ(r.same_update, 1u);

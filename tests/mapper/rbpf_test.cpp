@@ -153,7 +153,7 @@ TEST(Rbpf, IntelFirstPartMatchesTheRelations) {
   }
   const auto path = PathTo(slam.best().node.get());
   std::vector<TimedPose> traj;
-  std::vector<UpdatePose> by_update;
+  std::vector<std::size_t> update_of;
   Pose2 anchor, anchor_odom;
   std::size_t anchor_step = 0;
   for (const Rec& r : recs) {
@@ -165,7 +165,7 @@ TEST(Rbpf, IntelFirstPartMatchesTheRelations) {
     } else {
       traj.push_back({r.t, anchor * Between(anchor_odom, r.odom)});
     }
-    by_update.push_back({r.t, traj.back().pose, anchor_step});
+    update_of.push_back(anchor_step);
   }
   auto relations = ReadRelations(dir + "intel.relations");
   const RelationReport rep = EvaluateRelations(relations, traj);
@@ -175,7 +175,7 @@ TEST(Rbpf, IntelFirstPartMatchesTheRelations) {
   // The drift covariance of the relative poses against the relations' errors, in x-y (the
   // heading part is dominated by the relations' own ~1.3 deg error: docs/mapper.md): a
   // consistent 2-DOF NEES has median 1.39 and holds 95 % of the errors.
-  const RelationConsistency rc = ScoreRelations(relations, by_update, slam.drift());
+  const RelationConsistency rc = ScoreRelations(relations, traj, update_of, slam.drift());
   ASSERT_GT(rc.figures.updates, 200u);
   EXPECT_GT(rc.figures.nees_xy_median, 0.35) << "covariance far too wide";
   EXPECT_LT(rc.figures.nees_xy_median, 5.5) << "covariance far too narrow";

@@ -111,11 +111,6 @@ std::string ConsistencyLine(const ConsistencyReport& r);
 // covariance of that relative pose (DriftModel::RelativeCovariance): ε = eᵀ Σ_rel⁻¹ e, χ²₃ for a
 // consistent model. A scan the filter did not process takes the update before it (the
 // trajectory chains raw odometry there; that short stretch adds no modelled uncertainty).
-struct UpdatePose {
-  double t = 0.0;
-  Pose2 pose;
-  std::size_t update = 0;  // the filter update that processed the scan, or the last before it
-};
 struct RelationConsistency {
   std::size_t relations = 0;    // in the file
   std::size_t same_update = 0;  // both ends on one update (no drift between them): not scored
@@ -123,9 +118,12 @@ struct RelationConsistency {
   // Over the scored relations (figures.updates of them; the cloud's figures are the same).
   ConsistencyReport figures;
 };
+// `trajectory` has one pose per scan, `updates[i]` the filter update its scan belongs to (the
+// update that processed it, or the last one before it).
 RelationConsistency ScoreRelations(const std::vector<Relation>& relations,
-                                   const std::vector<UpdatePose>& trajectory,
-                                   const DriftModel& drift, double tolerance_s = 1e-6);
+                                   const std::vector<TimedPose>& trajectory,
+                                   const std::vector<std::size_t>& updates, const DriftModel& drift,
+                                   double tolerance_s = 1e-6);
 
 // The keys stats.json carries: relation_nees_scored, relation_nees_same_update,
 // relation_nees_mean, relation_nees_median, relation_nees_p95, relation_truth_in_95,

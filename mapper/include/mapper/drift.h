@@ -89,8 +89,6 @@ class DriftModel {
   std::vector<Node> nodes_;           // index = update
   std::vector<Key> keys_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;  // key indices by cell
-  bool started_ = false;
-  Pose2 last_;
   double path_m_ = 0.0, last_key_path_m_ = 0.0;
   std::size_t smoothed_from_ = 0;  // updates before this are not re-smoothed
   std::size_t reentries_ = 0;

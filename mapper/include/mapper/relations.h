@@ -26,14 +26,18 @@ std::vector<Relation> ReadRelations(const std::string& path);
 // Reads "timestamp x y theta" lines ('#' comments allowed). Throws InputError likewise.
 std::vector<TimedPose> ReadTrajectory(const std::string& path);
 
-// Poses looked up by timestamp: the pose within `tolerance_s` of t, or null.
+// Poses looked up by timestamp: the pose within `tolerance_s` of t, or null; IndexOf gives its
+// index in the vector the index was made from (-1 if none).
 class TrajectoryIndex {
  public:
-  explicit TrajectoryIndex(std::vector<TimedPose> poses);
+  explicit TrajectoryIndex(const std::vector<TimedPose>& poses);
   const TimedPose* Find(double t, double tolerance_s = 1e-6) const;
+  long IndexOf(double t, double tolerance_s = 1e-6) const;
 
  private:
+  long Position(double t, double tolerance_s) const;  // in sorted_, or -1
   std::vector<TimedPose> sorted_;
+  std::vector<std::size_t> order_;  // order_[k]: the input index of sorted_[k]
 };
 
 struct ErrorStats {

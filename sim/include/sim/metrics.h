@@ -86,7 +86,6 @@ struct Agreement {
   std::vector<double> rmse_m;  // per run, in input order
   double worst_rmse_m = 0.0;   // the largest of them
   size_t worst = 0;            // its index
-  size_t iterations = 0;
 };
 Agreement SeedAgreement(const std::vector<std::vector<mapper::TimedPose>>& runs,
                         double tolerance_s = 1e-6);
